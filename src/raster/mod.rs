@@ -1,0 +1,68 @@
+//! Primitives in, pixels out: triangle, line and point setup with llvmpipe's fixed-point
+//! snapping and fill rule, attribute interpolation, and the per-fragment operations (scissor,
+//! depth, colour mask) that write the [`Framebuffer`].
+//!
+//! Coordinates here are in the framebuffer's memory orientation, as llvmpipe rasterizes them:
+//! row 0 is the TOP row, y grows downwards. The pipeline's viewport transform already produces
+//! `y` in that orientation (`y_mem = H - y_gl`, computed in float the way Mesa does).
+
+pub mod framebuffer;
+pub mod plan;
+
+pub use framebuffer::Framebuffer;
+pub use plan::{CullMode, DepthFunc, RasterPlan};
+
+/// One vertex of a primitive after clipping and the viewport transform.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct WindowVertex {
+    /// Window x in pixels (unsnapped float).
+    pub x: f32,
+    /// Window y in pixels, memory orientation (0 = top edge of the buffer).
+    pub y: f32,
+    /// Window z in [0, 1] (after glDepthRange).
+    pub z: f32,
+    /// 1/w_clip, for perspective-correct interpolation.
+    pub inv_w: f32,
+    /// Primary colour, `[front, back]`, each clamped to [0, 1] per vertex.
+    pub color: [[f32; 4]; 2],
+    /// Secondary (separate specular) colour, `[front, back]`; only read when
+    /// `RasterPlan::color_sum` is set.
+    pub specular: [[f32; 4]; 2],
+}
+
+/// What glClear writes, already resolved from the GL state.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ClearParams {
+    pub color: Option<[f32; 4]>,
+    /// Clear depth in [0, 1] (glClearDepth, clamped).
+    pub depth: Option<f64>,
+    /// Clear stencil value and glStencilMask write mask.
+    pub stencil: Option<(u8, u8)>,
+    pub color_mask: [bool; 4],
+    /// Depth writes are masked by glDepthMask.
+    pub depth_write: bool,
+    /// Scissor box intersected with the buffer (or the whole buffer).
+    pub clip_rect: plan::PixelRect,
+}
+
+/// Rasterize one filled triangle (window space, memory orientation). Facing and culling are
+/// decided here from the snapped integer area, as llvmpipe does.
+pub fn draw_triangle(fb: &mut Framebuffer, plan: &RasterPlan, v: &[WindowVertex; 3]) {
+    let _ = (fb, plan, v);
+}
+
+/// Rasterize one line segment; lines are front-facing. In flat mode `v[1]` carries the
+/// provoking colour in both vertices.
+pub fn draw_line(fb: &mut Framebuffer, plan: &RasterPlan, v: &[WindowVertex; 2]) {
+    let _ = (fb, plan, v);
+}
+
+/// Rasterize one point; points are front-facing.
+pub fn draw_point(fb: &mut Framebuffer, plan: &RasterPlan, v: &WindowVertex) {
+    let _ = (fb, plan, v);
+}
+
+/// glClear.
+pub fn clear(fb: &mut Framebuffer, params: &ClearParams) {
+    let _ = (fb, params);
+}

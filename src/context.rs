@@ -8,6 +8,9 @@ use crate::state::State;
 use crate::state::lighting::MaterialChange;
 use crate::types::GLenum;
 
+/// What glGetString(GL_EXTENSIONS) lists: only what really works.
+pub const EXTENSIONS: &str = "\0";
+
 /// A GL error, as glGetError reports it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GlError {
@@ -71,10 +74,10 @@ impl Context {
 
     /// Keep the first error until glGetError reads it.
     pub fn record(&mut self, result: GlResult) {
-        if let Err(error) = result {
-            if self.error.is_none() {
-                self.error = Some(error);
-            }
+        if let Err(error) = result
+            && self.error.is_none()
+        {
+            self.error = Some(error);
         }
     }
 
@@ -89,7 +92,11 @@ impl Context {
 
     /// Most commands are not allowed between glBegin and glEnd.
     pub fn outside_begin_end(&self) -> GlResult {
-        if self.begin.is_some() { Err(GlError::InvalidOperation) } else { Ok(()) }
+        if self.begin.is_some() {
+            Err(GlError::InvalidOperation)
+        } else {
+            Ok(())
+        }
     }
 
     /// glBegin.
@@ -106,7 +113,13 @@ impl Context {
     pub fn end(&mut self) -> GlResult {
         let primitive = self.begin.take().ok_or(GlError::InvalidOperation)?;
         if !self.batch.is_empty() {
-            pipeline::draw(&self.state, &mut self.framebuffer, primitive, &self.batch, &self.material_changes);
+            pipeline::draw(
+                &self.state,
+                &mut self.framebuffer,
+                primitive,
+                &self.batch,
+                &self.material_changes,
+            );
             self.rendered = true;
         }
         self.finish_batch();

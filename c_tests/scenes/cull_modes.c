@@ -1,5 +1,5 @@
 /* fixedgl-scene: size 256x256 budget_gt1_pct 0.02 */
-/* Face culling, one 64x128 panel per state (no cull; cull BACK, FRONT, FRONT_AND_BACK under glFrontFace CCW, then the same three under CW; last panel FRONT_AND_BACK with CW): each panel has a CCW and a CW triangle, a CCW quad, a CW polygon, a strip (alternating windings), plus a line and a point, which are never culled. */
+/* Face culling, one 64x128 panel per state (no cull; cull BACK, FRONT, FRONT_AND_BACK under glFrontFace CCW, then the same three under CW; last panel FRONT_AND_BACK with CW): each panel has a CCW and a CW triangle, a CCW quad, a CW polygon, a triangle strip (one winding throughout), plus a line and a point, which are never culled. */
 #define SCENE_WIDTH 256
 #define SCENE_HEIGHT 256
 #include "../scene.h"

@@ -1,1 +1,120 @@
-//! The C ABI (being written).
+//! The C ABI: every `extern "C"` function of the library, and nearly all of its `unsafe`.
+//!
+//! Each entry point is a thin shim: read the raw arguments, find the current context, call
+//! safe Rust, record the GL error. No panic crosses the boundary ([`with_context`] catches
+//! it and records GL_OUT_OF_MEMORY-like failure as GL_INVALID_OPERATION); without a current
+//! context every call is a no-op; a null pointer where GL needs one is GL_INVALID_VALUE.
+
+pub mod convert;
+pub mod gl;
+pub mod lighting;
+pub mod osmesa;
+pub mod vertex;
+
+use crate::context::{Context, GlError, GlResult};
+use core::cell::Cell;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+thread_local! {
+    /// The context current on this thread (owned by its OSMesa handle), or null.
+    static CURRENT: Cell<*mut osmesa::OsMesaContext> = const { Cell::new(core::ptr::null_mut()) };
+}
+
+fn current_ptr() -> *mut osmesa::OsMesaContext {
+    CURRENT.with(|c| c.get())
+}
+
+/// A token unique to each live thread (the address of its CURRENT slot), cheaper than
+/// `std::thread::current()` and allocation-free.
+fn thread_token() -> usize {
+    CURRENT.with(|c| c as *const Cell<*mut osmesa::OsMesaContext> as usize)
+}
+
+fn set_current_ptr(ctx: *mut osmesa::OsMesaContext) {
+    CURRENT.with(|c| c.set(ctx));
+}
+
+/// Run a GL command on the current context and record its error. Without a current context
+/// this does nothing; a panic is caught and recorded as GL_INVALID_OPERATION.
+#[inline]
+pub fn with_context<F: FnOnce(&mut Context) -> GlResult>(f: F) {
+    let ptr = current_ptr();
+    if ptr.is_null() {
+        return;
+    }
+    // SAFETY: CURRENT only ever holds a live context made current on this thread; a context
+    // is unbound from its thread before it is destroyed, and is current on one thread only.
+    let osmesa = unsafe { &mut *ptr };
+    let ctx = &mut osmesa.gl;
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *ctx))) {
+        Ok(result) => ctx.record(result),
+        Err(_) => ctx.record(Err(GlError::InvalidOperation)),
+    }
+}
+
+/// Like [`with_context`] for commands that return a value: `default` without a context, on
+/// an error or on a panic.
+#[inline]
+pub fn with_context_value<T, F: FnOnce(&mut Context) -> GlResult<T>>(default: T, f: F) -> T {
+    let ptr = current_ptr();
+    if ptr.is_null() {
+        return default;
+    }
+    // SAFETY: as in `with_context`.
+    let osmesa = unsafe { &mut *ptr };
+    let ctx = &mut osmesa.gl;
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *ctx))) {
+        Ok(Ok(value)) => value,
+        Ok(Err(error)) => {
+            ctx.record(Err(error));
+            default
+        }
+        Err(_) => {
+            ctx.record(Err(GlError::InvalidOperation));
+            default
+        }
+    }
+}
+
+/// Read `count` (at most `N`) values from a C array; the rest of the result is the default.
+/// None when `ptr` is null and `count > 0`.
+///
+/// # Safety
+/// `ptr` must be null or point to at least `count` readable values of `T`.
+#[inline]
+pub unsafe fn read_params<T: Copy + Default, const N: usize>(
+    ptr: *const T,
+    count: usize,
+) -> Option<[T; N]> {
+    let mut values = [T::default(); N];
+    if count == 0 {
+        return Some(values);
+    }
+    if ptr.is_null() {
+        return None;
+    }
+    for (i, value) in values.iter_mut().enumerate().take(count.min(N)) {
+        // SAFETY: the caller guarantees `count` readable values.
+        *value = unsafe { ptr.add(i).read_unaligned() };
+    }
+    Some(values)
+}
+
+/// Write `values` to a C array; GL_INVALID_VALUE when `ptr` is null.
+///
+/// # Safety
+/// `ptr` must be null or point to room for `values.len()` values of `T`.
+#[inline]
+pub unsafe fn write_params<T: Copy>(ptr: *mut T, values: &[T]) -> GlResult {
+    if values.is_empty() {
+        return Ok(());
+    }
+    if ptr.is_null() {
+        return Err(GlError::InvalidValue);
+    }
+    for (i, value) in values.iter().enumerate() {
+        // SAFETY: the caller guarantees room for `values.len()` values.
+        unsafe { ptr.add(i).write_unaligned(*value) };
+    }
+    Ok(())
+}

@@ -3,7 +3,22 @@
 //! view volume, the viewport transform, and polygon modes. Filled triangles, lines and points
 //! are handed to [`crate::raster`].
 
+mod assemble;
+mod clip;
 pub mod lighting;
+mod stage;
+mod transform;
+mod viewport;
+
+use std::cell::RefCell;
+
+use crate::raster::Framebuffer;
+use crate::state::State;
+use crate::state::lighting::MaterialChange;
+use stage::{FramebufferSink, PrimitiveStage, RasterSink, StageConfig};
+use viewport::ViewportTransform;
+
+pub use transform::Scratch;
 
 /// A vertex as the application specified it between glBegin and glEnd: object-space position
 /// and the current attributes latched at the glVertex call.
@@ -58,11 +73,479 @@ pub struct ClipVertex {
     pub specular: [[f32; 4]; 2],
 }
 
-use crate::raster::Framebuffer;
-use crate::state::State;
-use crate::state::lighting::MaterialChange;
+thread_local! {
+    /// Per-thread vertex-stage buffers for [`draw`], so steady-state drawing never allocates.
+    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
 
 /// Draw one glBegin/glEnd batch (or an equivalent vertex list) under `state`.
-pub fn draw(state: &State, fb: &mut Framebuffer, primitive: Primitive, vertices: &[ObjVertex], material_changes: &[MaterialChange]) {
-    let _ = (state, fb, primitive, vertices, material_changes);
+pub fn draw(
+    state: &State,
+    fb: &mut Framebuffer,
+    primitive: Primitive,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+) {
+    SCRATCH.with(|scratch| match scratch.try_borrow_mut() {
+        Ok(mut scratch) => draw_with_scratch(
+            &mut scratch,
+            state,
+            fb,
+            primitive,
+            vertices,
+            material_changes,
+        ),
+        // Only reachable if a draw re-entered itself; use a private buffer rather than panic.
+        Err(_) => draw_with_scratch(
+            &mut Scratch::default(),
+            state,
+            fb,
+            primitive,
+            vertices,
+            material_changes,
+        ),
+    });
+}
+
+/// [`draw`] with caller-owned buffers (for a context that keeps its own [`Scratch`]).
+pub fn draw_with_scratch(
+    scratch: &mut Scratch,
+    state: &State,
+    fb: &mut Framebuffer,
+    primitive: Primitive,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+) {
+    if vertices.is_empty() {
+        return;
+    }
+    let plan = state.raster_plan(fb);
+    let height = fb.height;
+    let mut sink = FramebufferSink { fb, plan: &plan };
+    run(
+        scratch,
+        state,
+        &plan,
+        height,
+        primitive,
+        vertices,
+        material_changes,
+        &mut sink,
+    );
+}
+
+/// The whole pipeline for one batch into any raster sink.
+#[allow(clippy::too_many_arguments)]
+fn run<R: RasterSink>(
+    scratch: &mut Scratch,
+    state: &State,
+    plan: &crate::raster::RasterPlan,
+    fb_height: usize,
+    primitive: Primitive,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+    sink: &mut R,
+) {
+    let viewport = ViewportTransform::new(&state.viewport, state.depth_range, fb_height);
+    let any_clipped = transform::run(state, vertices, material_changes, &viewport, scratch) != 0;
+    let config = StageConfig::new(state, plan, primitive, viewport, any_clipped);
+    let Scratch {
+        vertices: clip_vertices,
+        window,
+        outcodes,
+        polygon,
+    } = scratch;
+    let mut stage = PrimitiveStage::new(&config, clip_vertices, window, outcodes, polygon, sink);
+    if config.draw_pipeline {
+        assemble::assemble_pipeline(primitive, vertices.len(), &mut stage);
+    } else {
+        assemble::assemble_direct(primitive, vertices.len(), config.flat, &mut stage);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::stage::tests::RasterRecorder;
+    use super::*;
+    use crate::enums::*;
+    use crate::raster::WindowVertex;
+    use crate::state::matrix;
+
+    const SIZE: usize = 100;
+
+    /// Vertex `i` at NDC (x, y) with red = i / 16, so colours name vertices.
+    fn vertex(x: f32, y: f32, i: usize) -> ObjVertex {
+        ObjVertex {
+            position: [x, y, 0.0, 1.0],
+            color: [i as f32 / 16.0, 0.0, 0.0, 1.0],
+            normal: [0.0, 0.0, 1.0],
+        }
+    }
+
+    fn render(state: &State, primitive: Primitive, vertices: &[ObjVertex]) -> RasterRecorder {
+        let plan = state.raster_plan(&Framebuffer::new(SIZE, SIZE, 0, 0));
+        let mut recorder = RasterRecorder::default();
+        run(
+            &mut Scratch::default(),
+            state,
+            &plan,
+            SIZE,
+            primitive,
+            vertices,
+            &[],
+            &mut recorder,
+        );
+        recorder
+    }
+
+    fn vertex_index(v: &WindowVertex) -> usize {
+        (v.color[0][0] * 16.0).round() as usize
+    }
+
+    /// A ring of `n` vertices inside the view, counter-clockwise.
+    fn ring(n: usize) -> Vec<ObjVertex> {
+        (0..n)
+            .map(|i| {
+                let angle = i as f32 * core::f32::consts::TAU / n as f32;
+                vertex(0.8 * angle.cos(), 0.8 * angle.sin(), i)
+            })
+            .collect()
+    }
+
+    /// A quad strip's vertex order: pairs across a band.
+    fn band(n: usize) -> Vec<ObjVertex> {
+        (0..n)
+            .map(|i| {
+                vertex(
+                    -0.9 + 0.3 * (i / 2) as f32,
+                    if i % 2 == 0 { -0.5 } else { 0.5 },
+                    i,
+                )
+            })
+            .collect()
+    }
+
+    #[test]
+    fn flat_shading_takes_the_provoking_vertex_of_each_mode() {
+        let mut state = State::new(SIZE as i32, SIZE as i32);
+        state.shade_model = GL_FLAT;
+        let cases: [(Primitive, Vec<ObjVertex>, Vec<usize>); 6] = [
+            (Primitive::Triangles, ring(6), vec![2, 5]),
+            (Primitive::TriangleStrip, band(5), vec![2, 3, 4]),
+            (Primitive::TriangleFan, ring(5), vec![2, 3, 4]),
+            (Primitive::Quads, ring(8), vec![3, 3, 7, 7]),
+            (Primitive::QuadStrip, band(6), vec![3, 3, 5, 5]),
+            (Primitive::Polygon, ring(5), vec![0, 0, 0]),
+        ];
+        for (primitive, vertices, provoking) in cases {
+            let recorder = render(&state, primitive, &vertices);
+            let got: Vec<usize> = recorder
+                .triangles
+                .iter()
+                .map(|t| vertex_index(&t[0]))
+                .collect();
+            assert_eq!(got, provoking, "{primitive:?}");
+            for t in &recorder.triangles {
+                assert!(
+                    t.iter()
+                        .all(|v| v.color == t[0].color && v.specular == t[0].specular)
+                );
+            }
+        }
+        let lines = render(&state, Primitive::LineLoop, &ring(3));
+        let got: Vec<[usize; 2]> = lines
+            .lines
+            .iter()
+            .map(|l| l.map(|v| vertex_index(&v)))
+            .collect();
+        assert_eq!(got, vec![[1, 1], [2, 2], [0, 0]]);
+        let points = render(&state, Primitive::Points, &ring(3));
+        assert_eq!(
+            points.points.iter().map(vertex_index).collect::<Vec<_>>(),
+            vec![0, 1, 2]
+        );
+    }
+
+    #[test]
+    fn smooth_colours_stay_per_vertex() {
+        let state = State::new(SIZE as i32, SIZE as i32);
+        let recorder = render(&state, Primitive::Triangles, &ring(3));
+        assert_eq!(recorder.triangles.len(), 1);
+        assert_eq!(recorder.triangles[0].map(|v| vertex_index(&v)), [0, 1, 2]);
+    }
+
+    #[test]
+    fn unclipped_vertices_get_the_fused_viewport_transform_exactly() {
+        let state = State::new(SIZE as i32, SIZE as i32);
+        let vertices = [
+            vertex(-0.5, -0.5, 0),
+            vertex(0.5, -0.5, 1),
+            vertex(0.0, 0.5, 2),
+        ];
+        let recorder = render(&state, Primitive::Triangles, &vertices);
+        let t = recorder.triangles[0];
+        assert_eq!([t[0].x, t[0].y, t[0].z, t[0].inv_w], [25.0, 75.0, 0.5, 1.0]);
+        assert_eq!([t[1].x, t[1].y], [75.0, 75.0]);
+        assert_eq!([t[2].x, t[2].y], [50.0, 25.0]);
+    }
+
+    #[test]
+    fn quads_switch_diagonal_when_the_batch_needs_clipping() {
+        let state = State::new(SIZE as i32, SIZE as i32);
+        let quad = [
+            vertex(-0.5, -0.5, 0),
+            vertex(0.5, -0.5, 1),
+            vertex(0.5, 0.5, 2),
+            vertex(-0.5, 0.5, 3),
+        ];
+        let direct = render(&state, Primitive::Quads, &quad);
+        let order: Vec<[usize; 3]> = direct
+            .triangles
+            .iter()
+            .map(|t| t.map(|v| vertex_index(&v)))
+            .collect();
+        assert_eq!(order, vec![[0, 1, 2], [0, 2, 3]]);
+        // A second quad entirely outside sends the batch down the draw module's pipeline.
+        let mut batch = quad.to_vec();
+        batch.extend((0..4).map(|i| vertex(3.0 + i as f32, 3.0, 8 + i)));
+        let piped = render(&state, Primitive::Quads, &batch);
+        let order: Vec<[usize; 3]> = piped
+            .triangles
+            .iter()
+            .map(|t| t.map(|v| vertex_index(&v)))
+            .collect();
+        assert_eq!(order, vec![[0, 1, 3], [1, 2, 3]]);
+    }
+
+    #[test]
+    fn polygon_line_mode_draws_the_outline_only() {
+        let mut state = State::new(SIZE as i32, SIZE as i32);
+        state.polygon_mode = [GL_LINE, GL_LINE];
+        let quad = [
+            vertex(-0.5, -0.5, 0),
+            vertex(0.5, -0.5, 1),
+            vertex(0.5, 0.5, 2),
+            vertex(-0.5, 0.5, 3),
+        ];
+        let recorder = render(&state, Primitive::Quads, &quad);
+        let lines: Vec<[usize; 2]> = recorder
+            .lines
+            .iter()
+            .map(|l| l.map(|v| vertex_index(&v)))
+            .collect();
+        assert_eq!(lines, vec![[3, 0], [0, 1], [1, 2], [2, 3]]);
+        let recorder = render(&state, Primitive::Polygon, &ring(5));
+        let lines: Vec<[usize; 2]> = recorder
+            .lines
+            .iter()
+            .map(|l| l.map(|v| vertex_index(&v)))
+            .collect();
+        assert_eq!(lines, vec![[0, 1], [1, 2], [2, 3], [3, 4], [4, 0]]);
+        state.polygon_mode = [GL_POINT, GL_POINT];
+        let recorder = render(&state, Primitive::Quads, &quad);
+        assert_eq!(
+            recorder.points.iter().map(vertex_index).collect::<Vec<_>>(),
+            vec![0, 3, 1, 2]
+        );
+    }
+
+    #[test]
+    fn line_mode_does_not_outline_the_clip_boundary() {
+        let mut state = State::new(SIZE as i32, SIZE as i32);
+        state.polygon_mode = [GL_LINE, GL_LINE];
+        // The right half of the quad is outside x = w.
+        let quad = [
+            vertex(-0.5, -0.5, 0),
+            vertex(1.5, -0.5, 1),
+            vertex(1.5, 0.5, 2),
+            vertex(-0.5, 0.5, 3),
+        ];
+        let recorder = render(&state, Primitive::Quads, &quad);
+        let ends: Vec<[(f32, f32); 2]> = recorder
+            .lines
+            .iter()
+            .map(|l| l.map(|v| (v.x, v.y)))
+            .collect();
+        // Bottom edge cut at x = 100, the left edge, and the top edge from its cut point.
+        assert_eq!(
+            ends,
+            vec![
+                [(25.0, 75.0), (100.0, 75.0)],
+                [(25.0, 25.0), (25.0, 75.0)],
+                [(100.0, 25.0), (25.0, 25.0)]
+            ]
+        );
+    }
+
+    #[test]
+    fn clipped_triangle_fans_out_keeping_winding_and_inside_vertices() {
+        let state = State::new(SIZE as i32, SIZE as i32);
+        // v2 sticks out to the right: the polygon has 4 vertices, two triangles.
+        let vertices = [
+            vertex(-0.5, -0.5, 0),
+            vertex(0.5, -0.5, 1),
+            vertex(1.5, 0.5, 2),
+        ];
+        let recorder = render(&state, Primitive::Triangles, &vertices);
+        assert_eq!(recorder.triangles.len(), 2);
+        let unclipped = render(
+            &state,
+            Primitive::Triangles,
+            &[vertices[0], vertices[1], vertex(0.5, 0.5, 2)],
+        );
+        let sign = stage::float_det(&unclipped.triangles[0]).signum();
+        for t in &recorder.triangles {
+            assert_eq!(stage::float_det(t).signum(), sign);
+            assert!(t.iter().all(|v| v.x <= 100.0 + 1e-4));
+            // Fan from the first polygon vertex, which comes last in each triangle.
+            assert_eq!((t[2].x, t[2].y), (25.0, 75.0));
+        }
+        // The first triangle is (v1, new vertex, v0); inside vertices keep their exact values.
+        assert_eq!(recorder.triangles[0][2], unclipped.triangles[0][0]);
+        assert_eq!(recorder.triangles[0][0], unclipped.triangles[0][1]);
+    }
+
+    #[test]
+    fn perspective_triangle_with_a_vertex_behind_the_eye() {
+        let mut state = State::new(SIZE as i32, SIZE as i32);
+        state.matrices.projection.matrices[0] = matrix::frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+        let at = |x: f32, y: f32, z: f32, i: usize| ObjVertex {
+            position: [x, y, z, 1.0],
+            ..vertex(0.0, 0.0, i)
+        };
+        // Two vertices in front of the eye, one behind it (w_clip = -z < 0).
+        let vertices = [
+            at(-1.0, -1.0, -3.0, 0),
+            at(1.0, -1.0, -3.0, 1),
+            at(0.0, 1.0, 2.0, 2),
+        ];
+        let recorder = render(&state, Primitive::Triangles, &vertices);
+        assert!(!recorder.triangles.is_empty());
+        for t in &recorder.triangles {
+            for v in t {
+                assert!(v.x.is_finite() && v.y.is_finite() && v.inv_w > 0.0, "{v:?}");
+                assert!((-1e-3..=100.001).contains(&v.x) && (-1e-3..=100.001).contains(&v.y));
+                assert!((-1e-6..=1.000_001).contains(&v.z));
+                assert!((0.0..=2.0 / 16.0 + 1e-6).contains(&v.color[0][0]));
+            }
+        }
+    }
+
+    #[test]
+    fn outside_nan_and_zero_w_primitives_are_dropped() {
+        let state = State::new(SIZE as i32, SIZE as i32);
+        let outside = [
+            vertex(2.0, 0.0, 0),
+            vertex(3.0, 0.0, 1),
+            vertex(2.5, 1.0, 2),
+        ];
+        assert!(
+            render(&state, Primitive::Triangles, &outside)
+                .triangles
+                .is_empty()
+        );
+        let nan = [
+            vertex(f32::NAN, 0.0, 0),
+            vertex(0.5, -0.5, 1),
+            vertex(0.0, 0.5, 2),
+        ];
+        assert!(
+            render(&state, Primitive::Triangles, &nan)
+                .triangles
+                .is_empty()
+        );
+        let zero_w = ObjVertex {
+            position: [0.0, 0.0, 0.0, 0.0],
+            ..vertex(0.0, 0.0, 0)
+        };
+        let with_zero_w = [zero_w, vertex(0.5, -0.5, 1), vertex(0.0, 0.5, 2)];
+        assert!(
+            render(&state, Primitive::Triangles, &with_zero_w)
+                .triangles
+                .is_empty()
+        );
+        assert!(
+            render(&state, Primitive::Points, &[zero_w])
+                .points
+                .is_empty()
+        );
+        let huge = [
+            vertex(-1e30, -1e30, 0),
+            vertex(1e30, -1e30, 1),
+            vertex(0.0, 1e30, 2),
+        ];
+        let recorder = render(&state, Primitive::Triangles, &huge);
+        assert!(!recorder.triangles.is_empty());
+        assert!(
+            recorder
+                .triangles
+                .iter()
+                .flatten()
+                .all(|v| v.x.is_finite() && v.y.is_finite())
+        );
+    }
+
+    #[test]
+    fn points_outside_are_culled_and_lines_clipped() {
+        let state = State::new(SIZE as i32, SIZE as i32);
+        let points = render(
+            &state,
+            Primitive::Points,
+            &[vertex(0.0, 0.0, 0), vertex(1.01, 0.0, 1)],
+        );
+        assert_eq!(points.points.len(), 1);
+        let lines = render(
+            &state,
+            Primitive::Lines,
+            &[vertex(-3.0, 0.0, 0), vertex(1.0, 0.0, 1)],
+        );
+        assert_eq!(lines.lines.len(), 1);
+        let [start, end] = lines.lines[0];
+        assert_eq!((start.x, end.x), (0.0, 100.0));
+        assert_eq!(
+            start.color[0][0],
+            0.5 / 16.0,
+            "x = -1 is halfway from -3 to 1"
+        );
+    }
+
+    #[test]
+    fn scratch_is_reused_without_growing() {
+        let state = State::new(SIZE as i32, SIZE as i32);
+        let plan = state.raster_plan(&Framebuffer::new(SIZE, SIZE, 0, 0));
+        let mut scratch = Scratch::default();
+        let vertices = ring(64);
+        let mut recorder = RasterRecorder::default();
+        run(
+            &mut scratch,
+            &state,
+            &plan,
+            SIZE,
+            Primitive::Polygon,
+            &vertices,
+            &[],
+            &mut recorder,
+        );
+        let capacity = scratch.vertices.capacity();
+        run(
+            &mut scratch,
+            &state,
+            &plan,
+            SIZE,
+            Primitive::Polygon,
+            &vertices,
+            &[],
+            &mut recorder,
+        );
+        assert_eq!(scratch.vertices.capacity(), capacity);
+        assert_eq!(recorder.triangles.len(), 2 * 62);
+    }
+
+    #[test]
+    fn draw_runs_on_a_framebuffer() {
+        let state = State::new(8, 8);
+        let mut fb = Framebuffer::new(8, 8, 0, 0);
+        draw(&state, &mut fb, Primitive::Triangles, &ring(3), &[]);
+        draw(&state, &mut fb, Primitive::Quads, &[], &[]);
+    }
 }

@@ -28,9 +28,17 @@ impl Framebuffer {
             width,
             height,
             color: vec![[0; 4]; pixels],
-            depth: if depth_bits > 0 { vec![0; pixels] } else { Vec::new() },
+            depth: if depth_bits > 0 {
+                vec![0; pixels]
+            } else {
+                Vec::new()
+            },
             depth_bits,
-            stencil: if stencil_bits > 0 { vec![0; pixels] } else { Vec::new() },
+            stencil: if stencil_bits > 0 {
+                vec![0; pixels]
+            } else {
+                Vec::new()
+            },
             stencil_bits,
         }
     }

@@ -6,11 +6,20 @@
 //! row 0 is the TOP row, y grows downwards. The pipeline's viewport transform already produces
 //! `y` in that orientation (`y_mem = H - y_gl`, computed in float the way Mesa does).
 
+pub mod clear;
+pub mod convert;
+pub mod coverage;
+pub mod fragment;
 pub mod framebuffer;
 pub mod plan;
+pub mod setup;
+#[cfg(test)]
+mod tests;
 
+pub use fragment::{for_each_covered, rasterize};
 pub use framebuffer::Framebuffer;
 pub use plan::{CullMode, DepthFunc, RasterPlan};
+pub use setup::{SetupTriangle, setup_line, setup_point, setup_triangle};
 
 /// One vertex of a primitive after clipping and the viewport transform.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -48,21 +57,34 @@ pub struct ClearParams {
 /// Rasterize one filled triangle (window space, memory orientation). Facing and culling are
 /// decided here from the snapped integer area, as llvmpipe does.
 pub fn draw_triangle(fb: &mut Framebuffer, plan: &RasterPlan, v: &[WindowVertex; 3]) {
-    let _ = (fb, plan, v);
+    let clip = setup::clip_rect(plan, fb.width, fb.height);
+    if let Some(setup) = setup_triangle(plan, v, clip) {
+        rasterize(fb, plan, &setup, clip);
+    }
 }
 
 /// Rasterize one line segment; lines are front-facing. In flat mode `v[1]` carries the
 /// provoking colour in both vertices.
 pub fn draw_line(fb: &mut Framebuffer, plan: &RasterPlan, v: &[WindowVertex; 2]) {
-    let _ = (fb, plan, v);
+    let clip = setup::clip_rect(plan, fb.width, fb.height);
+    if let Some(setup) = setup_line(plan, v, clip) {
+        rasterize(fb, plan, &setup, clip);
+    }
 }
 
-/// Rasterize one point; points are front-facing.
+/// Rasterize one point; points are front-facing. The square is cut at the clip rectangle;
+/// culling points whose centre lies outside the view volume is the pipeline's job (Mesa's
+/// draw module does it in clip space), so a point centred just outside a viewport that is
+/// larger than the buffer still draws its part inside, as in llvmpipe.
 pub fn draw_point(fb: &mut Framebuffer, plan: &RasterPlan, v: &WindowVertex) {
-    let _ = (fb, plan, v);
+    let clip = setup::clip_rect(plan, fb.width, fb.height);
+    if let Some(setup) = setup_point(plan, v, clip) {
+        rasterize(fb, plan, &setup, clip);
+    }
 }
 
-/// glClear.
+/// glClear: colour, depth (if depth writes are on) and stencil (through its write mask) within
+/// `clip_rect`, converted as Mesa does on its full-buffer and scissored clear paths.
 pub fn clear(fb: &mut Framebuffer, params: &ClearParams) {
-    let _ = (fb, params);
+    clear::clear(fb, params);
 }

@@ -30,7 +30,10 @@ impl MatrixStack {
     fn new(max_depth: usize) -> MatrixStack {
         let mut matrices = Vec::with_capacity(max_depth);
         matrices.push(Mat4::IDENTITY);
-        MatrixStack { matrices, max_depth }
+        MatrixStack {
+            matrices,
+            max_depth,
+        }
     }
 
     pub fn top(&self) -> &Mat4 {
@@ -38,7 +41,9 @@ impl MatrixStack {
     }
 
     pub fn top_mut(&mut self) -> &mut Mat4 {
-        self.matrices.last_mut().expect("matrix stack is never empty")
+        self.matrices
+            .last_mut()
+            .expect("matrix stack is never empty")
     }
 
     pub fn depth(&self) -> usize {
@@ -108,8 +113,7 @@ impl MatrixState {
 
     /// Multiply the current matrix on the right: M = M * m (glMultMatrix and friends).
     pub fn multiply(&mut self, m: &Mat4) {
-        let top = self.current_stack().top_mut();
-        *top = *top * *m;
+        *self.current_stack().top_mut() *= *m;
     }
 
     pub fn load(&mut self, m: &Mat4) {
@@ -133,7 +137,7 @@ pub fn rotation(angle_degrees: f32, x: f32, y: f32, z: f32) -> Mat4 {
     let radians = angle_degrees * (core::f32::consts::PI / 180.0);
     let (s, c) = (radians.sin(), radians.cos());
     let magnitude = (x * x + y * y + z * z).sqrt();
-    if !(magnitude > 1.0e-4) || !magnitude.is_finite() {
+    if !magnitude.is_finite() || magnitude <= 1.0e-4 {
         return Mat4::IDENTITY;
     }
     let (x, y, z) = (x / magnitude, y / magnitude, z / magnitude);
@@ -170,7 +174,9 @@ pub fn frustum(left: f32, right: f32, bottom: f32, top: f32, near: f32, far: f32
     let b = (top + bottom) / (top - bottom);
     let c = -(far + near) / (far - near);
     let d = -(2.0 * far * near) / (far - near);
-    Mat4::from_cols_array(&[x, 0.0, 0.0, 0.0, 0.0, y, 0.0, 0.0, a, b, c, -1.0, 0.0, 0.0, d, 0.0])
+    Mat4::from_cols_array(&[
+        x, 0.0, 0.0, 0.0, 0.0, y, 0.0, 0.0, a, b, c, -1.0, 0.0, 0.0, d, 0.0,
+    ])
 }
 
 /// glOrtho's matrix, computed in f32 from f32 arguments as Mesa does.
@@ -181,5 +187,7 @@ pub fn ortho(left: f32, right: f32, bottom: f32, top: f32, near: f32, far: f32) 
     let tx = -(right + left) / (right - left);
     let ty = -(top + bottom) / (top - bottom);
     let tz = -(far + near) / (far - near);
-    Mat4::from_cols_array(&[sx, 0.0, 0.0, 0.0, 0.0, sy, 0.0, 0.0, 0.0, 0.0, sz, 0.0, tx, ty, tz, 1.0])
+    Mat4::from_cols_array(&[
+        sx, 0.0, 0.0, 0.0, 0.0, sy, 0.0, 0.0, 0.0, 0.0, sz, 0.0, tx, ty, tz, 1.0,
+    ])
 }

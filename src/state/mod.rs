@@ -2,8 +2,11 @@
 //! values. Commands live in `impl Context` blocks (see [`crate::context`]); this module holds
 //! the data and the derivation of per-draw plans from it.
 
+pub mod commands;
+pub mod get;
 pub mod lighting;
 pub mod matrix;
+pub mod readback;
 
 use crate::enums::*;
 use crate::raster::plan::PixelRect;
@@ -150,7 +153,12 @@ impl State {
     pub fn new(width: i32, height: i32) -> State {
         State {
             matrices: MatrixState::default(),
-            viewport: Viewport { x: 0, y: 0, width, height },
+            viewport: Viewport {
+                x: 0,
+                y: 0,
+                width,
+                height,
+            },
             depth_range: [0.0, 1.0],
             clear_color: [0.0; 4],
             clear_depth: 1.0,
@@ -167,7 +175,10 @@ impl State {
             shade_model: GL_SMOOTH,
             line_width: 1.0,
             point_size: 1.0,
-            current: CurrentAttribs { color: [1.0; 4], normal: [0.0, 0.0, 1.0] },
+            current: CurrentAttribs {
+                color: [1.0; 4],
+                normal: [0.0, 0.0, 1.0],
+            },
             lighting: LightingState::default(),
             hints: [GL_DONT_CARE; 5],
             pack: PixelStore::default(),
@@ -194,7 +205,12 @@ impl State {
         if y1 < y0 {
             y1 = y0;
         }
-        PixelRect { x0: x0 as i32, y0: y0 as i32, x1: x1 as i32, y1: y1 as i32 }
+        PixelRect {
+            x0: x0 as i32,
+            y0: y0 as i32,
+            x1: x1 as i32,
+            y1: y1 as i32,
+        }
     }
 
     /// The raster plan of a draw under the current state.
@@ -214,7 +230,8 @@ impl State {
             front_ccw: self.front_face == GL_CCW,
             two_side: self.lighting.enabled && self.lighting.model.two_side,
             flat: self.shade_model == GL_FLAT,
-            color_sum: self.lighting.separate_specular_active() || (self.caps.color_sum && !self.lighting.enabled),
+            color_sum: self.lighting.separate_specular_active()
+                || (self.caps.color_sum && !self.lighting.enabled),
             depth_test: self.caps.depth_test && has_depth,
             depth_func: self.depth_func,
             depth_write: self.caps.depth_test && has_depth && self.depth_mask,

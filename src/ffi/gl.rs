@@ -1,0 +1,465 @@
+//! The core GL 1.x entry points: state, matrices, framebuffer operations, glBegin/glEnd,
+//! glGet*, glReadPixels. Each is a shim over a `Context` method.
+#![allow(non_snake_case)]
+
+use super::{read_params, with_context, with_context_value, write_params};
+use crate::context::{Context, GlError, GlResult};
+use crate::enums::*;
+use crate::state::get::GetValue;
+use crate::types::*;
+
+fn boolean(b: GLboolean) -> bool {
+    b != GL_FALSE
+}
+
+/// glEnable.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnable(cap: GLenum) {
+    with_context(|ctx| ctx.set_enabled(cap, true))
+}
+
+/// glDisable.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDisable(cap: GLenum) {
+    with_context(|ctx| ctx.set_enabled(cap, false))
+}
+
+/// glIsEnabled.
+#[unsafe(no_mangle)]
+pub extern "C" fn glIsEnabled(cap: GLenum) -> GLboolean {
+    with_context_value(GL_FALSE, |ctx| ctx.is_enabled(cap).map(GLboolean::from))
+}
+
+/// glGetError: the first error since the last call, then GL_NO_ERROR.
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetError() -> GLenum {
+    with_context_value(GL_NO_ERROR, |ctx| {
+        ctx.outside_begin_end()?;
+        Ok(ctx.take_error().map_or(GL_NO_ERROR, GlError::code))
+    })
+}
+
+fn get_into<T: Copy>(
+    ctx: &mut Context,
+    pname: GLenum,
+    params: *mut T,
+    convert: fn(&GetValue) -> Vec<T>,
+) -> GlResult {
+    let value = ctx.get(pname)?;
+    // SAFETY: the caller provides room for the values of `pname`.
+    unsafe { write_params(params, &convert(&value)) }
+}
+
+/// glGetBooleanv.
+///
+/// # Safety
+/// `params` must be null or have room for the values of `pname`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetBooleanv(pname: GLenum, params: *mut GLboolean) {
+    with_context(|ctx| get_into(ctx, pname, params, GetValue::to_booleans))
+}
+
+/// glGetIntegerv.
+///
+/// # Safety
+/// `params` must be null or have room for the values of `pname`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetIntegerv(pname: GLenum, params: *mut GLint) {
+    with_context(|ctx| get_into(ctx, pname, params, GetValue::to_integers))
+}
+
+/// glGetFloatv.
+///
+/// # Safety
+/// `params` must be null or have room for the values of `pname`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetFloatv(pname: GLenum, params: *mut GLfloat) {
+    with_context(|ctx| get_into(ctx, pname, params, GetValue::to_floats))
+}
+
+/// glGetDoublev.
+///
+/// # Safety
+/// `params` must be null or have room for the values of `pname`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glGetDoublev(pname: GLenum, params: *mut GLdouble) {
+    with_context(|ctx| get_into(ctx, pname, params, GetValue::to_doubles))
+}
+
+/// The strings glGetString returns (static, NUL-terminated).
+fn gl_string(name: GLenum) -> GlResult<&'static [u8]> {
+    Ok(match name {
+        GL_VENDOR => b"fixedgl\0",
+        GL_RENDERER => b"fixedgl (software rasterizer)\0",
+        GL_VERSION => concat!("1.5 fixedgl ", env!("CARGO_PKG_VERSION"), "\0").as_bytes(),
+        GL_EXTENSIONS => crate::context::EXTENSIONS.as_bytes(),
+        _ => return Err(GlError::InvalidEnum),
+    })
+}
+
+/// glGetString: GL_VENDOR is "fixedgl", GL_RENDERER starts with "fixedgl".
+#[unsafe(no_mangle)]
+pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
+    with_context_value(core::ptr::null(), |ctx| {
+        ctx.outside_begin_end()?;
+        gl_string(name).map(<[u8]>::as_ptr)
+    })
+}
+
+/// glHint.
+#[unsafe(no_mangle)]
+pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
+    with_context(|ctx| ctx.hint(target, mode))
+}
+
+/// glFlush: copies to the OSMesa buffer if anything was rendered since the last copy.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFlush() {
+    glFinish()
+}
+
+/// glFinish: copies to the OSMesa buffer if anything was rendered since the last copy.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFinish() {
+    let mut finished = false;
+    with_context(|ctx| {
+        ctx.finish()?;
+        finished = true;
+        Ok(())
+    });
+    if finished {
+        super::osmesa::flush_current();
+    }
+}
+
+/// glPixelStorei.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStorei(pname: GLenum, param: GLint) {
+    with_context(|ctx| ctx.pixel_store(pname, param))
+}
+
+/// glPixelStoref: rounded to the nearest integer, as the spec says.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
+    let value = crate::state::get::float_to_int(f64::from(param));
+    with_context(|ctx| ctx.pixel_store(pname, value))
+}
+
+/// glViewport.
+#[unsafe(no_mangle)]
+pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    with_context(|ctx| ctx.viewport(x, y, width, height))
+}
+
+/// glDepthRange.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
+    with_context(|ctx| ctx.depth_range(near_val, far_val))
+}
+
+/// glClearColor.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
+    with_context(|ctx| ctx.clear_color(red, green, blue, alpha))
+}
+
+/// glClearDepth.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearDepth(depth: GLclampd) {
+    with_context(|ctx| ctx.clear_depth(depth))
+}
+
+/// glClearStencil.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClearStencil(s: GLint) {
+    with_context(|ctx| ctx.clear_stencil(s))
+}
+
+/// glClear.
+#[unsafe(no_mangle)]
+pub extern "C" fn glClear(mask: GLbitfield) {
+    with_context(|ctx| ctx.clear(mask))
+}
+
+/// glColorMask.
+#[unsafe(no_mangle)]
+pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
+    with_context(|ctx| ctx.color_mask([red, green, blue, alpha].map(boolean)))
+}
+
+/// glDepthMask.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthMask(flag: GLboolean) {
+    with_context(|ctx| ctx.depth_mask(boolean(flag)))
+}
+
+/// glDepthFunc.
+#[unsafe(no_mangle)]
+pub extern "C" fn glDepthFunc(func: GLenum) {
+    with_context(|ctx| ctx.depth_func(func))
+}
+
+/// glStencilMask.
+#[unsafe(no_mangle)]
+pub extern "C" fn glStencilMask(mask: GLuint) {
+    with_context(|ctx| ctx.stencil_mask(mask))
+}
+
+/// glScissor.
+#[unsafe(no_mangle)]
+pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
+    with_context(|ctx| ctx.scissor(x, y, width, height))
+}
+
+/// glReadPixels.
+///
+/// # Safety
+/// `pixels` must be null or have room for the pixels the pack state describes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glReadPixels(
+    x: GLint,
+    y: GLint,
+    width: GLsizei,
+    height: GLsizei,
+    format: GLenum,
+    type_: GLenum,
+    pixels: *mut GLvoid,
+) {
+    with_context(|ctx| {
+        let layout = ctx.read_pixels_layout(width, height, format, type_)?;
+        if layout.total == 0 {
+            ctx.rendered = true;
+            return Ok(());
+        }
+        if pixels.is_null() {
+            return Err(GlError::InvalidValue);
+        }
+        // SAFETY: the caller provides `layout.total` writable bytes (GL's contract).
+        let out = unsafe { core::slice::from_raw_parts_mut(pixels.cast::<u8>(), layout.total) };
+        ctx.read_pixels((x, y, width, height), format, type_, &layout, out)
+    })
+}
+
+/// glMatrixMode.
+#[unsafe(no_mangle)]
+pub extern "C" fn glMatrixMode(mode: GLenum) {
+    with_context(|ctx| ctx.matrix_mode(mode))
+}
+
+/// glLoadIdentity.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLoadIdentity() {
+    with_context(|ctx| ctx.load_identity())
+}
+
+/// Read a 4x4 matrix; `transpose` for the row-major glLoad/MultTransposeMatrix.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+unsafe fn read_matrix<T: Copy + Default + Into<f64>>(
+    m: *const T,
+    transpose: bool,
+) -> GlResult<[f32; 16]> {
+    // SAFETY: the caller passes 16 values.
+    let values: [T; 16] = unsafe { read_params(m, 16) }.ok_or(GlError::InvalidValue)?;
+    let mut out = [0.0f32; 16];
+    for (i, value) in values.iter().enumerate() {
+        let index = if transpose { (i % 4) * 4 + i / 4 } else { i };
+        out[index] = (*value).into() as f32;
+    }
+    Ok(out)
+}
+
+/// glLoadMatrixf.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
+    with_context(|ctx| ctx.load_matrix(&unsafe { read_matrix(m, false) }?))
+}
+
+/// glLoadMatrixd.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
+    with_context(|ctx| ctx.load_matrix(&unsafe { read_matrix(m, false) }?))
+}
+
+/// glMultMatrixf.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
+    with_context(|ctx| ctx.mult_matrix(&unsafe { read_matrix(m, false) }?))
+}
+
+/// glMultMatrixd.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
+    with_context(|ctx| ctx.mult_matrix(&unsafe { read_matrix(m, false) }?))
+}
+
+/// glLoadTransposeMatrixf.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
+    with_context(|ctx| ctx.load_matrix(&unsafe { read_matrix(m, true) }?))
+}
+
+/// glLoadTransposeMatrixd.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
+    with_context(|ctx| ctx.load_matrix(&unsafe { read_matrix(m, true) }?))
+}
+
+/// glMultTransposeMatrixf.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
+    with_context(|ctx| ctx.mult_matrix(&unsafe { read_matrix(m, true) }?))
+}
+
+/// glMultTransposeMatrixd.
+///
+/// # Safety
+/// `m` must be null or point to 16 values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
+    with_context(|ctx| ctx.mult_matrix(&unsafe { read_matrix(m, true) }?))
+}
+
+/// glPushMatrix.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPushMatrix() {
+    with_context(|ctx| ctx.push_matrix())
+}
+
+/// glPopMatrix.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPopMatrix() {
+    with_context(|ctx| ctx.pop_matrix())
+}
+
+/// glTranslatef.
+#[unsafe(no_mangle)]
+pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_context(|ctx| ctx.translate(x, y, z))
+}
+
+/// glTranslated (converted to float, as Mesa does).
+#[unsafe(no_mangle)]
+pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_context(|ctx| ctx.translate(x as f32, y as f32, z as f32))
+}
+
+/// glRotatef.
+#[unsafe(no_mangle)]
+pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_context(|ctx| ctx.rotate(angle, x, y, z))
+}
+
+/// glRotated (converted to float, as Mesa does).
+#[unsafe(no_mangle)]
+pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_context(|ctx| ctx.rotate(angle as f32, x as f32, y as f32, z as f32))
+}
+
+/// glScalef.
+#[unsafe(no_mangle)]
+pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
+    with_context(|ctx| ctx.scale(x, y, z))
+}
+
+/// glScaled (converted to float, as Mesa does).
+#[unsafe(no_mangle)]
+pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
+    with_context(|ctx| ctx.scale(x as f32, y as f32, z as f32))
+}
+
+/// glFrustum.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFrustum(
+    left: GLdouble,
+    right: GLdouble,
+    bottom: GLdouble,
+    top: GLdouble,
+    near_val: GLdouble,
+    far_val: GLdouble,
+) {
+    with_context(|ctx| ctx.frustum(left, right, bottom, top, near_val, far_val))
+}
+
+/// glOrtho.
+#[unsafe(no_mangle)]
+pub extern "C" fn glOrtho(
+    left: GLdouble,
+    right: GLdouble,
+    bottom: GLdouble,
+    top: GLdouble,
+    near_val: GLdouble,
+    far_val: GLdouble,
+) {
+    with_context(|ctx| ctx.ortho(left, right, bottom, top, near_val, far_val))
+}
+
+/// glBegin.
+#[unsafe(no_mangle)]
+pub extern "C" fn glBegin(mode: GLenum) {
+    with_context(|ctx| ctx.begin(mode))
+}
+
+/// glEnd.
+#[unsafe(no_mangle)]
+pub extern "C" fn glEnd() {
+    with_context(|ctx| ctx.end())
+}
+
+/// glFrontFace.
+#[unsafe(no_mangle)]
+pub extern "C" fn glFrontFace(mode: GLenum) {
+    with_context(|ctx| ctx.front_face(mode))
+}
+
+/// glCullFace.
+#[unsafe(no_mangle)]
+pub extern "C" fn glCullFace(mode: GLenum) {
+    with_context(|ctx| ctx.cull_face(mode))
+}
+
+/// glPolygonMode.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
+    with_context(|ctx| ctx.polygon_mode(face, mode))
+}
+
+/// glShadeModel.
+#[unsafe(no_mangle)]
+pub extern "C" fn glShadeModel(mode: GLenum) {
+    with_context(|ctx| ctx.shade_model(mode))
+}
+
+/// glLineWidth.
+#[unsafe(no_mangle)]
+pub extern "C" fn glLineWidth(width: GLfloat) {
+    with_context(|ctx| ctx.line_width(width))
+}
+
+/// glPointSize.
+#[unsafe(no_mangle)]
+pub extern "C" fn glPointSize(size: GLfloat) {
+    with_context(|ctx| ctx.point_size(size))
+}

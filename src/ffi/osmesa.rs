@@ -1,0 +1,569 @@
+//! The 13 functions of Mesa 22.3's `GL/osmesa.h`, with the same signatures and semantics:
+//! contexts drawing into a caller's buffer, copied there at glFinish/glFlush.
+
+#![allow(non_snake_case)]
+
+use super::{current_ptr, set_current_ptr, thread_token};
+use crate::context::Context;
+use crate::enums::*;
+use crate::types::{GLboolean, GLenum, GLint, GLsizei};
+use core::ffi::{c_char, c_int, c_uint, c_void};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+pub const OSMESA_COLOR_INDEX: GLenum = 0x1900;
+pub const OSMESA_RGBA: GLenum = 0x1908;
+pub const OSMESA_BGRA: GLenum = 0x1;
+pub const OSMESA_ARGB: GLenum = 0x2;
+pub const OSMESA_RGB: GLenum = 0x1907;
+pub const OSMESA_BGR: GLenum = 0x4;
+pub const OSMESA_RGB_565: GLenum = 0x5;
+pub const OSMESA_ROW_LENGTH: GLint = 0x10;
+pub const OSMESA_Y_UP: GLint = 0x11;
+pub const OSMESA_WIDTH: GLint = 0x20;
+pub const OSMESA_HEIGHT: GLint = 0x21;
+pub const OSMESA_FORMAT: GLint = 0x22;
+pub const OSMESA_TYPE: GLint = 0x23;
+pub const OSMESA_MAX_WIDTH: GLint = 0x24;
+pub const OSMESA_MAX_HEIGHT: GLint = 0x25;
+pub const OSMESA_DEPTH_BITS: c_int = 0x30;
+pub const OSMESA_STENCIL_BITS: c_int = 0x31;
+pub const OSMESA_ACCUM_BITS: c_int = 0x32;
+pub const OSMESA_PROFILE: c_int = 0x33;
+pub const OSMESA_CORE_PROFILE: c_int = 0x34;
+pub const OSMESA_COMPAT_PROFILE: c_int = 0x35;
+pub const OSMESA_CONTEXT_MAJOR_VERSION: c_int = 0x36;
+pub const OSMESA_CONTEXT_MINOR_VERSION: c_int = 0x37;
+pub const OSMESA_MAJOR_VERSION: c_int = 11;
+pub const OSMESA_MINOR_VERSION: c_int = 2;
+pub const OSMESA_PATCH_VERSION: c_int = 0;
+
+/// Largest buffer OSMesa accepts (it reports its maximum texture size).
+pub const MAX_BUFFER_SIZE: GLsizei = 16384;
+
+/// An OSMesa context: the GL context plus what OSMesa knows of the caller's buffer.
+/// C sees it only as the opaque `struct osmesa_context`.
+pub struct OsMesaContext {
+    pub gl: Context,
+    format: GLenum,
+    depth_bits: u32,
+    stencil_bits: u32,
+    buffer: *mut u8,
+    width: GLsizei,
+    height: GLsizei,
+    row_length: GLint,
+    y_up: bool,
+    ever_current: bool,
+    /// The thread this context is current on (a context is current on one thread at most).
+    current_on: Option<usize>,
+    /// OSMesaGetDepthBuffer's private copy, refreshed at each glFinish once asked for.
+    depth_copy: Option<Vec<u8>>,
+}
+
+/// C's `void (*)(void)`, what OSMesaGetProcAddress returns.
+pub type OSMESAproc = Option<unsafe extern "C" fn()>;
+
+/// The C handle of a context.
+pub type OSMesaContext = *mut OsMesaContext;
+
+fn guard<T>(default: T, f: impl FnOnce() -> T) -> T {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or(default)
+}
+
+/// The depth and stencil sizes Mesa's OSMesa picks for a request (any stencil forces Z24S8).
+fn chosen_bits(depth: GLint, stencil: GLint) -> (u32, u32) {
+    let stencil_bits = if stencil > 0 { 8 } else { 0 };
+    let depth_bits = match depth {
+        d if d <= 0 => 0,
+        _ if stencil > 0 => 24,
+        d if d >= 24 => 24,
+        _ => 16,
+    };
+    (depth_bits, stencil_bits)
+}
+
+fn create(format: GLenum, depth: GLint, stencil: GLint) -> OSMesaContext {
+    if !matches!(
+        format,
+        OSMESA_RGBA | OSMESA_BGRA | OSMESA_ARGB | OSMESA_RGB | OSMESA_RGB_565
+    ) {
+        return core::ptr::null_mut();
+    }
+    let (depth_bits, stencil_bits) = chosen_bits(depth, stencil);
+    let context = OsMesaContext {
+        gl: Context::new(0, 0, depth_bits, stencil_bits),
+        format,
+        depth_bits,
+        stencil_bits,
+        buffer: core::ptr::null_mut(),
+        width: 0,
+        height: 0,
+        row_length: 0,
+        y_up: true,
+        ever_current: false,
+        current_on: None,
+        depth_copy: None,
+    };
+    Box::into_raw(Box::new(context))
+}
+
+/// OSMesaCreateContext: `OSMesaCreateContextExt(format, 24, 8, 0, sharelist)`.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaCreateContext(format: GLenum, sharelist: OSMesaContext) -> OSMesaContext {
+    OSMesaCreateContextExt(format, 24, 8, 0, sharelist)
+}
+
+/// OSMesaCreateContextExt. Display-list sharing is not supported: `sharelist` is ignored.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaCreateContextExt(
+    format: GLenum,
+    depthBits: GLint,
+    stencilBits: GLint,
+    accumBits: GLint,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
+    let _ = (accumBits, sharelist);
+    guard(core::ptr::null_mut(), || {
+        create(format, depthBits, stencilBits)
+    })
+}
+
+/// OSMesaCreateContextAttribs: a zero-terminated list of (attribute, value) pairs. Defaults
+/// are format RGBA, no depth, stencil or accumulation; a core profile or a version above
+/// 1.5 cannot be had and gives NULL.
+///
+/// # Safety
+/// `attribList` must be null or a zero-terminated list of pairs.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaCreateContextAttribs(
+    attribList: *const c_int,
+    sharelist: OSMesaContext,
+) -> OSMesaContext {
+    let _ = sharelist;
+    guard(core::ptr::null_mut(), || {
+        let (mut format, mut depth, mut stencil) = (OSMESA_RGBA, 0, 0);
+        let (mut major, mut minor) = (1, 0);
+        if !attribList.is_null() {
+            let mut i = 0;
+            loop {
+                // SAFETY: the list is zero-terminated and made of pairs.
+                let attribute = unsafe { *attribList.add(i) };
+                if attribute == 0 {
+                    break;
+                }
+                // SAFETY: as above.
+                let value = unsafe { *attribList.add(i + 1) };
+                match attribute {
+                    0x22 => format = value as GLenum,
+                    OSMESA_DEPTH_BITS => depth = value,
+                    OSMESA_STENCIL_BITS => stencil = value,
+                    OSMESA_ACCUM_BITS => {}
+                    OSMESA_PROFILE => {
+                        if value != OSMESA_COMPAT_PROFILE {
+                            return core::ptr::null_mut();
+                        }
+                    }
+                    OSMESA_CONTEXT_MAJOR_VERSION => major = value,
+                    OSMESA_CONTEXT_MINOR_VERSION => minor = value,
+                    _ => return core::ptr::null_mut(),
+                }
+                i += 2;
+            }
+        }
+        if major > 1 || (major == 1 && minor > 5) {
+            return core::ptr::null_mut();
+        }
+        create(format, depth, stencil)
+    })
+}
+
+/// OSMesaDestroyContext. A context current on this thread is unbound first.
+///
+/// # Safety
+/// `ctx` must be null or a context from OSMesaCreateContext* not yet destroyed.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaDestroyContext(ctx: OSMesaContext) {
+    if ctx.is_null() {
+        return;
+    }
+    guard((), || {
+        if current_ptr() == ctx {
+            set_current_ptr(core::ptr::null_mut());
+        }
+        // SAFETY: `ctx` came from Box::into_raw in `create` and is destroyed once.
+        let context = unsafe { &*ctx };
+        if context.current_on.is_some_and(|t| t != thread_token()) {
+            // Still current on another thread: destroying it there would leave that thread
+            // with a dangling context, so it is left alive (a leak, never a crash).
+            return;
+        }
+        // SAFETY: as above.
+        drop(unsafe { Box::from_raw(ctx) });
+    })
+}
+
+/// OSMesaMakeCurrent: bind `ctx` to this thread, drawing into `buffer` (`width` x `height`
+/// pixels of the context's format, GL_UNSIGNED_BYTE). NULL context and buffer unbind.
+///
+/// # Safety
+/// `ctx` must be null or a live context; `buffer` must be null or hold `width` x `height`
+/// pixels (rows of `OSMESA_ROW_LENGTH` pixels when set) of the context's format, and stay
+/// valid while the context draws into it.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaMakeCurrent(
+    ctx: OSMesaContext,
+    buffer: *mut c_void,
+    type_: GLenum,
+    width: GLsizei,
+    height: GLsizei,
+) -> GLboolean {
+    guard(GL_FALSE, || {
+        if ctx.is_null() && buffer.is_null() {
+            release_current();
+            return GL_TRUE;
+        }
+        if ctx.is_null() || buffer.is_null() || type_ != GL_UNSIGNED_BYTE {
+            return GL_FALSE;
+        }
+        if width < 1 || height < 1 || width > MAX_BUFFER_SIZE || height > MAX_BUFFER_SIZE {
+            return GL_FALSE;
+        }
+        // SAFETY: the caller passes a live context.
+        let context = unsafe { &mut *ctx };
+        let this_thread = thread_token();
+        if context.current_on.is_some_and(|t| t != this_thread) {
+            return GL_FALSE;
+        }
+        if context.format == OSMESA_RGB_565 {
+            return GL_FALSE;
+        }
+        if current_ptr() != ctx {
+            release_current();
+        }
+        if context.width != width || context.height != height {
+            context.gl.framebuffer = crate::raster::Framebuffer::new(
+                width as usize,
+                height as usize,
+                context.depth_bits,
+                context.stencil_bits,
+            );
+        }
+        context.buffer = buffer.cast();
+        context.width = width;
+        context.height = height;
+        if !context.ever_current {
+            context.ever_current = true;
+            context.gl.state.viewport = crate::state::Viewport {
+                x: 0,
+                y: 0,
+                width,
+                height,
+            };
+            context.gl.state.scissor = [0, 0, width, height];
+        }
+        context.current_on = Some(this_thread);
+        set_current_ptr(ctx);
+        GL_TRUE
+    })
+}
+
+fn release_current() {
+    let previous = current_ptr();
+    if !previous.is_null() {
+        // SAFETY: CURRENT holds a live context.
+        unsafe { (*previous).current_on = None };
+    }
+    set_current_ptr(core::ptr::null_mut());
+}
+
+/// OSMesaGetCurrentContext.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaGetCurrentContext() -> OSMesaContext {
+    current_ptr()
+}
+
+/// OSMesaPixelStore: OSMESA_ROW_LENGTH (pixels, >= 0) and OSMESA_Y_UP on the current context.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
+    let ctx = current_ptr();
+    if ctx.is_null() {
+        return;
+    }
+    // SAFETY: CURRENT holds a live context.
+    let context = unsafe { &mut *ctx };
+    match pname {
+        OSMESA_ROW_LENGTH if value >= 0 => context.row_length = value,
+        OSMESA_Y_UP => context.y_up = value != 0,
+        _ => context.gl.record(Err(crate::context::GlError::InvalidEnum)),
+    }
+}
+
+/// OSMesaGetIntegerv.
+///
+/// # Safety
+/// `value` must be null or point to a writable GLint.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetIntegerv(pname: GLint, value: *mut GLint) {
+    if value.is_null() {
+        return;
+    }
+    let result = match pname {
+        OSMESA_MAX_WIDTH | OSMESA_MAX_HEIGHT => Some(MAX_BUFFER_SIZE),
+        _ => {
+            let ctx = current_ptr();
+            if ctx.is_null() {
+                None
+            } else {
+                // SAFETY: CURRENT holds a live context.
+                let context = unsafe { &*ctx };
+                match pname {
+                    OSMESA_WIDTH => Some(context.width),
+                    OSMESA_HEIGHT => Some(context.height),
+                    OSMESA_FORMAT => Some(context.format as GLint),
+                    OSMESA_TYPE => Some(GL_UNSIGNED_BYTE as GLint),
+                    OSMESA_ROW_LENGTH => Some(context.row_length),
+                    OSMESA_Y_UP => Some(GLint::from(context.y_up)),
+                    _ => None,
+                }
+            }
+        }
+    };
+    if let Some(v) = result {
+        // SAFETY: checked non-null; the caller provides a writable GLint.
+        unsafe { value.write_unaligned(v) };
+    }
+}
+
+/// OSMesaGetDepthBuffer: a private copy of the depth buffer, rows bottom to top, 2 bytes a
+/// value for Z16 and 4 (Z in the low 24 bits) otherwise. GL_FALSE without a depth buffer.
+///
+/// # Safety
+/// The out pointers must be null or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetDepthBuffer(
+    c: OSMesaContext,
+    width: *mut GLint,
+    height: *mut GLint,
+    bytesPerValue: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    guard(GL_FALSE, || {
+        if c.is_null() {
+            return GL_FALSE;
+        }
+        // SAFETY: the caller passes a live context.
+        let context = unsafe { &mut *c };
+        let bytes_per_value = if context.depth_bits == 16 { 2 } else { 4 };
+        let (w, h, pointer) = if context.depth_bits == 0 || context.width == 0 {
+            (0, 0, core::ptr::null_mut())
+        } else {
+            let copy = context.depth_copy.insert(Vec::new());
+            fill_depth_copy(&context.gl, copy);
+            (
+                context.width,
+                context.height,
+                copy.as_mut_ptr().cast::<c_void>(),
+            )
+        };
+        // SAFETY: each out pointer is checked for null; the caller makes them writable.
+        unsafe {
+            if !width.is_null() {
+                *width = w;
+            }
+            if !height.is_null() {
+                *height = h;
+            }
+            if !bytesPerValue.is_null() {
+                *bytesPerValue = if pointer.is_null() {
+                    0
+                } else {
+                    bytes_per_value
+                };
+            }
+            if !buffer.is_null() {
+                *buffer = pointer;
+            }
+        }
+        if pointer.is_null() { GL_FALSE } else { GL_TRUE }
+    })
+}
+
+fn fill_depth_copy(gl: &Context, copy: &mut Vec<u8>) {
+    let fb = &gl.framebuffer;
+    copy.clear();
+    for row in (0..fb.height).rev() {
+        for &value in &fb.depth[row * fb.width..(row + 1) * fb.width] {
+            if fb.depth_bits == 16 {
+                copy.extend_from_slice(&(value as u16).to_ne_bytes());
+            } else {
+                copy.extend_from_slice(&value.to_ne_bytes());
+            }
+        }
+    }
+}
+
+/// OSMesaGetColorBuffer: the caller's buffer as bound by OSMesaMakeCurrent.
+///
+/// # Safety
+/// The out pointers must be null or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetColorBuffer(
+    c: OSMesaContext,
+    width: *mut GLint,
+    height: *mut GLint,
+    format: *mut GLint,
+    buffer: *mut *mut c_void,
+) -> GLboolean {
+    if c.is_null() {
+        return GL_FALSE;
+    }
+    // SAFETY: the caller passes a live context.
+    let context = unsafe { &*c };
+    let bound = !context.buffer.is_null();
+    // SAFETY: each out pointer is checked for null; the caller makes them writable.
+    unsafe {
+        if !width.is_null() {
+            *width = context.width;
+        }
+        if !height.is_null() {
+            *height = context.height;
+        }
+        if !format.is_null() {
+            *format = context.format as GLint;
+        }
+        if !buffer.is_null() {
+            *buffer = context.buffer.cast();
+        }
+    }
+    if bound { GL_TRUE } else { GL_FALSE }
+}
+
+/// OSMesaGetProcAddress: the address of one of this library's `gl*` or `OSMesa*` entry
+/// points by name, NULL for anything else.
+///
+/// # Safety
+/// `funcName` must be null or a NUL-terminated string.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaGetProcAddress(funcName: *const c_char) -> OSMESAproc {
+    if funcName.is_null() {
+        return None;
+    }
+    // SAFETY: the caller passes a NUL-terminated string.
+    let name = unsafe { core::ffi::CStr::from_ptr(funcName) };
+    let bytes = name.to_bytes();
+    if !(bytes.starts_with(b"gl") || bytes.starts_with(b"OSMesa")) {
+        return None;
+    }
+    own_symbol(name)
+}
+
+/// Look a symbol up in the object that contains this library's code, and accept it only if
+/// it is defined there (not in a library it depends on).
+fn own_symbol(name: &core::ffi::CStr) -> OSMESAproc {
+    // SAFETY: dladdr/dlopen/dlsym are called with valid pointers and NUL-terminated strings;
+    // `info` is only read after dladdr succeeds.
+    unsafe {
+        let mut own: libc::Dl_info = core::mem::zeroed();
+        if libc::dladdr(OSMesaGetProcAddress as *const c_void, &mut own) == 0 {
+            return None;
+        }
+        let handle = libc::dlopen(own.dli_fname, libc::RTLD_LAZY | libc::RTLD_NOLOAD);
+        if handle.is_null() {
+            return None;
+        }
+        let address = libc::dlsym(handle, name.as_ptr());
+        libc::dlclose(handle);
+        if address.is_null() {
+            return None;
+        }
+        let mut found: libc::Dl_info = core::mem::zeroed();
+        if libc::dladdr(address, &mut found) == 0 || found.dli_fbase != own.dli_fbase {
+            return None;
+        }
+        Some(core::mem::transmute::<*mut c_void, unsafe extern "C" fn()>(
+            address,
+        ))
+    }
+}
+
+/// OSMesaColorClamp: fragment colour clamping makes no difference for 8-bit buffers.
+#[unsafe(no_mangle)]
+pub extern "C" fn OSMesaColorClamp(enable: GLboolean) {
+    let _ = enable;
+}
+
+/// OSMesaPostprocess: Mesa's post-processing filters are not provided; accepted and ignored.
+///
+/// # Safety
+/// Nothing is dereferenced.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn OSMesaPostprocess(
+    osmesa: OSMesaContext,
+    filter: *const c_char,
+    enable_value: c_uint,
+) {
+    let _ = (osmesa, filter, enable_value);
+}
+
+/// Copy the framebuffer to the user's buffer if anything was rendered since the last copy
+/// (glFinish and glFlush call this).
+pub fn flush_current() {
+    let ctx = current_ptr();
+    if ctx.is_null() {
+        return;
+    }
+    // SAFETY: CURRENT holds a live context.
+    let context = unsafe { &mut *ctx };
+    if !context.gl.rendered || context.buffer.is_null() || context.gl.in_begin_end() {
+        return;
+    }
+    context.gl.rendered = false;
+    copy_to_user(context);
+    if let Some(copy) = context.depth_copy.as_mut() {
+        fill_depth_copy(&context.gl, copy);
+    }
+}
+
+fn copy_to_user(context: &mut OsMesaContext) {
+    let fb = &context.gl.framebuffer;
+    let (width, height) = (fb.width, fb.height);
+    let pixel_bytes = if context.format == OSMESA_RGB { 3 } else { 4 };
+    let row_pixels = if context.row_length > 0 {
+        context.row_length as usize
+    } else {
+        width
+    };
+    let stride = row_pixels * pixel_bytes;
+    for mem_row in 0..height {
+        let user_row = if context.y_up {
+            height - 1 - mem_row
+        } else {
+            mem_row
+        };
+        let source = &fb.color[mem_row * width..(mem_row + 1) * width];
+        // SAFETY: MakeCurrent's contract: the buffer holds `height` rows of `stride` bytes.
+        let dest = unsafe {
+            core::slice::from_raw_parts_mut(
+                context.buffer.add(user_row * stride),
+                width * pixel_bytes,
+            )
+        };
+        match context.format {
+            OSMESA_RGBA => dest.copy_from_slice(source.as_flattened()),
+            OSMESA_BGRA => {
+                for (d, &[r, g, b, a]) in dest.chunks_exact_mut(4).zip(source) {
+                    d.copy_from_slice(&[b, g, r, a]);
+                }
+            }
+            OSMESA_ARGB => {
+                for (d, &[r, g, b, a]) in dest.chunks_exact_mut(4).zip(source) {
+                    d.copy_from_slice(&[a, r, g, b]);
+                }
+            }
+            _ => {
+                for (d, &[r, g, b, _]) in dest.chunks_exact_mut(3).zip(source) {
+                    d.copy_from_slice(&[r, g, b]);
+                }
+            }
+        }
+    }
+}

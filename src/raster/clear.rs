@@ -1,0 +1,75 @@
+//! glClear on the framebuffer: colour, depth and stencil within the clip rectangle, with the
+//! conversions Mesa uses on each of its two clear paths (a driver clear of the whole buffer,
+//! or a drawn quad when the scissor limits it).
+
+use super::ClearParams;
+use super::convert::{clear_depth_direct, clear_depth_quad, unorm8x4};
+use super::coverage::intersect;
+use super::framebuffer::Framebuffer;
+use super::plan::PixelRect;
+
+/// Clear the requested planes of `fb` inside `params.clip_rect`.
+pub fn clear(fb: &mut Framebuffer, params: &ClearParams) {
+    let full = PixelRect {
+        x0: 0,
+        y0: 0,
+        x1: i32::try_from(fb.width).unwrap_or(i32::MAX),
+        y1: i32::try_from(fb.height).unwrap_or(i32::MAX),
+    };
+    let Some(rect) = intersect(params.clip_rect, full) else {
+        return;
+    };
+    let whole_buffer = rect == full;
+    let pixels = fb.width * fb.height;
+    let span = |y: usize| y * fb.width + rect.x0 as usize..y * fb.width + rect.x1 as usize;
+
+    if let Some(color) = params.color
+        && params.color_mask.iter().any(|&m| m)
+        && fb.color.len() >= pixels
+    {
+        let rgba = unorm8x4(color);
+        let mask = params.color_mask;
+        for y in rect.y0 as usize..rect.y1 as usize {
+            let range = span(y);
+            if mask.iter().all(|&m| m) {
+                fb.color[range].fill(rgba);
+            } else {
+                for dst in &mut fb.color[range] {
+                    for ch in 0..4 {
+                        if mask[ch] {
+                            dst[ch] = rgba[ch];
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    if let Some(depth) = params.depth
+        && params.depth_write
+        && fb.depth_bits > 0
+        && fb.depth.len() >= pixels
+    {
+        // A full clear packs the double value; a scissored one goes through a drawn quad.
+        let value = if whole_buffer {
+            clear_depth_direct(depth, fb.depth_bits)
+        } else {
+            clear_depth_quad(depth, fb.depth_bits)
+        };
+        for y in rect.y0 as usize..rect.y1 as usize {
+            fb.depth[span(y)].fill(value);
+        }
+    }
+
+    if let Some((value, write_mask)) = params.stencil
+        && write_mask != 0
+        && fb.stencil_bits > 0
+        && fb.stencil.len() >= pixels
+    {
+        for y in rect.y0 as usize..rect.y1 as usize {
+            for s in &mut fb.stencil[span(y)] {
+                *s = (*s & !write_mask) | (value & write_mask);
+            }
+        }
+    }
+}

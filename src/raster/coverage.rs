@@ -1,0 +1,169 @@
+//! Which pixels a primitive covers: integer edge functions on 1/256-pixel snapped positions
+//! with llvmpipe's fill rule, answered one row at a time as an exact span. Spans are computed
+//! by integer division from absolute pixel coordinates, so coverage does not depend on how the
+//! buffer is cut into rectangles (tiles) for rasterization.
+
+use super::convert::SUBPIXEL_ONE;
+use super::plan::PixelRect;
+
+/// Snapped coordinates beyond this magnitude (in 1/256 pixel) make the row arithmetic use
+/// 128-bit integers; below it every intermediate fits comfortably in i64.
+const NARROW_COORD_LIMIT: i64 = 1 << 28;
+/// Pixel coordinates of the clip rectangle allowed on the i64 path.
+const NARROW_PIXEL_LIMIT: i32 = 1 << 24;
+
+/// One edge: its value at pixel `(px, py)` is `c - step_x * px + step_y * py`, and the pixel
+/// centre is inside when the value is positive. The fill-rule bias is folded into `c`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Edge {
+    pub c: i128,
+    pub step_x: i64,
+    pub step_y: i64,
+}
+
+/// The coverage of one convex primitive: up to four edges (triangles use three, lines four,
+/// points none) and the pixel rectangle, already clipped, outside which nothing is covered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Coverage {
+    edges: [Edge; 4],
+    edge_count: usize,
+    /// Covered pixels lie in `x0 <= x < x1`, `y0 <= y < y1`.
+    pub bounds: PixelRect,
+    /// All row arithmetic fits in i64.
+    narrow: bool,
+}
+
+impl Coverage {
+    /// A convex polygon of snapped vertices (3 or 4), wound so that its integer signed area is
+    /// positive (counter-clockwise as seen on the y-down buffer), clipped to `clip`. `None`
+    /// when nothing can be covered inside `clip`.
+    pub fn polygon(xs: &[i64], ys: &[i64], clip: PixelRect) -> Option<Coverage> {
+        let n = xs.len();
+        debug_assert!((3..=4).contains(&n) && ys.len() == n);
+        let mut edges = [Edge::default(); 4];
+        for i in 0..n {
+            let j = (i + 1) % n;
+            let dcdx = i128::from(ys[i]) - i128::from(ys[j]);
+            let dcdy = i128::from(xs[i]) - i128::from(xs[j]);
+            let mut c = dcdx * i128::from(xs[i]) - dcdy * i128::from(ys[i]);
+            // Centres exactly on an edge belong to the primitive for which it is a left edge
+            // (dcdx < 0), or, for horizontal edges, a bottom edge in GL terms (the edge runs
+            // leftwards in the y-down buffer): OSMesa's bottom_edge_rule.
+            if dcdx < 0 || (dcdx == 0 && dcdy < 0) {
+                c += 1;
+            }
+            edges[i] = Edge {
+                c,
+                step_x: (dcdx * i128::from(SUBPIXEL_ONE)) as i64,
+                step_y: (dcdy * i128::from(SUBPIXEL_ONE)) as i64,
+            };
+        }
+        // Pixel centres sit at whole multiples of SUBPIXEL_ONE; a centre outside the vertices'
+        // range cannot be inside.
+        let floor_px = |v: i64| v.div_euclid(SUBPIXEL_ONE);
+        let (min_x, max_x) = (*xs.iter().min()?, *xs.iter().max()?);
+        let (min_y, max_y) = (*ys.iter().min()?, *ys.iter().max()?);
+        let bounds = intersect(
+            PixelRect {
+                x0: clamp_i32(floor_px(min_x)),
+                y0: clamp_i32(floor_px(min_y)),
+                x1: clamp_i32(floor_px(max_x) + 1),
+                y1: clamp_i32(floor_px(max_y) + 1),
+            },
+            clip,
+        )?;
+        let coord_ok = |v: &i64| v.abs() < NARROW_COORD_LIMIT;
+        let pixel_ok = |v: i32| v.abs() < NARROW_PIXEL_LIMIT;
+        let narrow = xs.iter().all(coord_ok)
+            && ys.iter().all(coord_ok)
+            && [bounds.x0, bounds.x1, bounds.y0, bounds.y1]
+                .into_iter()
+                .all(pixel_ok);
+        Some(Coverage {
+            edges,
+            edge_count: n,
+            bounds,
+            narrow,
+        })
+    }
+
+    /// Every pixel of `rect` (clipped to `clip`): points.
+    pub fn rect(rect: PixelRect, clip: PixelRect) -> Option<Coverage> {
+        Some(Coverage {
+            edges: [Edge::default(); 4],
+            edge_count: 0,
+            bounds: intersect(rect, clip)?,
+            narrow: true,
+        })
+    }
+
+    /// The covered pixels of row `py` within `x0 <= x < x1`, as a half-open span (empty when
+    /// start >= end).
+    #[inline]
+    pub fn row_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
+        let mut start = i64::from(x0.max(self.bounds.x0));
+        let mut end = i64::from(x1.min(self.bounds.x1));
+        if py < self.bounds.y0 || py >= self.bounds.y1 || start >= end {
+            return (0, 0);
+        }
+        for edge in &self.edges[..self.edge_count] {
+            let limits = if self.narrow {
+                narrow_limits(edge, py)
+            } else {
+                wide_limits(edge, py)
+            };
+            match limits {
+                Some((lo, hi)) => {
+                    start = start.max(lo);
+                    end = end.min(hi);
+                }
+                None => return (0, 0),
+            }
+            if start >= end {
+                return (0, 0);
+            }
+        }
+        (start as i32, end as i32)
+    }
+}
+
+/// The range `lo <= px < hi` where the edge is positive on row `py`, in i64 (operands are
+/// bounded by the narrow limits, so nothing overflows). `None` when the row is all outside.
+#[inline]
+fn narrow_limits(edge: &Edge, py: i32) -> Option<(i64, i64)> {
+    let row_value = edge.c as i64 + edge.step_y * i64::from(py);
+    // value(px) = row_value - step_x * px > 0
+    match edge.step_x {
+        0 => (row_value > 0).then_some((i64::MIN, i64::MAX)),
+        s if s > 0 => Some((i64::MIN, (row_value - 1).div_euclid(s) + 1)),
+        s => Some(((-row_value).div_euclid(-s) + 1, i64::MAX)),
+    }
+}
+
+/// [`narrow_limits`] in i128 for primitives with enormous coordinates.
+#[cold]
+fn wide_limits(edge: &Edge, py: i32) -> Option<(i64, i64)> {
+    let row_value = edge.c + i128::from(edge.step_y) * i128::from(py);
+    let step = i128::from(edge.step_x);
+    let clamp = |v: i128| v.clamp(i128::from(i64::MIN), i128::from(i64::MAX)) as i64;
+    match step {
+        0 => (row_value > 0).then_some((i64::MIN, i64::MAX)),
+        s if s > 0 => Some((i64::MIN, clamp((row_value - 1).div_euclid(s) + 1))),
+        s => Some((clamp((-row_value).div_euclid(-s) + 1), i64::MAX)),
+    }
+}
+
+fn clamp_i32(v: i64) -> i32 {
+    v.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32
+}
+
+/// The intersection of two rectangles, `None` when empty.
+pub fn intersect(a: PixelRect, b: PixelRect) -> Option<PixelRect> {
+    let r = PixelRect {
+        x0: a.x0.max(b.x0),
+        y0: a.y0.max(b.y0),
+        x1: a.x1.min(b.x1),
+        y1: a.y1.min(b.y1),
+    };
+    (r.x0 < r.x1 && r.y0 < r.y1).then_some(r)
+}

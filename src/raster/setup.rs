@@ -1,0 +1,489 @@
+//! Primitive setup: turns a triangle, line or point in window space into a [`SetupTriangle`]
+//! (its [`Coverage`] plus the attribute planes the fragments need), reproducing llvmpipe's
+//! snapping, facing and culling, line diamond-exit ends, point squares, and its float plane
+//! arithmetic. Setup is independent of the pixel rectangle later rasterized.
+
+use super::WindowVertex;
+use super::convert::{
+    SUBPIXEL_ONE, round_half_away, snap_half_away, snap_triangle, unorm8, unorm8x4,
+};
+use super::coverage::Coverage;
+use super::plan::{CullMode, PixelRect, RasterPlan};
+
+/// Window coordinates beyond this many pixels are rejected: Mesa itself cannot represent them
+/// (its snapped positions are 32-bit), and rejecting keeps all integer setup exact in i128.
+const MAX_WINDOW_COORD: f32 = (1u64 << 40) as f32;
+
+/// glPointSize's upper limit on llvmpipe.
+const MAX_POINT_SIZE: f32 = 255.0;
+
+/// An attribute as a plane over pixel coordinates: the value at pixel `(x, y)` (its centre,
+/// because the planes are set up relative to `v0 - 0.5`) is `a0 + dadx * x + dady * y`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Plane {
+    pub a0: f32,
+    pub dadx: f32,
+    pub dady: f32,
+}
+
+impl Plane {
+    /// A plane with the same value everywhere.
+    pub fn constant(a: f32) -> Plane {
+        Plane {
+            a0: a,
+            dadx: 0.0,
+            dady: 0.0,
+        }
+    }
+}
+
+/// What the fragments of one primitive need besides coverage.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shading {
+    /// Window z (linear in window space).
+    pub z: Plane,
+    /// 1/w, for the perspective divide of the colours.
+    pub inv_w: Plane,
+    /// Primary colour premultiplied by 1/w; used when `smooth`.
+    pub color: [Plane; 4],
+    /// Secondary colour (rgb) premultiplied by 1/w; used when `smooth` and colour sum is on.
+    pub specular: [Plane; 3],
+    /// Colours vary over the primitive; otherwise `rgba` is the final colour of every fragment.
+    pub smooth: bool,
+    pub rgba: [u8; 4],
+}
+
+/// A primitive ready to rasterize in any pixel rectangle: coverage and attribute planes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SetupTriangle {
+    pub coverage: Coverage,
+    pub shading: Shading,
+    /// Facing as decided from the snapped area (lines and points are front-facing).
+    pub front_facing: bool,
+}
+
+/// The plan's clip rectangle intersected with the buffer.
+pub fn clip_rect(plan: &RasterPlan, width: usize, height: usize) -> PixelRect {
+    let w = i32::try_from(width).unwrap_or(i32::MAX);
+    let h = i32::try_from(height).unwrap_or(i32::MAX);
+    PixelRect {
+        x0: plan.clip_rect.x0.max(0),
+        y0: plan.clip_rect.y0.max(0),
+        x1: plan.clip_rect.x1.min(w),
+        y1: plan.clip_rect.y1.min(h),
+    }
+}
+
+fn position_ok(v: &WindowVertex) -> bool {
+    v.x.is_finite()
+        && v.y.is_finite()
+        && v.x.abs() <= MAX_WINDOW_COORD
+        && v.y.abs() <= MAX_WINDOW_COORD
+}
+
+/// The constant colour of a flat primitive: primary (plus secondary when summed), converted.
+fn constant_rgba(plan: &RasterPlan, color: [f32; 4], specular: [f32; 4]) -> [u8; 4] {
+    if plan.color_sum {
+        [
+            unorm8(color[0] + specular[0]),
+            unorm8(color[1] + specular[1]),
+            unorm8(color[2] + specular[2]),
+            unorm8(color[3]),
+        ]
+    } else {
+        unorm8x4(color)
+    }
+}
+
+/// Triangle setup. `None` when the triangle is degenerate, culled, non-finite or outside
+/// `clip`.
+pub fn setup_triangle(
+    plan: &RasterPlan,
+    v: &[WindowVertex; 3],
+    clip: PixelRect,
+) -> Option<SetupTriangle> {
+    if !v.iter().all(position_ok) {
+        return None;
+    }
+    let xs = v.map(|p| snap_triangle(p.x));
+    let ys = v.map(|p| snap_triangle(p.y));
+    let wide = |a: i64| i128::from(a);
+    let area = (wide(xs[0]) - wide(xs[1])) * (wide(ys[2]) - wide(ys[0]))
+        - (wide(xs[2]) - wide(xs[0])) * (wide(ys[0]) - wide(ys[1]));
+    if area == 0 {
+        return None;
+    }
+    // A positive snapped area is counter-clockwise in GL window coordinates (y up). The
+    // other winding is set up with v0 and v1 exchanged, as llvmpipe does under the last-vertex
+    // convention, so that the edge and plane arithmetic always sees a positive area.
+    let ccw = area > 0;
+    let order = if ccw { [0, 1, 2] } else { [1, 0, 2] };
+    let front = ccw == plan.front_ccw;
+    let culled = match plan.cull {
+        CullMode::None => false,
+        CullMode::Back => !front,
+        CullMode::Front => front,
+        CullMode::FrontAndBack => true,
+    };
+    if culled {
+        return None;
+    }
+    let coverage = Coverage::polygon(&order.map(|i| xs[i]), &order.map(|i| ys[i]), clip)?;
+    let side = usize::from(plan.two_side && !front);
+    let shading = triangle_shading(
+        plan,
+        [&v[order[0]], &v[order[1]], &v[order[2]]],
+        &v[0],
+        side,
+    );
+    Some(SetupTriangle {
+        coverage,
+        shading,
+        front_facing: front,
+    })
+}
+
+/// The float plane arithmetic of llvmpipe's triangle setup, from the unsnapped positions.
+struct TrianglePlanes {
+    x0_center: f32,
+    y0_center: f32,
+    dx01_ooa: f32,
+    dy01_ooa: f32,
+    dx20_ooa: f32,
+    dy20_ooa: f32,
+}
+
+impl TrianglePlanes {
+    fn new(v: [&WindowVertex; 3]) -> TrianglePlanes {
+        let dx01 = v[0].x - v[1].x;
+        let dy01 = v[0].y - v[1].y;
+        let dx20 = v[2].x - v[0].x;
+        let dy20 = v[2].y - v[0].y;
+        let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+        TrianglePlanes {
+            x0_center: v[0].x - 0.5,
+            y0_center: v[0].y - 0.5,
+            dx01_ooa: dx01 * ooa,
+            dy01_ooa: dy01 * ooa,
+            dx20_ooa: dx20 * ooa,
+            dy20_ooa: dy20 * ooa,
+        }
+    }
+
+    fn plane(&self, a: [f32; 3]) -> Plane {
+        let da01 = a[0] - a[1];
+        let da20 = a[2] - a[0];
+        let dadx = da01 * self.dy20_ooa - da20 * self.dy01_ooa;
+        let dady = da20 * self.dx01_ooa - da01 * self.dx20_ooa;
+        let a0 = a[0] - (dadx * self.x0_center + dady * self.y0_center);
+        Plane { a0, dadx, dady }
+    }
+}
+
+fn triangle_shading(
+    plan: &RasterPlan,
+    v: [&WindowVertex; 3],
+    provoking: &WindowVertex,
+    side: usize,
+) -> Shading {
+    let planes = TrianglePlanes::new(v);
+    let z = planes.plane(v.map(|p| p.z));
+    let inv_w = planes.plane(v.map(|p| p.inv_w));
+    let mut shading = Shading {
+        z,
+        inv_w,
+        color: [Plane::default(); 4],
+        specular: [Plane::default(); 3],
+        smooth: !plan.flat,
+        rgba: [0; 4],
+    };
+    if plan.flat {
+        shading.rgba = constant_rgba(plan, provoking.color[side], provoking.specular[side]);
+    } else {
+        for ch in 0..4 {
+            shading.color[ch] = planes.plane(v.map(|p| p.color[side][ch] * p.inv_w));
+        }
+        if plan.color_sum {
+            for ch in 0..3 {
+                shading.specular[ch] = planes.plane(v.map(|p| p.specular[side][ch] * p.inv_w));
+            }
+        }
+    }
+    shading
+}
+
+/// `x - floor(x) - 0.5`: where a coordinate sits relative to its pixel's centre.
+fn centre_offset(x: f32) -> f32 {
+    x - x.floor() - 0.5
+}
+
+fn fract(x: f32) -> f32 {
+    x - x.floor()
+}
+
+/// The sign test of llvmpipe's line code: true for +0.0 and -0.0 alike.
+fn non_negative(x: f32) -> bool {
+    x >= 0.0
+}
+
+/// Line setup (§4.7): diamond-exit decisions for the two ends in float, then a parallelogram
+/// extruded along the minor axis with ends moved to pixel borders where needed, snapped with
+/// round-half-away and handed to the polygon coverage.
+pub fn setup_line(
+    plan: &RasterPlan,
+    v: &[WindowVertex; 2],
+    clip: PixelRect,
+) -> Option<SetupTriangle> {
+    if !v.iter().all(position_ok) {
+        return None;
+    }
+    let (p1, p2) = (&v[0], &v[1]);
+    let dx = p1.x - p2.x;
+    let dy = p1.y - p2.y;
+    let length2 = dx * dx + dy * dy;
+    if length2 == 0.0 {
+        return None;
+    }
+    let width = round_half_away(plan.line_width.max(1.0)).clamp(1, 1 << 16);
+    let half_width = width * SUBPIXEL_ONE / 2;
+    let x1diff = centre_offset(p1.x);
+    let y1diff = centre_offset(p1.y);
+    let mut x2diff = centre_offset(p2.x);
+    let mut y2diff = centre_offset(p2.y);
+
+    // Offsets added to each end before snapping, and the interpolation direction.
+    let (mut off1, mut off2) = ((0.0f32, 0.0f32), (0.0f32, 0.0f32));
+    let (xs, ys, interp_dx, interp_dy);
+    if dx.abs() >= dy.abs() {
+        let dydx = dy / dx;
+        if y2diff == -0.5 && dy < 0.0 {
+            y2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if non_negative(x1diff) == non_negative(-dx) {
+            false
+        } else if non_negative(-y1diff) != non_negative(dy) {
+            true
+        } else {
+            let y_at = fract(p1.y) + x1diff * dydx;
+            y_at < 1.0 && y_at > 0.0
+        };
+        // An end inside its diamond, or leaving it backwards, is not drawn.
+        let draw_end =
+            if x2diff.abs() + y2diff.abs() < 0.5 || non_negative(x2diff) != non_negative(-dx) {
+                false
+            } else if non_negative(-y2diff) == non_negative(dy) {
+                true
+            } else {
+                let y_at = fract(p2.y) + x2diff * dydx;
+                y_at < 1.0 && y_at > 0.0
+            };
+        // Without offsets the parallelogram's ends pass through the vertices; move an end to
+        // the pixel border where that would not give the diamond-exit answer.
+        let (start_sign, end_sign) = if dx < 0.0 { (-0.5, -0.5) } else { (0.5, 0.5) };
+        let will_draw_start = if dx < 0.0 {
+            x1diff <= 0.0
+        } else {
+            x1diff > 0.0
+        };
+        let will_draw_end = if dx < 0.0 {
+            x2diff > 0.0
+        } else {
+            x2diff <= 0.0
+        };
+        if will_draw_start != draw_start {
+            let ox = -x1diff + start_sign;
+            off1 = (ox, ox * dydx);
+        }
+        if will_draw_end != draw_end {
+            let ox = -x2diff + end_sign;
+            off2 = (ox, ox * dydx);
+        }
+        // The right end first, so the parallelogram winds with positive area.
+        let ((ra, ra_off), (la, la_off)) = if dx < 0.0 {
+            ((p2, off2), (p1, off1))
+        } else {
+            ((p1, off1), (p2, off2))
+        };
+        let rx = snap_half_away(ra.x + ra_off.0 - 0.5);
+        let ry = snap_half_away(ra.y + ra_off.1 - 0.5);
+        let lx = snap_half_away(la.x + la_off.0 - 0.5);
+        let ly = snap_half_away(la.y + la_off.1 - 0.5);
+        xs = [rx, lx, lx, rx];
+        ys = [
+            ry - half_width,
+            ly - half_width,
+            ly + half_width,
+            ry + half_width,
+        ];
+        interp_dx = dx * (1.0 + dydx * dydx);
+        interp_dy = 0.0;
+    } else {
+        let dxdy = dx / dy;
+        if x2diff == -0.5 && dx < 0.0 {
+            x2diff = 0.5;
+        }
+        let draw_start = if x1diff.abs() + y1diff.abs() < 0.5 {
+            true
+        } else if non_negative(-y1diff) == non_negative(dy) {
+            false
+        } else if non_negative(x1diff) != non_negative(-dx) {
+            true
+        } else {
+            let x_at = fract(p1.x) + y1diff * dxdy;
+            x_at < 1.0 && x_at > 0.0
+        };
+        let draw_end =
+            if x2diff.abs() + y2diff.abs() < 0.5 || non_negative(-y2diff) != non_negative(dy) {
+                false
+            } else if non_negative(x2diff) == non_negative(-dx) {
+                true
+            } else {
+                let x_at = fract(p2.x) + y2diff * dxdy;
+                // This one test is half-open at 0 in llvmpipe.
+                (0.0..1.0).contains(&x_at)
+            };
+        // OSMesa's bottom_edge_rule decides which centre offsets the bare parallelogram
+        // already includes.
+        let going_up = dy > 0.0; // v1 below v2 in the y-down buffer
+        let will_draw_start = if going_up {
+            y1diff >= 0.0
+        } else {
+            y1diff < 0.0
+        };
+        let will_draw_end = if going_up {
+            y2diff < 0.0
+        } else {
+            y2diff >= 0.0
+        };
+        let sign = if going_up { 0.5 } else { -0.5 };
+        if will_draw_start != draw_start {
+            let oy = -y1diff + sign;
+            off1 = (oy * dxdy, oy);
+        }
+        if will_draw_end != draw_end {
+            let oy = -y2diff + sign;
+            off2 = (oy * dxdy, oy);
+        }
+        // The top end first, so the parallelogram winds with positive area.
+        let ((ta, ta_off), (ba, ba_off)) = if going_up {
+            ((p2, off2), (p1, off1))
+        } else {
+            ((p1, off1), (p2, off2))
+        };
+        let tx = snap_half_away(ta.x + ta_off.0 - 0.5);
+        let ty = snap_half_away(ta.y + ta_off.1 - 0.5);
+        let bx = snap_half_away(ba.x + ba_off.0 - 0.5);
+        let by = snap_half_away(ba.y + ba_off.1 - 0.5);
+        xs = [
+            tx - half_width,
+            bx - half_width,
+            bx + half_width,
+            tx + half_width,
+        ];
+        ys = [ty, by, by, ty];
+        interp_dx = 0.0;
+        interp_dy = dy * (1.0 + dxdy * dxdy);
+    }
+    let coverage = Coverage::polygon(&xs, &ys, clip)?;
+
+    // Attributes vary along the major axis only ("wide line" interpolation), from v1.
+    let ooa = 1.0 / length2;
+    let line_plane = |a1: f32, a2: f32| {
+        let da21 = a1 - a2;
+        let dadx = da21 * interp_dx * ooa;
+        let dady = da21 * interp_dy * ooa;
+        let a0 = a1 - (dadx * (p1.x - 0.5) + dady * (p1.y - 0.5));
+        Plane { a0, dadx, dady }
+    };
+    let mut shading = Shading {
+        z: line_plane(p1.z, p2.z),
+        inv_w: line_plane(p1.inv_w, p2.inv_w),
+        color: [Plane::default(); 4],
+        specular: [Plane::default(); 3],
+        smooth: !plan.flat,
+        rgba: [0; 4],
+    };
+    if plan.flat {
+        // Both vertices carry the provoking colour.
+        shading.rgba = constant_rgba(plan, p2.color[0], p2.specular[0]);
+    } else {
+        for ch in 0..4 {
+            shading.color[ch] = line_plane(p1.color[0][ch] * p1.inv_w, p2.color[0][ch] * p2.inv_w);
+        }
+        if plan.color_sum {
+            for ch in 0..3 {
+                shading.specular[ch] =
+                    line_plane(p1.specular[0][ch] * p1.inv_w, p2.specular[0][ch] * p2.inv_w);
+            }
+        }
+    }
+    Some(SetupTriangle {
+        coverage,
+        shading,
+        front_facing: true,
+    })
+}
+
+/// The legacy square of a point (§4.8) as a pixel rectangle, before clipping: the size rounds
+/// with halves down, odd sizes centre on the pixel holding the snapped vertex, even sizes on
+/// the nearest pixel corner. The vertex snaps with round-half-away and no -0.5 shift; in y the
+/// bottom-edge rule moves it down by one unit first.
+pub fn point_rect(x: f32, y: f32, size: f32) -> PixelRect {
+    let size = if size.is_nan() {
+        1.0
+    } else {
+        size.min(MAX_POINT_SIZE)
+    };
+    let width = ((snap_half_away(size) + SUBPIXEL_ONE / 2 - 1) & !(SUBPIXEL_ONE - 1))
+        .max(SUBPIXEL_ONE)
+        >> 8;
+    let x0 = snap_half_away(x);
+    let y0 = snap_half_away(y) - 1;
+    let (px, py) = if width & 1 == 1 {
+        ((x0 >> 8) - (width - 1) / 2, (y0 >> 8) - (width - 1) / 2)
+    } else {
+        (
+            ((x0 + SUBPIXEL_ONE / 2) >> 8) - width / 2,
+            ((y0 + SUBPIXEL_ONE / 2) >> 8) - width / 2,
+        )
+    };
+    let clamp = |v: i64| v.clamp(i64::from(i32::MIN), i64::from(i32::MAX)) as i32;
+    PixelRect {
+        x0: clamp(px),
+        y0: clamp(py),
+        x1: clamp(px + width),
+        y1: clamp(py + width),
+    }
+}
+
+/// Point setup: the square cut to `clip`, with constant attributes. Smooth colours are still
+/// premultiplied by 1/w and divided again per fragment, as llvmpipe does, which can move them
+/// by an ulp.
+pub fn setup_point(plan: &RasterPlan, v: &WindowVertex, clip: PixelRect) -> Option<SetupTriangle> {
+    if !position_ok(v) {
+        return None;
+    }
+    let coverage = Coverage::rect(point_rect(v.x, v.y, plan.point_size), clip)?;
+    let (color, specular) = if plan.flat {
+        (v.color[0], v.specular[0])
+    } else {
+        let oow = 1.0 / v.inv_w;
+        let redo = |c: [f32; 4]| c.map(|a| (a * v.inv_w) * oow);
+        (redo(v.color[0]), redo(v.specular[0]))
+    };
+    let shading = Shading {
+        z: Plane::constant(v.z),
+        inv_w: Plane::constant(v.inv_w),
+        color: [Plane::default(); 4],
+        specular: [Plane::default(); 3],
+        smooth: false,
+        rgba: constant_rgba(plan, color, specular),
+    };
+    Some(SetupTriangle {
+        coverage,
+        shading,
+        front_facing: true,
+    })
+}

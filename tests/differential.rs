@@ -1,0 +1,163 @@
+//! Differential tests: every scene in c_tests/scenes/ rendered by fixedgl must match Mesa
+//! llvmpipe within its budget (see src/bin/fixedgl-report). Needs Mesa's OSMesa
+//! (`apt-get install -y libosmesa6-dev mesa-common-dev`) and a C compiler; a missing
+//! OSMesa is a failure, never a skip.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// target/<profile>, where cargo puts both the report binary and libfixedgl.so.
+fn profile_dir() -> PathBuf {
+    let exe = PathBuf::from(env!("CARGO_BIN_EXE_fixedgl-report"));
+    exe.parent()
+        .expect("binary has a parent directory")
+        .to_path_buf()
+}
+
+/// A fresh output directory under target/.
+fn out_dir(name: &str) -> PathBuf {
+    let dir = profile_dir()
+        .parent()
+        .expect("target dir")
+        .join("differential")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("create output dir");
+    dir
+}
+
+/// The directory holding the libfixedgl.so cargo built for this profile.
+///
+/// `cargo build` copies the cdylib to target/<profile>/, but a plain `cargo test` only
+/// leaves it in target/<profile>/deps/; take whichever of the two is newer.
+fn lib_dir() -> PathBuf {
+    let top = profile_dir();
+    let deps = top.join("deps");
+    let mtime = |d: &Path| {
+        std::fs::metadata(d.join("libfixedgl.so"))
+            .and_then(|m| m.modified())
+            .ok()
+    };
+    match (mtime(&top), mtime(&deps)) {
+        (Some(a), Some(b)) if b > a => deps,
+        (Some(_), _) => top,
+        (None, Some(_)) => deps,
+        (None, None) => panic!(
+            "libfixedgl.so is in neither {} nor {}: cargo should build the cdylib",
+            top.display(),
+            deps.display()
+        ),
+    }
+}
+
+fn run_report(args: &[&str], out: &Path) -> (bool, String) {
+    let lib = lib_dir();
+    let output = Command::new(env!("CARGO_BIN_EXE_fixedgl-report"))
+        .arg("--out")
+        .arg(out)
+        .arg("--lib")
+        .arg(&lib)
+        .args(args)
+        .output()
+        .expect("run fixedgl-report");
+    let text = format!(
+        "status: {}\n--- stdout ---\n{}\n--- stderr ---\n{}",
+        output.status,
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
+    println!("{text}");
+    (output.status.success(), text)
+}
+
+#[test]
+fn all_scenes_within_budget() {
+    let out = out_dir("check");
+    let (ok, text) = run_report(&["--check", "--frames", "1"], &out);
+    assert!(
+        ok,
+        "fixedgl-report --check failed; report in {}\n{text}",
+        out.display()
+    );
+}
+
+#[test]
+fn report_files_for_two_scenes() {
+    let out = out_dir("two");
+    let (_ok, text) = run_report(
+        &[
+            "--frames",
+            "2",
+            "--scenes",
+            "prim_triangles_smooth,depth_funcs",
+        ],
+        &out,
+    );
+    for f in ["report.tsv", "report.md", "error_vs_time.png", "images"] {
+        assert!(
+            out.join(f).exists(),
+            "{} missing\n{text}",
+            out.join(f).display()
+        );
+    }
+    for f in ["depth_funcs.osmesa.png", "prim_triangles_smooth.osmesa.png"] {
+        assert!(
+            out.join("images").join(f).exists(),
+            "images/{f} missing\n{text}"
+        );
+    }
+    let tsv = std::fs::read_to_string(out.join("report.tsv")).expect("read report.tsv");
+    let mut lines = tsv.lines();
+    let header: Vec<&str> = lines.next().expect("header").split('\t').collect();
+    for col in [
+        "scene",
+        "fixedgl_ms",
+        "osmesa_ms",
+        "time_ratio",
+        "max_diff",
+        "mean_diff",
+        "identical_pct",
+        "gt1_pct",
+        "psnr_db",
+    ] {
+        assert!(
+            header.contains(&col),
+            "column {col} missing from {header:?}"
+        );
+    }
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split('\t').collect()).collect();
+    assert_eq!(rows.len(), 2, "expected 2 data rows:\n{tsv}");
+    let col = |name: &str| header.iter().position(|c| *c == name).unwrap();
+    let status = col("status");
+    for row in &rows {
+        assert_eq!(row.len(), header.len(), "row width: {row:?}");
+        // Mesa's own timing must always be there.
+        let osmesa: f64 = row[col("osmesa_ms")]
+            .parse()
+            .expect("osmesa_ms is a number");
+        assert!(osmesa > 0.0, "osmesa_ms {osmesa}");
+        for (i, name) in header.iter().enumerate() {
+            let numeric = name.ends_with("_ms")
+                || name.ends_with("_diff")
+                || name.ends_with("_pct")
+                || name.ends_with("_db")
+                || *name == "time_ratio"
+                || *name == "index"
+                || *name == "width"
+                || *name == "height";
+            if !numeric {
+                continue;
+            }
+            let v = row[i];
+            // "NA" only where a run failed, and then the status says so.
+            if v == "NA" {
+                assert_ne!(row[status], "ok", "{name} is NA in an ok row: {row:?}");
+                continue;
+            }
+            let x: f64 = v
+                .parse()
+                .unwrap_or_else(|_| panic!("{name} = '{v}' is not a number"));
+            assert!(!x.is_nan(), "{name} is NaN");
+        }
+    }
+}

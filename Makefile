@@ -33,8 +33,9 @@ test: deps
 	$(CARGO) build --release
 	$(CARGO) test --release
 
-report: deps
-	$(CARGO) run --release --bin fixedgl-report -- --out report
+# Also refreshes docs/ (summary and plot) and the summary block of README.md.
+report: deps all
+	$(CARGO) run --release --bin fixedgl-report -- --out report --publish docs --readme README.md
 
 headers:
 	FIXEDGL_UPDATE_HEADERS=1 $(CARGO) build --release

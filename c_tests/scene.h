@@ -33,7 +33,8 @@
  *   frames <N>
  *   ms_per_frame <float>      wall time of the frame loop only (draw + glFinish per frame),
  *                             CLOCK_MONOTONIC, divided by N; excludes process start, context
- *                             creation, setup() and writing the output file
+ *                             creation, setup(), one untimed warm-up frame drawn before the
+ *                             N timed ones, and writing the output file
  *
  * Output file format: binary PAM (netpbm "P7"), 8 bits per channel, RGBA:
  *   "P7\nWIDTH w\nHEIGHT h\nDEPTH 4\nMAXVAL 255\nTUPLTYPE RGB_ALPHA\nENDHDR\n"
@@ -172,6 +173,12 @@ int main(int argc, char **argv)
     renderer = glGetString(GL_RENDERER);
 
     setup();
+
+    /* One untimed warm-up frame, so that one-time costs (llvmpipe compiles its shaders on
+     * first use) do not count as per-frame time. */
+    scene_frame = 0;
+    draw();
+    glFinish();
 
     t0 = scene_now_ms();
     for (scene_frame = 0; scene_frame < frames; scene_frame++) {

@@ -1,23 +1,14 @@
 //! Builds the C API tests in `c_tests/api/` against Mesa's headers (they must compile
 //! cleanly there too) and against ours linked with libfixedgl.so, then runs them.
 
+mod common;
+
+use common::lib_dir;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// The directory holding the libfixedgl.so that cargo built with this test.
-fn lib_dir() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().parent().unwrap().to_path_buf();
-    assert!(
-        dir.join("libfixedgl.so").exists(),
-        "libfixedgl.so not found in {}",
-        dir.display()
-    );
-    dir
 }
 
 fn compile(source: &Path, output: &Path, ours: bool) -> Result<(), String> {

@@ -3,6 +3,9 @@
 //! (`apt-get install -y libosmesa6-dev mesa-common-dev`) and a C compiler; a missing
 //! OSMesa is a failure, never a skip.
 
+mod common;
+
+use common::lib_dir;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -24,30 +27,6 @@ fn out_dir(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).expect("create output dir");
     dir
-}
-
-/// The directory holding the libfixedgl.so cargo built for this profile.
-///
-/// `cargo build` copies the cdylib to target/<profile>/, but a plain `cargo test` only
-/// leaves it in target/<profile>/deps/; take whichever of the two is newer.
-fn lib_dir() -> PathBuf {
-    let top = profile_dir();
-    let deps = top.join("deps");
-    let mtime = |d: &Path| {
-        std::fs::metadata(d.join("libfixedgl.so"))
-            .and_then(|m| m.modified())
-            .ok()
-    };
-    match (mtime(&top), mtime(&deps)) {
-        (Some(a), Some(b)) if b > a => deps,
-        (Some(_), _) => top,
-        (None, Some(_)) => deps,
-        (None, None) => panic!(
-            "libfixedgl.so is in neither {} nor {}: cargo should build the cdylib",
-            top.display(),
-            deps.display()
-        ),
-    }
 }
 
 fn run_report(args: &[&str], out: &Path) -> (bool, String) {

@@ -1,18 +1,14 @@
 //! `nm -D --defined-only` on libfixedgl.so lists every entry point the headers declare and
 //! every one the foundation and lighting issues name.
 
+mod common;
+
 use std::collections::BTreeSet;
 use std::path::PathBuf;
 use std::process::Command;
 
 fn exported() -> BTreeSet<String> {
-    let exe = std::env::current_exe().unwrap();
-    let lib = exe
-        .parent()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .join("libfixedgl.so");
+    let lib = common::lib_dir().join("libfixedgl.so");
     let output = Command::new("nm")
         .args(["-D", "--defined-only"])
         .arg(&lib)

@@ -232,6 +232,113 @@ static void null_pointers(void)
     CHECK(OSMesaGetProcAddress("malloc") == NULL);
 }
 
+/* Every core command that is not an attribute or vertex call, with valid arguments. */
+#define FOR_EACH_STATE_COMMAND(X) \
+    X(glEnable(GL_DEPTH_TEST)) \
+    X(glDisable(GL_DEPTH_TEST)) \
+    X((void)glIsEnabled(GL_DEPTH_TEST)) \
+    X((void)glGetString(GL_VENDOR)) \
+    X(glHint(GL_FOG_HINT, GL_NICEST)) \
+    X(glFlush()) \
+    X(glFinish()) \
+    X(glPixelStorei(GL_PACK_ALIGNMENT, 1)) \
+    X(glPixelStoref(GL_PACK_ALIGNMENT, 1.0f)) \
+    X(glGetBooleanv(GL_DEPTH_TEST, b)) \
+    X(glGetIntegerv(GL_VIEWPORT, i)) \
+    X(glGetFloatv(GL_MODELVIEW_MATRIX, f)) \
+    X(glGetDoublev(GL_DEPTH_RANGE, d)) \
+    X(glViewport(0, 0, 1, 1)) \
+    X(glDepthRange(0.25, 0.75)) \
+    X(glClearColor(1, 1, 1, 1)) \
+    X(glClearDepth(0.5)) \
+    X(glClearStencil(3)) \
+    X(glClear(GL_COLOR_BUFFER_BIT)) \
+    X(glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE)) \
+    X(glDepthMask(GL_FALSE)) \
+    X(glDepthFunc(GL_ALWAYS)) \
+    X(glStencilMask(0)) \
+    X(glScissor(1, 1, 2, 2)) \
+    X(glReadPixels(0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px)) \
+    X(glMatrixMode(GL_PROJECTION)) \
+    X(glLoadIdentity()) \
+    X(glLoadMatrixf(f)) \
+    X(glLoadMatrixd(d)) \
+    X(glMultMatrixf(f)) \
+    X(glMultMatrixd(d)) \
+    X(glLoadTransposeMatrixf(f)) \
+    X(glLoadTransposeMatrixd(d)) \
+    X(glMultTransposeMatrixf(f)) \
+    X(glMultTransposeMatrixd(d)) \
+    X(glPushMatrix()) \
+    X(glPopMatrix()) \
+    X(glTranslatef(1, 2, 3)) \
+    X(glTranslated(1, 2, 3)) \
+    X(glRotatef(30, 0, 0, 1)) \
+    X(glRotated(30, 0, 0, 1)) \
+    X(glScalef(2, 2, 2)) \
+    X(glScaled(2, 2, 2)) \
+    X(glFrustum(-1, 1, -1, 1, 1, 10)) \
+    X(glOrtho(-1, 1, -1, 1, -1, 1)) \
+    X(glFrontFace(GL_CW)) \
+    X(glCullFace(GL_FRONT)) \
+    X(glPolygonMode(GL_FRONT_AND_BACK, GL_LINE)) \
+    X(glShadeModel(GL_FLAT)) \
+    X(glLineWidth(2)) \
+    X(glPointSize(2)) \
+    X(glRectf(0, 0, 1, 1)) \
+    X(glRecti(0, 0, 1, 1)) \
+    X(glRects(0, 0, 1, 1)) \
+    X(glRectd(0, 0, 1, 1)) \
+    X(glRectfv(f, f)) \
+    X(glRectiv(i, i)) \
+    X(glRectsv(sh, sh)) \
+    X(glRectdv(d, d))
+
+/* Each state command between glBegin and glEnd is GL_INVALID_OPERATION, one at a time. */
+static void each_command_inside_begin_end(void)
+{
+    GLboolean b[16];
+    GLint i[16] = { 0 };
+    GLfloat f[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+    GLdouble d[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+    GLshort sh[4] = { 0, 0, 1, 1 };
+    unsigned char px[4];
+    GLint depth_before = get_int(GL_DEPTH_FUNC);
+#define INSIDE(call)                             \
+    glBegin(GL_POINTS);                          \
+    call;                                        \
+    glEnd();                                     \
+    CHECK_ERROR(GL_INVALID_OPERATION);
+    FOR_EACH_STATE_COMMAND(INSIDE)
+#undef INSIDE
+    CHECK(get_int(GL_DEPTH_FUNC) == depth_before);
+    CHECK(get_int(GL_MATRIX_MODE) == GL_MODELVIEW);
+    CHECK(get_int(GL_SHADE_MODEL) == GL_SMOOTH);
+    (void)b;
+    (void)i;
+}
+
+/* Without a current context every command is a no-op and nothing crashes. */
+static void each_command_without_context(void)
+{
+    GLboolean b[16];
+    GLint i[16] = { 0 };
+    GLfloat f[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+    GLdouble d[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+    GLshort sh[4] = { 0, 0, 1, 1 };
+    unsigned char px[4] = { 7, 7, 7, 7 };
+#define PLAIN(call) call;
+    FOR_EACH_STATE_COMMAND(PLAIN)
+#undef PLAIN
+    glBegin(GL_TRIANGLES);
+    glColor4f(1, 0, 0, 1);
+    glNormal3f(0, 0, 1);
+    glVertex3f(0, 0, 0);
+    glEnd();
+    CHECK(px[0] == 7);
+    (void)b;
+}
+
 /* Commands not allowed between glBegin and glEnd: GL_INVALID_OPERATION, nothing changes. */
 static void inside_begin_end(void)
 {
@@ -283,6 +390,7 @@ static void no_context(void)
     GLint v = 5;
     OSMesaMakeCurrent(NULL, NULL, 0, 0, 0);
     CHECK(OSMesaGetCurrentContext() == NULL);
+    each_command_without_context();
     /* Every call is a no-op: no crash, nothing recorded anywhere. */
     glEnable(BAD_ENUM);
     glClear(GL_COLOR_BUFFER_BIT);
@@ -345,6 +453,7 @@ int main(void)
     stacks();
     null_pointers();
     inside_begin_end();
+    each_command_inside_begin_end();
     no_context();
 
     /* The context survives being unbound with its state intact. */

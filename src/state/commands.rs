@@ -15,7 +15,11 @@ pub const MAX_VIEWPORT_DIMS: i32 = 16384;
 impl Context {
     /// glEnable / glDisable.
     pub fn set_enabled(&mut self, cap: GLenum, on: bool) -> GlResult {
-        self.outside_begin_end()?;
+        let was = self.is_enabled(cap)?;
+        self.flush_vertices_if(was != on);
+        if cap == GL_COLOR_MATERIAL && was != on {
+            self.immediate.flush_current();
+        }
         if self.state.lighting.set_cap(cap, on) {
             if cap == GL_COLOR_MATERIAL && on {
                 self.state
@@ -112,7 +116,11 @@ impl Context {
     /// glPopMatrix.
     pub fn pop_matrix(&mut self) -> GlResult {
         self.outside_begin_end()?;
-        if self.state.matrices.current_stack().pop() {
+        let stack = self.state.matrices.current_stack();
+        let old = *stack.top();
+        if stack.pop() {
+            let changed = *stack.top() != old;
+            self.flush_vertices_if(changed);
             Ok(())
         } else {
             Err(GlError::StackUnderflow)
@@ -122,6 +130,7 @@ impl Context {
     /// glLoadIdentity.
     pub fn load_identity(&mut self) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_vertices();
         self.state.matrices.load(&Mat4::IDENTITY);
         Ok(())
     }
@@ -129,20 +138,26 @@ impl Context {
     /// glLoadMatrix (column-major, as GL stores it).
     pub fn load_matrix(&mut self, m: &[f32; 16]) -> GlResult {
         self.outside_begin_end()?;
-        self.state.matrices.load(&Mat4::from_cols_array(m));
+        let m = Mat4::from_cols_array(m);
+        self.flush_vertices_if(*self.state.matrices.current_stack().top() != m);
+        self.state.matrices.load(&m);
         Ok(())
     }
 
     /// glMultMatrix (column-major).
     pub fn mult_matrix(&mut self, m: &[f32; 16]) -> GlResult {
         self.outside_begin_end()?;
-        self.state.matrices.multiply(&Mat4::from_cols_array(m));
+        let m = Mat4::from_cols_array(m);
+        // Mesa skips an identity product entirely.
+        self.flush_vertices_if(m != Mat4::IDENTITY);
+        self.state.matrices.multiply(&m);
         Ok(())
     }
 
     /// glTranslate.
     pub fn translate(&mut self, x: f32, y: f32, z: f32) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_vertices();
         self.state.matrices.multiply(&matrix::translation(x, y, z));
         Ok(())
     }
@@ -150,6 +165,7 @@ impl Context {
     /// glScale.
     pub fn scale(&mut self, x: f32, y: f32, z: f32) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_vertices();
         self.state.matrices.multiply(&matrix::scaling(x, y, z));
         Ok(())
     }
@@ -157,6 +173,7 @@ impl Context {
     /// glRotate.
     pub fn rotate(&mut self, angle: f32, x: f32, y: f32, z: f32) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_vertices();
         self.state
             .matrices
             .multiply(&matrix::rotation(angle, x, y, z));
@@ -170,6 +187,7 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         let m = matrix::frustum(l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
+        self.flush_vertices();
         self.state.matrices.multiply(&m);
         Ok(())
     }
@@ -181,6 +199,7 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         let m = matrix::ortho(l as f32, r as f32, b as f32, t as f32, n as f32, f as f32);
+        self.flush_vertices();
         self.state.matrices.multiply(&m);
         Ok(())
     }
@@ -193,19 +212,24 @@ impl Context {
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
         }
-        self.state.viewport = crate::state::Viewport {
-            x,
-            y,
+        // Mesa also bounds the origin (GL_VIEWPORT_BOUNDS_RANGE: twice the maximum size).
+        let viewport = crate::state::Viewport {
+            x: x.clamp(-2 * MAX_VIEWPORT_DIMS, 2 * MAX_VIEWPORT_DIMS - 1),
+            y: y.clamp(-2 * MAX_VIEWPORT_DIMS, 2 * MAX_VIEWPORT_DIMS - 1),
             width: width.min(MAX_VIEWPORT_DIMS),
             height: height.min(MAX_VIEWPORT_DIMS),
         };
+        self.flush_vertices_if(self.state.viewport != viewport);
+        self.state.viewport = viewport;
         Ok(())
     }
 
     /// glDepthRange, clamped to [0, 1].
     pub fn depth_range(&mut self, near: f64, far: f64) -> GlResult {
         self.outside_begin_end()?;
-        self.state.depth_range = [clamp01_f64(near), clamp01_f64(far)];
+        let range = [clamp01_f64(near), clamp01_f64(far)];
+        self.flush_vertices_if(self.state.depth_range != range);
+        self.state.depth_range = range;
         Ok(())
     }
 
@@ -233,7 +257,7 @@ impl Context {
     /// glDepthFunc.
     pub fn depth_func(&mut self, func: GLenum) -> GlResult {
         self.outside_begin_end()?;
-        self.state.depth_func = match func {
+        let func = match func {
             GL_NEVER => DepthFunc::Never,
             GL_LESS => DepthFunc::Less,
             GL_EQUAL => DepthFunc::Equal,
@@ -244,12 +268,15 @@ impl Context {
             GL_ALWAYS => DepthFunc::Always,
             _ => return Err(GlError::InvalidEnum),
         };
+        self.flush_vertices_if(self.state.depth_func != func);
+        self.state.depth_func = func;
         Ok(())
     }
 
     /// glDepthMask.
     pub fn depth_mask(&mut self, on: bool) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_vertices_if(self.state.depth_mask != on);
         self.state.depth_mask = on;
         Ok(())
     }
@@ -257,6 +284,7 @@ impl Context {
     /// glColorMask.
     pub fn color_mask(&mut self, mask: [bool; 4]) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_vertices_if(self.state.color_mask != mask);
         self.state.color_mask = mask;
         Ok(())
     }
@@ -264,6 +292,7 @@ impl Context {
     /// glStencilMask.
     pub fn stencil_mask(&mut self, mask: u32) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_vertices_if(self.state.stencil_writemask != mask);
         self.state.stencil_writemask = mask;
         Ok(())
     }
@@ -274,6 +303,7 @@ impl Context {
         if width < 0 || height < 0 {
             return Err(GlError::InvalidValue);
         }
+        self.flush_vertices_if(self.state.scissor != [x, y, width, height]);
         self.state.scissor = [x, y, width, height];
         Ok(())
     }
@@ -281,20 +311,22 @@ impl Context {
     /// glCullFace.
     pub fn cull_face(&mut self, mode: GLenum) -> GlResult {
         self.outside_begin_end()?;
-        match mode {
-            GL_FRONT | GL_BACK | GL_FRONT_AND_BACK => self.state.cull_face_mode = mode,
-            _ => return Err(GlError::InvalidEnum),
+        if !matches!(mode, GL_FRONT | GL_BACK | GL_FRONT_AND_BACK) {
+            return Err(GlError::InvalidEnum);
         }
+        self.flush_vertices_if(self.state.cull_face_mode != mode);
+        self.state.cull_face_mode = mode;
         Ok(())
     }
 
     /// glFrontFace.
     pub fn front_face(&mut self, mode: GLenum) -> GlResult {
         self.outside_begin_end()?;
-        match mode {
-            GL_CW | GL_CCW => self.state.front_face = mode,
-            _ => return Err(GlError::InvalidEnum),
+        if !matches!(mode, GL_CW | GL_CCW) {
+            return Err(GlError::InvalidEnum);
         }
+        self.flush_vertices_if(self.state.front_face != mode);
+        self.state.front_face = mode;
         Ok(())
     }
 
@@ -304,31 +336,36 @@ impl Context {
         if !matches!(mode, GL_POINT | GL_LINE | GL_FILL) {
             return Err(GlError::InvalidEnum);
         }
+        let [mut front, mut back] = self.state.polygon_mode;
         match face {
-            GL_FRONT => self.state.polygon_mode[0] = mode,
-            GL_BACK => self.state.polygon_mode[1] = mode,
-            GL_FRONT_AND_BACK => self.state.polygon_mode = [mode, mode],
+            GL_FRONT => front = mode,
+            GL_BACK => back = mode,
+            GL_FRONT_AND_BACK => [front, back] = [mode, mode],
             _ => return Err(GlError::InvalidEnum),
         }
+        self.flush_vertices_if(self.state.polygon_mode != [front, back]);
+        self.state.polygon_mode = [front, back];
         Ok(())
     }
 
     /// glShadeModel.
     pub fn shade_model(&mut self, mode: GLenum) -> GlResult {
         self.outside_begin_end()?;
-        match mode {
-            GL_FLAT | GL_SMOOTH => self.state.shade_model = mode,
-            _ => return Err(GlError::InvalidEnum),
+        if !matches!(mode, GL_FLAT | GL_SMOOTH) {
+            return Err(GlError::InvalidEnum);
         }
+        self.flush_vertices_if(self.state.shade_model != mode);
+        self.state.shade_model = mode;
         Ok(())
     }
 
     /// glLineWidth: GL_INVALID_VALUE unless positive.
     pub fn line_width(&mut self, width: f32) -> GlResult {
         self.outside_begin_end()?;
-        if !(width > 0.0) {
+        if width.is_nan() || width <= 0.0 {
             return Err(GlError::InvalidValue);
         }
+        self.flush_vertices_if(self.state.line_width != width);
         self.state.line_width = width;
         Ok(())
     }
@@ -336,9 +373,10 @@ impl Context {
     /// glPointSize: GL_INVALID_VALUE unless positive.
     pub fn point_size(&mut self, size: f32) -> GlResult {
         self.outside_begin_end()?;
-        if !(size > 0.0) {
+        if size.is_nan() || size <= 0.0 {
             return Err(GlError::InvalidValue);
         }
+        self.flush_vertices_if(self.state.point_size != size);
         self.state.point_size = size;
         Ok(())
     }
@@ -350,6 +388,7 @@ impl Context {
             return Err(GlError::InvalidEnum);
         }
         let slot = hint_slot(target).ok_or(GlError::InvalidEnum)?;
+        self.flush_vertices_if(self.state.hints[slot] != mode);
         self.state.hints[slot] = mode;
         Ok(())
     }
@@ -393,25 +432,42 @@ impl Context {
 
     // ---- current attributes -----------------------------------------------------------
 
-    /// glColor (all forms end here, converted to float by the spec's rules).
+    /// glColor4 and every glColor3 form but glColor3f/glColor3fv: Mesa writes 4 components,
+    /// alpha 1 for the 3-component integer and double forms.
     #[inline]
     pub fn color(&mut self, rgba: [f32; 4]) {
-        self.state.current.color = rgba;
+        self.store_color(4, rgba);
+    }
+
+    /// glColor3f / glColor3fv: 3 components, so alpha follows Mesa's vertex format (it may keep
+    /// an earlier glColor4's alpha; see [`crate::state::vertex_attrib`]).
+    #[inline]
+    pub fn color3(&mut self, rgb: [f32; 3]) {
+        self.store_color(3, [rgb[0], rgb[1], rgb[2], 1.0]);
+    }
+
+    #[inline]
+    fn store_color(&mut self, components: u8, rgba: [f32; 4]) {
+        self.immediate
+            .color(&mut self.state.current.color, components, rgba);
         if !self.in_begin_end() {
-            self.state.lighting.track_current_color(rgba);
+            self.state
+                .lighting
+                .track_current_color(self.state.current.color);
         }
     }
 
     /// glNormal (all forms).
     #[inline]
     pub fn normal(&mut self, xyz: [f32; 3]) {
+        self.immediate.normal();
         self.state.current.normal = xyz;
     }
 
     /// glRect: a GL_POLYGON of the four corners (the spec's definition).
     pub fn rect(&mut self, x1: f32, y1: f32, x2: f32, y2: f32) -> GlResult {
         self.outside_begin_end()?;
-        self.begin(GL_POLYGON)?;
+        self.begin_recorded_as(GL_POLYGON, GL_QUADS)?;
         self.vertex(x1, y1, 0.0, 1.0);
         self.vertex(x2, y1, 0.0, 1.0);
         self.vertex(x2, y2, 0.0, 1.0);
@@ -424,6 +480,7 @@ impl Context {
     /// glClear.
     pub fn clear(&mut self, mask: GLbitfield) -> GlResult {
         self.outside_begin_end()?;
+        self.flush_vertices();
         let known =
             GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT | GL_ACCUM_BUFFER_BIT;
         if mask & !known != 0 {
@@ -450,7 +507,9 @@ impl Context {
     /// glFlush / glFinish: rendering is synchronous for now, so there is nothing to wait for;
     /// the OSMesa layer copies to the user's buffer.
     pub fn finish(&mut self) -> GlResult {
-        self.outside_begin_end()
+        self.outside_begin_end()?;
+        self.flush_vertices();
+        Ok(())
     }
 }
 

@@ -36,7 +36,10 @@ const USAGE: &str =
                    directory of this executable (target/release or target/debug)
   --rounds N       alternating timing rounds of llvmpipe and fixedgl (default 3, 1 if frames is 1)
   --lp-threads N   LP_NUM_THREADS for llvmpipe (default: number of CPUs, at most 32)
-  --timeout SECS   kill a build or run after SECS seconds (default 60)";
+  --timeout SECS   kill a build or run after SECS seconds (default 60)
+  --publish DIR    also write DIR/report.md (summary and compact table) and DIR/error_vs_time.png
+  --readme FILE    replace the block between <!-- report:begin --> and <!-- report:end --> in FILE
+                   with the summary, the table and the plot (from --publish DIR)";
 
 struct Args {
     out: PathBuf,
@@ -47,6 +50,8 @@ struct Args {
     rounds: Option<u32>,
     lp_threads: Option<u32>,
     timeout: u64,
+    publish: Option<PathBuf>,
+    readme: Option<PathBuf>,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -60,6 +65,8 @@ fn parse_args() -> Result<Args, String> {
         rounds: None,
         lp_threads: None,
         timeout: 60,
+        publish: None,
+        readme: None,
     };
     let mut out = None;
     fn num<T: std::str::FromStr>(flag: &str, v: Option<String>) -> Result<T, String> {
@@ -85,6 +92,8 @@ fn parse_args() -> Result<Args, String> {
             "--rounds" => a.rounds = Some(num("--rounds", it.next())?),
             "--lp-threads" => a.lp_threads = Some(num("--lp-threads", it.next())?),
             "--timeout" => a.timeout = num("--timeout", it.next())?,
+            "--publish" => a.publish = Some(PathBuf::from(it.next().ok_or("--publish needs a value")?)),
+            "--readme" => a.readme = Some(PathBuf::from(it.next().ok_or("--readme needs a value")?)),
             "-h" | "--help" => return Err(String::new()),
             other => return Err(format!("unknown argument '{other}'")),
         }
@@ -92,6 +101,9 @@ fn parse_args() -> Result<Args, String> {
     a.out = out.ok_or("--out DIR is required")?;
     if a.frames == 0 {
         return Err("--frames must be at least 1".to_string());
+    }
+    if a.readme.is_some() && a.publish.is_none() {
+        return Err("--readme needs --publish DIR (the README links the plot there)".to_string());
     }
     if a.rounds == Some(0) {
         return Err("--rounds must be at least 1".to_string());
@@ -364,6 +376,15 @@ fn run_one(env: &Env, index: usize, scene: Scene) -> SceneResult {
             ..Default::default()
         }
     };
+
+    // Later rounds' images only serve the determinism checks below; keep round 0 on disk.
+    let cleanup = |b: &Path| {
+        for round in 1..env.rounds {
+            let _ = fs::remove_file(b.join(format!("{name}.llvmpipe.r{round}.pam")));
+            let _ = fs::remove_file(b.join(format!("{name}.fixedgl.r{round}.pam")));
+        }
+    };
+    cleanup(b);
 
     // reference
     let Some(reference) = llvm_runs
@@ -767,14 +788,15 @@ fn main() -> ExitCode {
         lib: env.libfile.clone(),
     };
     let mut write_failed = false;
-    let mut write = |path: PathBuf, text: String| {
+    let write = |path: PathBuf, text: String| -> bool {
         if let Err(e) = fs::write(&path, text) {
             eprintln!("fixedgl-report: cannot write {}: {e}", path.display());
-            write_failed = true;
+            return true;
         }
+        false
     };
-    write(out.join("report.tsv"), report::tsv(&results));
-    write(out.join("report.md"), report::markdown(&results, &info));
+    write_failed |= write(out.join("report.tsv"), report::tsv(&results));
+    write_failed |= write(out.join("report.md"), report::markdown(&results, &info));
     let points: Vec<plot::Point> = results
         .iter()
         .filter_map(|r| {
@@ -791,6 +813,27 @@ fn main() -> ExitCode {
     if let Err(e) = plot::draw(&points, scenes::DEFAULT_BUDGET).save(&plot_path) {
         eprintln!("fixedgl-report: cannot write {}: {e}", plot_path.display());
         write_failed = true;
+    }
+    if let Some(dir) = &args.publish {
+        let block = report::published(&results, &info);
+        let copied = fs::create_dir_all(dir).and_then(|_| fs::copy(&plot_path, dir.join("error_vs_time.png")));
+        if let Err(e) = copied {
+            eprintln!("fixedgl-report: cannot publish to {}: {e}", dir.display());
+            write_failed = true;
+        }
+        write_failed |= write(dir.join("report.md"), format!("# fixedgl differential report (summary)\n\n{block}"));
+        if let Some(readme) = &args.readme {
+            let plot_link = format!("{}/error_vs_time.png", dir.display());
+            let text = fs::read_to_string(readme).unwrap_or_default();
+            let block = format!("{block}\n![error against time ratio per scene]({plot_link})\n");
+            match report::splice_readme(&text, &block) {
+                Some(updated) => write_failed |= write(readme.clone(), updated),
+                None => {
+                    eprintln!("fixedgl-report: {} has no <!-- report:begin/end --> markers", readme.display());
+                    write_failed = true;
+                }
+            }
+        }
     }
     let g = report::geomean(results.iter().filter_map(|r| r.time_ratio()));
     println!(

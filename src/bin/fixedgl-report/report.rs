@@ -235,7 +235,7 @@ pub fn markdown(results: &[SceneResult], info: &RunInfo) -> String {
         .filter_map(|r| r.worst_gt1().map(|g| (g, r)))
         .max_by(|a, b| a.0.partial_cmp(&b.0).unwrap_or(std::cmp::Ordering::Equal));
     match worst {
-        Some((g, _)) if g == 0.0 => {
+        Some((g, _)) if g <= 0.0 => {
             let _ = writeln!(
                 s,
                 "* Worst gt1 scene: none: every fixedgl image is within 1 of llvmpipe everywhere."
@@ -373,4 +373,50 @@ pub fn markdown(results: &[SceneResult], info: &RunInfo) -> String {
         );
     }
     s
+}
+
+/// The summary and a compact per-scene table, for the README and `docs/`: no absolute paths
+/// and no links into the (uncommitted) output directory.
+pub fn published(results: &[SceneResult], info: &RunInfo) -> String {
+    let full = markdown(results, info);
+    let mut s = String::new();
+    for line in full
+        .lines()
+        .skip_while(|l| !l.starts_with("## Summary"))
+        .skip(1)
+        .take_while(|l| !l.starts_with("Metrics compare"))
+        .filter(|l| !l.starts_with("* Library:") && !l.trim().is_empty())
+    {
+        let _ = writeln!(s, "{line}");
+    }
+    let _ = writeln!(
+        s,
+        "\n| # | scene | fixedgl ms | llvmpipe ms | ratio | max diff | gt1 % | preload gt1 % | softpipe gt1 % |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
+    for r in results {
+        let ratio = r.time_ratio().map(|t| format!("{t:.3}")).unwrap_or_else(|| "NA".to_string());
+        let _ = writeln!(
+            s,
+            "| {} | {} | {} | {} | {ratio} | {} | {} | {} | {} |",
+            r.index,
+            r.scene.name,
+            f(r.fixedgl_ms, 3),
+            f(r.llvmpipe_ms, 3),
+            r.linked.map_or("NA".to_string(), |m| m.max_diff.to_string()),
+            f(r.linked.map(|m| m.gt1_pct), 4),
+            f(r.preload.map(|m| m.gt1_pct), 4),
+            f(r.softpipe.map(|m| m.gt1_pct), 4),
+        );
+    }
+    s
+}
+
+/// Replace the text between `<!-- report:begin -->` and `<!-- report:end -->` in `readme`.
+pub fn splice_readme(readme: &str, block: &str) -> Option<String> {
+    const BEGIN: &str = "<!-- report:begin -->";
+    const END: &str = "<!-- report:end -->";
+    let start = readme.find(BEGIN)? + BEGIN.len();
+    let end = readme[start..].find(END)? + start;
+    Some(format!("{}\n{}{}", &readme[..start], block, &readme[end..]))
 }

@@ -137,8 +137,8 @@ pub fn run_scene(
     log_base: &Path,
     timeout: Duration,
 ) -> RunResult {
-    let stdout_path = log_base.with_extension("stdout");
-    let stderr_path = log_base.with_extension("stderr");
+    let stdout_path = PathBuf::from(format!("{}.stdout", log_base.display()));
+    let stderr_path = PathBuf::from(format!("{}.stderr", log_base.display()));
     let mut res = RunResult {
         stderr_path: stderr_path.clone(),
         ..Default::default()

@@ -6,6 +6,7 @@ use crate::pipeline::{self, ObjVertex, Primitive};
 use crate::raster::Framebuffer;
 use crate::state::State;
 use crate::state::lighting::MaterialChange;
+use crate::state::vertex_attrib::ImmediateFormat;
 use crate::types::GLenum;
 
 /// What glGetString(GL_EXTENSIONS) lists: only what really works.
@@ -56,6 +57,8 @@ pub struct Context {
     /// Something was drawn, cleared or read since the last copy to the user's buffer
     /// (OSMesa copies only then).
     pub rendered: bool,
+    /// Mesa's immediate-mode vertex format, which decides what glColor3f does to alpha.
+    pub immediate: ImmediateFormat,
 }
 
 impl Context {
@@ -69,6 +72,7 @@ impl Context {
             batch: Vec::with_capacity(1024),
             material_changes: Vec::new(),
             rendered: false,
+            immediate: ImmediateFormat::default(),
         }
     }
 
@@ -99,10 +103,32 @@ impl Context {
         }
     }
 
+    /// Mesa's FLUSH_VERTICES, which state changes run (most only when the value changes):
+    /// it only matters to what a later glColor3f does to alpha.
+    #[inline]
+    pub fn flush_vertices(&mut self) {
+        self.immediate.flush_vertices();
+    }
+
+    /// [`Context::flush_vertices`] when `changed`.
+    #[inline]
+    pub fn flush_vertices_if(&mut self, changed: bool) {
+        if changed {
+            self.immediate.flush_vertices();
+        }
+    }
+
     /// glBegin.
     pub fn begin(&mut self, mode: GLenum) -> GlResult {
+        self.begin_recorded_as(mode, mode)
+    }
+
+    /// glBegin of `mode`, which Mesa's vertex buffer records as `recorded` (glRect draws a
+    /// polygon here and GL_QUADS in Mesa).
+    pub(crate) fn begin_recorded_as(&mut self, mode: GLenum, recorded: GLenum) -> GlResult {
         self.outside_begin_end()?;
         let primitive = Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        self.immediate.begin(recorded);
         self.begin = Some(primitive);
         self.batch.clear();
         self.material_changes.clear();
@@ -112,6 +138,7 @@ impl Context {
     /// glEnd: draw the batch.
     pub fn end(&mut self) -> GlResult {
         let primitive = self.begin.take().ok_or(GlError::InvalidOperation)?;
+        self.immediate.end();
         if !self.batch.is_empty() {
             pipeline::draw(
                 &self.state,
@@ -123,6 +150,13 @@ impl Context {
             self.rendered = true;
         }
         self.finish_batch();
+        // Colours set inside the batch reach the tracked material too (Mesa copies the last
+        // one when it flushes, before anything can observe the material).
+        if self.state.lighting.color_material.enabled {
+            self.state
+                .lighting
+                .track_current_color(self.state.current.color);
+        }
         Ok(())
     }
 
@@ -135,10 +169,12 @@ impl Context {
         self.batch.clear();
     }
 
-    /// glVertex4f (all glVertex forms end here): latch the current attributes.
+    /// glVertex4f (all glVertex forms end here): latch the current attributes (the colour as
+    /// Mesa's vertex format leaves it, see [`ImmediateFormat::color`]).
     #[inline]
     pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
         if self.begin.is_some() {
+            self.immediate.vertex();
             self.batch.push(ObjVertex {
                 position: [x, y, z, w],
                 color: self.state.current.color,

@@ -45,6 +45,19 @@ fn get_into<T: Copy>(
     params: *mut T,
     convert: fn(&GetValue) -> Vec<T>,
 ) -> GlResult {
+    // Mesa brings its current attributes up to date before reading one (FLUSH_CURRENT).
+    if matches!(
+        pname,
+        GL_CURRENT_COLOR
+            | GL_CURRENT_NORMAL
+            | GL_CURRENT_INDEX
+            | GL_CURRENT_TEXTURE_COORDS
+            | GL_CURRENT_SECONDARY_COLOR
+            | GL_CURRENT_FOG_COORD
+            | GL_EDGE_FLAG
+    ) {
+        ctx.immediate.flush_current();
+    }
     let value = ctx.get(pname)?;
     // SAFETY: the caller provides room for the values of `pname`.
     unsafe { write_params(params, &convert(&value)) }
@@ -226,6 +239,8 @@ pub unsafe extern "C" fn glReadPixels(
     pixels: *mut GLvoid,
 ) {
     with_context(|ctx| {
+        // Mesa flushes before it checks anything.
+        ctx.flush_vertices();
         let layout = ctx.read_pixels_layout(width, height, format, type_)?;
         if layout.total == 0 {
             ctx.rendered = true;

@@ -151,6 +151,9 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *mut GLfloat) {
     with_context(|ctx| {
+        // Mesa brings the material up to date first (FLUSH_VERTICES, then FLUSH_CURRENT).
+        ctx.flush_vertices();
+        ctx.immediate.flush_current();
         let values = ctx.get_material(face, pname)?;
         // SAFETY: GL requires room for the pname's values.
         unsafe { write_params(params, values.as_slice()) }
@@ -162,6 +165,9 @@ pub unsafe extern "C" fn glGetMaterialfv(face: GLenum, pname: GLenum, params: *m
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *mut GLint) {
     with_context(|ctx| {
+        // Mesa brings the material up to date first (FLUSH_VERTICES, then FLUSH_CURRENT).
+        ctx.flush_vertices();
+        ctx.immediate.flush_current();
         let values = ctx.get_material_int(face, pname)?;
         // SAFETY: as in glGetMaterialfv.
         unsafe { write_params(params, values.as_slice()) }

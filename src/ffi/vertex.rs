@@ -387,7 +387,7 @@ pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
     with_context(|ctx| {
-        ctx.color([red, green, blue, 1.0]);
+        ctx.color3([red, green, blue]);
         Ok(())
     })
 }
@@ -401,7 +401,7 @@ pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([v[0], v[1], v[2], 1.0]);
+        ctx.color3([v[0], v[1], v[2]]);
         Ok(())
     })
 }

@@ -139,7 +139,8 @@ impl Context {
     pub fn load_matrix(&mut self, m: &[f32; 16]) -> GlResult {
         self.outside_begin_end()?;
         let m = Mat4::from_cols_array(m);
-        self.flush_vertices_if(*self.state.matrices.current_stack().top() != m);
+        let changed = *self.state.matrices.current_stack().top() != m;
+        self.flush_vertices_if(changed);
         self.state.matrices.load(&m);
         Ok(())
     }

@@ -528,6 +528,7 @@ impl Context {
         let count = light_param_count(pname).ok_or(GlError::InvalidEnum)?;
         let p = need(params, count)?;
         let modelview = self.state.matrices.modelview().to_cols_array();
+        let before = self.state.lighting.lights[index];
         let l = &mut self.state.lighting.lights[index];
         match pname {
             GL_AMBIENT => l.ambient = p,
@@ -562,6 +563,9 @@ impl Context {
                 l.attenuation[k] = p[0];
             }
         }
+        // Mesa flushes its buffered vertices only when the light changes.
+        let changed = self.state.lighting.lights[index] != before;
+        self.flush_vertices_if(changed);
         Ok(())
     }
 
@@ -619,6 +623,7 @@ impl Context {
         self.outside_begin_end()?;
         let count = light_model_param_count(pname).ok_or(GlError::InvalidEnum)?;
         let p = need(params, count)?;
+        let before = self.state.lighting.model;
         let model = &mut self.state.lighting.model;
         match pname {
             GL_LIGHT_MODEL_AMBIENT => model.ambient = p,
@@ -634,6 +639,8 @@ impl Context {
                 };
             }
         }
+        let changed = self.state.lighting.model != before;
+        self.flush_vertices_if(changed);
         Ok(())
     }
 
@@ -659,6 +666,8 @@ impl Context {
         let tracked = self.state.lighting.color_material.active_mask();
         let bits = property.bits();
         let mask = [0, 1].map(|f| if faces[f] { bits & !tracked[f] } else { 0 });
+        // Mesa stores materials like vertex attributes, in its vertex format.
+        self.immediate.material(mask);
         if self.in_begin_end() {
             self.material_changes.push(MaterialChange {
                 vertex: self.batch.len() as u32,
@@ -731,6 +740,13 @@ impl Context {
         match mode {
             GL_AMBIENT | GL_DIFFUSE | GL_SPECULAR | GL_EMISSION | GL_AMBIENT_AND_DIFFUSE => {}
             _ => return Err(GlError::InvalidEnum),
+        }
+        let old = self.state.lighting.color_material;
+        if (old.face, old.mode) != (face, mode) {
+            self.flush_vertices();
+            if old.enabled {
+                self.immediate.flush_current();
+            }
         }
         let lighting = &mut self.state.lighting;
         lighting.color_material.face = face;

@@ -7,6 +7,7 @@ pub mod get;
 pub mod lighting;
 pub mod matrix;
 pub mod readback;
+pub mod vertex_attrib;
 
 use crate::enums::*;
 use crate::raster::plan::PixelRect;

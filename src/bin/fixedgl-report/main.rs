@@ -92,8 +92,12 @@ fn parse_args() -> Result<Args, String> {
             "--rounds" => a.rounds = Some(num("--rounds", it.next())?),
             "--lp-threads" => a.lp_threads = Some(num("--lp-threads", it.next())?),
             "--timeout" => a.timeout = num("--timeout", it.next())?,
-            "--publish" => a.publish = Some(PathBuf::from(it.next().ok_or("--publish needs a value")?)),
-            "--readme" => a.readme = Some(PathBuf::from(it.next().ok_or("--readme needs a value")?)),
+            "--publish" => {
+                a.publish = Some(PathBuf::from(it.next().ok_or("--publish needs a value")?))
+            }
+            "--readme" => {
+                a.readme = Some(PathBuf::from(it.next().ok_or("--readme needs a value")?))
+            }
             "-h" | "--help" => return Err(String::new()),
             other => return Err(format!("unknown argument '{other}'")),
         }
@@ -816,12 +820,16 @@ fn main() -> ExitCode {
     }
     if let Some(dir) = &args.publish {
         let block = report::published(&results, &info);
-        let copied = fs::create_dir_all(dir).and_then(|_| fs::copy(&plot_path, dir.join("error_vs_time.png")));
+        let copied = fs::create_dir_all(dir)
+            .and_then(|_| fs::copy(&plot_path, dir.join("error_vs_time.png")));
         if let Err(e) = copied {
             eprintln!("fixedgl-report: cannot publish to {}: {e}", dir.display());
             write_failed = true;
         }
-        write_failed |= write(dir.join("report.md"), format!("# fixedgl differential report (summary)\n\n{block}"));
+        write_failed |= write(
+            dir.join("report.md"),
+            format!("# fixedgl differential report (summary)\n\n{block}"),
+        );
         if let Some(readme) = &args.readme {
             let plot_link = format!("{}/error_vs_time.png", dir.display());
             let text = fs::read_to_string(readme).unwrap_or_default();
@@ -829,7 +837,10 @@ fn main() -> ExitCode {
             match report::splice_readme(&text, &block) {
                 Some(updated) => write_failed |= write(readme.clone(), updated),
                 None => {
-                    eprintln!("fixedgl-report: {} has no <!-- report:begin/end --> markers", readme.display());
+                    eprintln!(
+                        "fixedgl-report: {} has no <!-- report:begin/end --> markers",
+                        readme.display()
+                    );
                     write_failed = true;
                 }
             }

@@ -395,7 +395,10 @@ pub fn published(results: &[SceneResult], info: &RunInfo) -> String {
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|");
     for r in results {
-        let ratio = r.time_ratio().map(|t| format!("{t:.3}")).unwrap_or_else(|| "NA".to_string());
+        let ratio = r
+            .time_ratio()
+            .map(|t| format!("{t:.3}"))
+            .unwrap_or_else(|| "NA".to_string());
         let _ = writeln!(
             s,
             "| {} | {} | {} | {} | {ratio} | {} | {} | {} | {} |",
@@ -403,7 +406,8 @@ pub fn published(results: &[SceneResult], info: &RunInfo) -> String {
             r.scene.name,
             f(r.fixedgl_ms, 3),
             f(r.llvmpipe_ms, 3),
-            r.linked.map_or("NA".to_string(), |m| m.max_diff.to_string()),
+            r.linked
+                .map_or("NA".to_string(), |m| m.max_diff.to_string()),
             f(r.linked.map(|m| m.gt1_pct), 4),
             f(r.preload.map(|m| m.gt1_pct), 4),
             f(r.softpipe.map(|m| m.gt1_pct), 4),

@@ -138,5 +138,57 @@ fn report_files_for_two_scenes() {
                 .unwrap_or_else(|_| panic!("{name} = '{v}' is not a number"));
             assert!(!x.is_nan(), "{name} is NaN");
         }
+        // The numbers must be what the written images give.
+        let scene = row[col("scene")];
+        let reference = out.join("images").join(format!("{scene}.osmesa.png"));
+        for (image, prefix) in [("fixedgl", ""), ("softpipe", "softpipe_")] {
+            let other = out.join("images").join(format!("{scene}.{image}.png"));
+            let (max_diff, identical_pct, gt1_pct) = image_metrics(&reference, &other);
+            let reported =
+                |name: &str| -> f64 { row[col(&format!("{prefix}{name}"))].parse().unwrap() };
+            assert_eq!(
+                reported("max_diff"),
+                max_diff as f64,
+                "{scene} {image} max_diff"
+            );
+            assert!(
+                (reported("identical_pct") - identical_pct).abs() < 1e-3,
+                "{scene} {image} identical_pct"
+            );
+            assert!(
+                (reported("gt1_pct") - gt1_pct).abs() < 1e-3,
+                "{scene} {image} gt1_pct"
+            );
+        }
     }
+}
+
+/// Max channel difference, % identical pixels and % pixels off by more than 1, recomputed
+/// from two PNGs written by the report.
+fn image_metrics(a: &Path, b: &Path) -> (u8, f64, f64) {
+    let a = image::open(a)
+        .unwrap_or_else(|e| panic!("{}: {e}", a.display()))
+        .to_rgba8();
+    let b = image::open(b)
+        .unwrap_or_else(|e| panic!("{}: {e}", b.display()))
+        .to_rgba8();
+    assert_eq!(a.dimensions(), b.dimensions());
+    let (mut max_diff, mut identical, mut gt1) = (0u8, 0usize, 0usize);
+    for (p, q) in a.pixels().zip(b.pixels()) {
+        let d =
+            p.0.iter()
+                .zip(q.0.iter())
+                .map(|(x, y)| x.abs_diff(*y))
+                .max()
+                .unwrap();
+        max_diff = max_diff.max(d);
+        identical += usize::from(d == 0);
+        gt1 += usize::from(d > 1);
+    }
+    let n = (a.width() * a.height()) as f64;
+    (
+        max_diff,
+        100.0 * identical as f64 / n,
+        100.0 * gt1 as f64 / n,
+    )
 }

@@ -5,8 +5,8 @@
 use crate::pipeline::{self, ObjVertex, Primitive};
 use crate::raster::Framebuffer;
 use crate::state::State;
-use crate::state::lighting::MaterialChange;
-use crate::state::vertex_attrib::ImmediateFormat;
+use crate::state::lighting::{Material, MaterialChange};
+use crate::state::vertex_attrib::{self, ImmediateFormat};
 use crate::types::GLenum;
 
 /// What glGetString(GL_EXTENSIONS) lists: only what really works.
@@ -47,13 +47,19 @@ pub struct Context {
     pub framebuffer: Framebuffer,
     /// The first error since the last glGetError (GL_NO_ERROR = none).
     error: Option<GlError>,
-    /// The mode of the open glBegin, if any.
-    begin: Option<Primitive>,
+    /// The mode of the open glBegin as Mesa records it, if any.
+    begin: Option<GLenum>,
     /// Vertices since glBegin; reused across draws so the per-vertex path never allocates
     /// in steady state.
     pub batch: Vec<ObjVertex>,
     /// glMaterial calls made inside the open glBegin.
     pub material_changes: Vec<MaterialChange>,
+    /// The materials at the open glBegin, for when its batch starts a new pending one.
+    begin_materials: [Material; 2],
+    /// Closed batches Mesa still buffers, merged into one draw (see [`Context::end`]); drawn
+    /// when Mesa draws its buffer. Mesa draws its earlier, unmerged primitives with the
+    /// same state, so those are drawn at once.
+    pending: PendingBatch,
     /// Something was drawn, cleared or read since the last copy to the user's buffer
     /// (OSMesa copies only then).
     pub rendered: bool,
@@ -71,6 +77,13 @@ impl Context {
             begin: None,
             batch: Vec::with_capacity(1024),
             material_changes: Vec::new(),
+            begin_materials: [Material::default(); 2],
+            pending: PendingBatch {
+                primitive: None,
+                vertices: Vec::with_capacity(1024),
+                material_changes: Vec::new(),
+                materials: [Material::default(); 2],
+            },
             rendered: false,
             immediate: ImmediateFormat::default(),
         }
@@ -103,18 +116,62 @@ impl Context {
         }
     }
 
-    /// Mesa's FLUSH_VERTICES, which state changes run (most only when the value changes):
-    /// it only matters to what a later glColor3f does to alpha.
+    /// Mesa's FLUSH_VERTICES, which state changes run (most only when the value changes)
+    /// before they change anything: it draws the pending batch and resets the vertex format
+    /// (which decides what a later glColor3f does to alpha).
     #[inline]
     pub fn flush_vertices(&mut self) {
         self.immediate.flush_vertices();
+        self.sync_pending();
     }
 
     /// [`Context::flush_vertices`] when `changed`.
     #[inline]
     pub fn flush_vertices_if(&mut self, changed: bool) {
         if changed {
-            self.immediate.flush_vertices();
+            self.flush_vertices();
+        }
+    }
+
+    /// Draw the pending batch if Mesa no longer buffers it (its vertex bookkeeping drew it).
+    #[inline]
+    pub(crate) fn sync_pending(&mut self) {
+        if self.pending.primitive.is_some() && !self.immediate.holds_closed_primitive() {
+            self.draw_pending();
+        }
+    }
+
+    /// Draw the pending batch now (with the materials it started with; the glMaterial calls
+    /// since are in its changes).
+    fn draw_pending(&mut self) {
+        let Some(primitive) = self.pending.primitive.take() else {
+            return;
+        };
+        if !self.pending.vertices.is_empty() {
+            let lighting = &mut self.state.lighting;
+            core::mem::swap(&mut lighting.materials, &mut self.pending.materials);
+            pipeline::draw(
+                &self.state,
+                &mut self.framebuffer,
+                primitive,
+                &self.pending.vertices,
+                &self.pending.material_changes,
+            );
+            let lighting = &mut self.state.lighting;
+            core::mem::swap(&mut lighting.materials, &mut self.pending.materials);
+        }
+        self.pending.vertices.clear();
+        self.pending.material_changes.clear();
+    }
+
+    /// A glMaterial call outside glBegin/glEnd: vertices of a later batch merged into the
+    /// pending one take it, the pending ones do not (Mesa keeps materials per vertex).
+    pub(crate) fn record_pending_material(&mut self, change: MaterialChange) {
+        if self.pending.primitive.is_some() {
+            self.pending.material_changes.push(MaterialChange {
+                vertex: self.pending.vertices.len() as u32,
+                ..change
+            });
         }
     }
 
@@ -127,29 +184,54 @@ impl Context {
     /// polygon here and GL_QUADS in Mesa).
     pub(crate) fn begin_recorded_as(&mut self, mode: GLenum, recorded: GLenum) -> GlResult {
         self.outside_begin_end()?;
-        let primitive = Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?;
+        Primitive::from_gl(mode).ok_or(GlError::InvalidEnum)?;
         self.immediate.begin(recorded);
-        self.begin = Some(primitive);
+        self.sync_pending();
+        self.begin = Some(recorded);
+        self.begin_materials = self.state.lighting.materials;
         self.batch.clear();
         self.material_changes.clear();
         Ok(())
     }
 
-    /// glEnd: draw the batch.
+    /// glEnd: like Mesa, buffer the batch, merged into the pending one when Mesa merges the
+    /// primitives (same independent-primitive mode, whole primitives before): the draw
+    /// module picks the clipping route per draw, so merged batches share it.
     pub fn end(&mut self) -> GlResult {
-        let primitive = self.begin.take().ok_or(GlError::InvalidOperation)?;
-        self.immediate.end();
-        if !self.batch.is_empty() {
-            pipeline::draw(
-                &self.state,
-                &mut self.framebuffer,
-                primitive,
-                &self.batch,
-                &self.material_changes,
-            );
+        let mode = self.begin.take().ok_or(GlError::InvalidOperation)?;
+        let count = self.batch.len() as u32;
+        let primitive = Primitive::from_gl(vertex_attrib::converted_mode(mode, count))
+            .ok_or(GlError::InvalidOperation)?;
+        // glMaterial calls inside the batch become the current material (the pending draw
+        // starts from its own copy).
+        self.state
+            .lighting
+            .apply_material_changes(&self.material_changes);
+        let merged = self.immediate.end();
+        if merged && self.pending.primitive == Some(primitive) {
+            let offset = self.pending.vertices.len() as u32;
+            self.pending.vertices.extend_from_slice(&self.batch);
+            let changes = self.material_changes.iter();
+            self.pending
+                .material_changes
+                .extend(changes.map(|c| MaterialChange {
+                    vertex: c.vertex + offset,
+                    ..*c
+                }));
+        } else {
+            self.draw_pending();
+            let pending = &mut self.pending;
+            core::mem::swap(&mut pending.vertices, &mut self.batch);
+            core::mem::swap(&mut pending.material_changes, &mut self.material_changes);
+            pending.materials = self.begin_materials;
+            pending.primitive = Some(primitive);
+        }
+        if count > 0 {
             self.rendered = true;
         }
         self.finish_batch();
+        // The 64-primitive limit may have drawn Mesa's buffer.
+        self.sync_pending();
         // Colours set inside the batch reach the tracked material too (Mesa copies the last
         // one when it flushes, before anything can observe the material).
         if self.state.lighting.color_material.enabled {
@@ -160,11 +242,8 @@ impl Context {
         Ok(())
     }
 
-    /// After a batch: glMaterial calls made inside it become the current material.
+    /// After a batch has moved to the pending one: empty the open batch's buffers.
     fn finish_batch(&mut self) {
-        let changes = core::mem::take(&mut self.material_changes);
-        self.state.lighting.apply_material_changes(&changes);
-        self.material_changes = changes;
         self.material_changes.clear();
         self.batch.clear();
     }
@@ -181,5 +260,106 @@ impl Context {
                 normal: self.state.current.normal,
             });
         }
+    }
+}
+
+/// Batches Mesa has merged and not drawn yet.
+#[derive(Debug)]
+struct PendingBatch {
+    /// The mode to draw them with; None when nothing is pending.
+    primitive: Option<Primitive>,
+    vertices: Vec<ObjVertex>,
+    /// glMaterial calls, by index into `vertices`.
+    material_changes: Vec<MaterialChange>,
+    /// The materials before the first batch.
+    materials: [Material; 2],
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::enums::*;
+
+    fn quad(ctx: &mut Context, x: f32) {
+        ctx.begin(GL_QUADS).unwrap();
+        for (dx, y) in [(0.0, -1.0), (1.0, -1.0), (1.0, 1.0), (0.0, 1.0)] {
+            ctx.vertex(x + dx, y, 0.0, 1.0);
+        }
+        ctx.end().unwrap();
+    }
+
+    fn lit_pixels(ctx: &Context) -> usize {
+        ctx.framebuffer.color.iter().filter(|p| p[0] != 0).count()
+    }
+
+    #[test]
+    fn merged_batches_are_drawn_at_the_flush() {
+        let mut ctx = Context::new(8, 8, 0, 0);
+        // A material inside the first batch puts it in Mesa's vertex format, so the call
+        // outside does not draw the buffer.
+        ctx.begin(GL_QUADS).unwrap();
+        ctx.material(GL_FRONT, GL_EMISSION, &[0.2, 0.0, 0.0, 1.0])
+            .unwrap();
+        for (x, y) in [(-1.0, -1.0), (0.0, -1.0), (0.0, 1.0), (-1.0, 1.0)] {
+            ctx.vertex(x, y, 0.0, 1.0);
+        }
+        ctx.end().unwrap();
+        ctx.material(GL_FRONT, GL_EMISSION, &[0.5, 0.0, 0.0, 1.0])
+            .unwrap();
+        ctx.begin(GL_QUADS).unwrap();
+        ctx.vertex(0.0, -1.0, 0.0, 1.0);
+        ctx.material(GL_FRONT, GL_EMISSION, &[1.0, 0.0, 0.0, 1.0])
+            .unwrap();
+        for (x, y) in [(1.0, -1.0), (1.0, 1.0), (0.0, 1.0)] {
+            ctx.vertex(x, y, 0.0, 1.0);
+        }
+        ctx.end().unwrap();
+        assert_eq!(ctx.pending.primitive, Some(Primitive::Quads));
+        assert_eq!(ctx.pending.vertices.len(), 8);
+        let at: Vec<u32> = ctx
+            .pending
+            .material_changes
+            .iter()
+            .map(|c| c.vertex)
+            .collect();
+        assert_eq!(
+            at,
+            [0, 4, 5],
+            "the first batch's, the outside one, the second's"
+        );
+        assert_eq!(ctx.pending.materials, [Material::default(); 2]);
+        assert!(ctx.rendered);
+        assert_eq!(lit_pixels(&ctx), 0, "nothing drawn yet");
+        // A redundant state call does not flush; a real one draws first.
+        ctx.shade_model(GL_SMOOTH).unwrap();
+        assert_eq!(ctx.pending.vertices.len(), 8);
+        ctx.shade_model(GL_FLAT).unwrap();
+        assert_eq!(ctx.pending.primitive, None);
+        assert_eq!(lit_pixels(&ctx), 64);
+    }
+
+    #[test]
+    fn unmerged_batches_draw_the_pending_one() {
+        let mut ctx = Context::new(8, 8, 0, 0);
+        quad(&mut ctx, -1.0);
+        ctx.begin(GL_TRIANGLE_STRIP).unwrap();
+        for (x, y) in [(0.0, -1.0), (1.0, -1.0), (0.0, 1.0)] {
+            ctx.vertex(x, y, 0.0, 1.0);
+        }
+        ctx.end().unwrap();
+        assert_eq!(lit_pixels(&ctx), 32, "the quad");
+        assert_eq!(ctx.pending.primitive, Some(Primitive::Triangles));
+        ctx.finish().unwrap();
+        assert!(lit_pixels(&ctx) > 32);
+        assert_eq!(ctx.pending.primitive, None);
+    }
+
+    #[test]
+    fn glrect_merges_as_a_quad() {
+        let mut ctx = Context::new(8, 8, 0, 0);
+        quad(&mut ctx, -1.0);
+        ctx.rect(0.0, -1.0, 1.0, 1.0).unwrap();
+        assert_eq!(ctx.pending.vertices.len(), 8);
+        assert_eq!(lit_pixels(&ctx), 0);
     }
 }

@@ -117,14 +117,14 @@ impl Context {
     pub fn pop_matrix(&mut self) -> GlResult {
         self.outside_begin_end()?;
         let stack = self.state.matrices.current_stack();
-        let old = *stack.top();
-        if stack.pop() {
-            let changed = *stack.top() != old;
-            self.flush_vertices_if(changed);
-            Ok(())
-        } else {
-            Err(GlError::StackUnderflow)
+        if stack.depth() <= 1 {
+            return Err(GlError::StackUnderflow);
         }
+        // Flush before the pop: the pending batch was specified under the old matrix.
+        let changed = stack.matrices[stack.depth() - 2] != *stack.top();
+        self.flush_vertices_if(changed);
+        self.state.matrices.current_stack().pop();
+        Ok(())
     }
 
     /// glLoadIdentity.

@@ -528,8 +528,7 @@ impl Context {
         let count = light_param_count(pname).ok_or(GlError::InvalidEnum)?;
         let p = need(params, count)?;
         let modelview = self.state.matrices.modelview().to_cols_array();
-        let before = self.state.lighting.lights[index];
-        let l = &mut self.state.lighting.lights[index];
+        let mut l = self.state.lighting.lights[index];
         match pname {
             GL_AMBIENT => l.ambient = p,
             GL_DIFFUSE => l.diffuse = p,
@@ -563,9 +562,9 @@ impl Context {
                 l.attenuation[k] = p[0];
             }
         }
-        // Mesa flushes its buffered vertices only when the light changes.
-        let changed = self.state.lighting.lights[index] != before;
-        self.flush_vertices_if(changed);
+        // Mesa flushes its buffered vertices only when the light changes, and before it does.
+        self.flush_vertices_if(self.state.lighting.lights[index] != l);
+        self.state.lighting.lights[index] = l;
         Ok(())
     }
 
@@ -623,8 +622,7 @@ impl Context {
         self.outside_begin_end()?;
         let count = light_model_param_count(pname).ok_or(GlError::InvalidEnum)?;
         let p = need(params, count)?;
-        let before = self.state.lighting.model;
-        let model = &mut self.state.lighting.model;
+        let mut model = self.state.lighting.model;
         match pname {
             GL_LIGHT_MODEL_AMBIENT => model.ambient = p,
             GL_LIGHT_MODEL_LOCAL_VIEWER => model.local_viewer = p[0] != 0.0,
@@ -639,8 +637,8 @@ impl Context {
                 };
             }
         }
-        let changed = self.state.lighting.model != before;
-        self.flush_vertices_if(changed);
+        self.flush_vertices_if(self.state.lighting.model != model);
+        self.state.lighting.model = model;
         Ok(())
     }
 
@@ -675,13 +673,14 @@ impl Context {
                 values: p,
             });
         } else {
-            self.state
-                .lighting
-                .apply_material_changes(&[MaterialChange {
-                    vertex: 0,
-                    mask,
-                    values: p,
-                }]);
+            let change = MaterialChange {
+                vertex: 0,
+                mask,
+                values: p,
+            };
+            self.sync_pending();
+            self.record_pending_material(change);
+            self.state.lighting.apply_material_changes(&[change]);
         }
         Ok(())
     }

@@ -10,7 +10,8 @@
 //! `## Mesa quirks we reproduce` in README.md. Only glColor3f/glColor3fv are 3-component:
 //! Mesa's other glColor3* forms write 4 components with alpha 1.
 //!
-//! Rendering does not depend on this: primitives are still drawn at glEnd.
+//! The same bookkeeping decides when Mesa merges a glBegin/glEnd primitive into the previous
+//! one and when it draws its buffer, which [`crate::context::Context`] follows to draw.
 
 use crate::enums::*;
 use crate::types::GLenum;
@@ -143,18 +144,16 @@ impl ImmediateFormat {
         self.prims = self.prims.saturating_add(1);
     }
 
-    /// glEnd (after its checks).
-    pub fn end(&mut self) {
+    /// glEnd (after its checks): true when Mesa appended the primitive to the previous one,
+    /// which is still in its buffer (so both are drawn as one).
+    pub fn end(&mut self) -> bool {
         self.inside = false;
         if self.open_count > 0 {
             self.need_flush = true;
         }
-        let mode = match (self.open_mode, self.open_count) {
-            (GL_LINE_STRIP, 2) => GL_LINES,
-            (GL_TRIANGLE_STRIP | GL_TRIANGLE_FAN, 3) => GL_TRIANGLES,
-            (mode, _) => mode,
-        };
-        if self.prims >= 2 && mergeable(self.last_mode, mode, self.last_count) {
+        let mode = converted_mode(self.open_mode, self.open_count);
+        let merged = self.prims >= 2 && mergeable(self.last_mode, mode, self.last_count);
+        if merged {
             self.prims -= 1;
             self.last_count += self.open_count;
         } else {
@@ -164,6 +163,14 @@ impl ImmediateFormat {
         if self.prims >= MAX_PRIMS {
             self.draw_buffer();
         }
+        merged
+    }
+
+    /// Whether Mesa's buffer still holds a closed primitive (the last one of which is the
+    /// context's pending batch); false once Mesa has drawn it.
+    #[inline]
+    pub fn holds_closed_primitive(&self) -> bool {
+        self.prims > u8::from(self.inside)
     }
 
     /// Mesa's FLUSH_VERTICES: resets the format if vertices were buffered since the last
@@ -236,8 +243,18 @@ impl ImmediateFormat {
     }
 }
 
+/// The mode Mesa records a primitive of `count` vertices as (vbo_try_prim_conversion): small
+/// strips and fans become independent primitives, so they can merge.
+pub fn converted_mode(mode: GLenum, count: u32) -> GLenum {
+    match (mode, count) {
+        (GL_LINE_STRIP, 2) => GL_LINES,
+        (GL_TRIANGLE_STRIP | GL_TRIANGLE_FAN, 3) => GL_TRIANGLES,
+        (mode, _) => mode,
+    }
+}
+
 /// Whether Mesa appends a primitive to the previous one instead of recording a new one.
-fn mergeable(last_mode: GLenum, mode: GLenum, last_count: u32) -> bool {
+pub fn mergeable(last_mode: GLenum, mode: GLenum, last_count: u32) -> bool {
     last_mode == mode
         && match mode {
             GL_POINTS => true,
@@ -380,5 +397,84 @@ mod tests {
         f.color(&mut c, 3, C3);
         assert_eq!(c[3], 0.5);
         assert_eq!(carried_vertices(GL_TRIANGLE_STRIP, 5), 3);
+    }
+
+    fn prim(f: &mut ImmediateFormat, mode: GLenum, count: u32) -> bool {
+        f.begin(mode);
+        for _ in 0..count {
+            f.vertex();
+        }
+        f.end()
+    }
+
+    #[test]
+    fn independent_primitives_merge_when_whole() {
+        let mut f = ImmediateFormat::default();
+        assert!(!prim(&mut f, GL_QUADS, 4), "nothing to merge with");
+        assert!(prim(&mut f, GL_QUADS, 8));
+        assert!(
+            prim(&mut f, GL_QUADS, 5),
+            "the previous count is what must be whole"
+        );
+        assert!(!prim(&mut f, GL_QUADS, 4), "12 + 5 is not whole quads");
+        assert!(!prim(&mut f, GL_TRIANGLES, 3), "another mode");
+        assert!(
+            prim(&mut f, GL_TRIANGLE_STRIP, 3),
+            "a 3-vertex strip is a triangle"
+        );
+        assert!(prim(&mut f, GL_TRIANGLE_FAN, 3));
+        assert!(!prim(&mut f, GL_TRIANGLE_FAN, 4));
+        assert!(!prim(&mut f, GL_LINES, 2));
+        assert!(
+            prim(&mut f, GL_LINE_STRIP, 2),
+            "a 2-vertex line strip is a line"
+        );
+        assert!(!prim(&mut f, GL_LINE_STRIP, 3));
+        assert!(!prim(&mut f, GL_LINE_STRIP, 3), "strips never merge");
+        assert!(
+            !prim(&mut f, GL_QUAD_STRIP, 4),
+            "4-vertex quad strips are not converted"
+        );
+        assert!(!prim(&mut f, GL_QUADS, 4));
+        assert!(!prim(&mut f, GL_POLYGON, 4));
+        assert!(!prim(&mut f, GL_POLYGON, 4), "polygons never merge");
+        assert!(!prim(&mut f, GL_POINTS, 1));
+        assert!(prim(&mut f, GL_POINTS, 0), "even empty ones");
+        assert!(prim(&mut f, GL_POINTS, 3));
+    }
+
+    #[test]
+    fn a_flush_or_the_primitive_limit_ends_a_merge() {
+        let mut f = ImmediateFormat::default();
+        prim(&mut f, GL_QUADS, 4);
+        assert!(f.holds_closed_primitive());
+        f.flush_vertices();
+        assert!(!f.holds_closed_primitive());
+        assert!(!prim(&mut f, GL_QUADS, 4));
+        // 63 unmerged primitives fit; the 64th makes Mesa draw its buffer.
+        for i in 1..63 {
+            prim(&mut f, if i % 2 == 1 { GL_LINES } else { GL_QUADS }, 0);
+        }
+        assert!(f.holds_closed_primitive());
+        prim(&mut f, GL_LINES, 0);
+        assert!(!f.holds_closed_primitive());
+        assert!(!prim(&mut f, GL_LINES, 2));
+    }
+
+    #[test]
+    fn a_new_attribute_draws_the_buffer() {
+        let mut f = ImmediateFormat::default();
+        let mut c = [1.0; 4];
+        f.begin(GL_QUADS);
+        f.color(&mut c, 3, C3);
+        for _ in 0..4 {
+            f.vertex();
+        }
+        f.end();
+        f.color(&mut c, 3, C3);
+        assert!(f.holds_closed_primitive(), "same size: nothing changes");
+        f.color(&mut c, 4, C4);
+        assert!(!f.holds_closed_primitive());
+        assert!(!prim(&mut f, GL_QUADS, 4));
     }
 }

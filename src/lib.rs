@@ -11,6 +11,8 @@
 pub mod context;
 pub mod enums;
 pub mod ffi;
+#[doc(hidden)]
+pub mod fuzzing;
 pub mod pipeline;
 pub mod raster;
 pub mod state;

@@ -26,7 +26,8 @@ fn compile(source: &Path, output: &Path, ours: bool) -> Result<(), String> {
     } else {
         command.arg("-fsyntax-only").arg(source);
     }
-    command.arg("-lm");
+    // extreme_input.c runs a second thread.
+    command.arg("-lm").arg("-lpthread");
     let result = command
         .output()
         .map_err(|e| format!("cannot run cc: {e}"))?;

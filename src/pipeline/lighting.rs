@@ -137,10 +137,30 @@ fn rsq(x: f32) -> f32 {
     1.0 / x.abs().sqrt()
 }
 
-/// The vertex program's normalisation: v * rsq(v·v), no zero check.
+/// Flush a denormal to a zero of the same sign: llvmpipe runs its vertex code with the
+/// x86 flush-to-zero and denormals-are-zero modes on, which decides whether a tiny vector
+/// normalises (length 1e-20: n·n = 1e-40 is denormal, so 0, and rsq gives inf).
+#[inline(always)]
+fn ftz(x: f32) -> f32 {
+    if x.abs() < f32::MIN_POSITIVE {
+        f32::from_bits(x.to_bits() & 0x8000_0000)
+    } else {
+        x
+    }
+}
+
+/// v·v with flush-to-zero on the inputs, each square and each partial sum.
+#[inline(always)]
+fn dot_self_ftz(v: [f32; 3]) -> f32 {
+    let [x, y, z] = [ftz(v[0]), ftz(v[1]), ftz(v[2])];
+    ftz(ftz(ftz(x * x) + ftz(y * y)) + ftz(z * z))
+}
+
+/// The vertex program's normalisation: v * rsq(v·v), no zero check, denormals flushed.
 #[inline(always)]
 fn normalize_gpu(v: [f32; 3]) -> [f32; 3] {
-    scale3(v, rsq(dot3(v, v)))
+    let v = [ftz(v[0]), ftz(v[1]), ftz(v[2])];
+    scale3(v, rsq(dot_self_ftz(v)))
 }
 
 /// Mesa's CPU NORMALIZE_3FV: unchanged when the length is zero.
@@ -153,11 +173,16 @@ fn normalize_cpu(v: [f32; 3]) -> [f32; 3] {
     }
 }
 
-/// Output clamp to [0, 1]; -0 and NaN become +0 so equal colours have equal bits.
+/// Output clamp to [0, 1]; -0 becomes +0 so equal colours have equal bits. NaN becomes 1:
+/// llvmpipe's lit colours saturate NaN to 1 (measured on OSMesa: a NaN emission or a NaN
+/// attenuation gives 255 in every channel concerned, alpha included), while unlit colours
+/// take NaN to 0.
 #[inline(always)]
 fn clamp01(c: f32) -> f32 {
     if c > 0.0 {
         if c < 1.0 { c } else { 1.0 }
+    } else if c.is_nan() {
+        1.0
     } else {
         0.0
     }
@@ -285,7 +310,14 @@ fn normal_matrix(m: &[f32; 16]) -> NormalMatrix {
     let sq = |x: f32| x * x;
     let tol = sq(1e-6);
     if affine && off_diagonal_zero {
-        // Identity, translation or axis scale: the reciprocal diagonal.
+        // Identity, translation or axis scale: the reciprocal diagonal. A zero on the
+        // diagonal makes Mesa's inversion fail, and a failed inversion leaves the identity.
+        if at(0, 0) == 0.0 || at(1, 1) == 0.0 || at(2, 2) == 0.0 {
+            return NormalMatrix {
+                inverse: identity3(),
+                length_preserving: false,
+            };
+        }
         for i in 0..3 {
             let d = at(i, i);
             inverse[i * 3 + i] = if d == 1.0 { 1.0 } else { 1.0 / d };
@@ -372,7 +404,15 @@ fn normal_matrix(m: &[f32; 16]) -> NormalMatrix {
     }
     // Projective modelview (rare): a plain f32 4x4 inverse. Mesa uses Gaussian elimination
     // here, so the last bits may differ.
-    let inv = glam::Mat4::from_cols_array(m).inverse().to_cols_array();
+    let mat = glam::Mat4::from_cols_array(m);
+    let inv = mat.inverse().to_cols_array();
+    // A singular (or non-finite) matrix: Mesa's inversion fails and leaves the identity.
+    if mat.determinant() == 0.0 || !inv.iter().all(|x| x.is_finite()) {
+        return NormalMatrix {
+            inverse: identity3(),
+            length_preserving: false,
+        };
+    }
     for c in 0..3 {
         for r in 0..3 {
             inverse[c * 3 + r] = inv[c * 4 + r];
@@ -736,7 +776,8 @@ fn shade<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool, const SPECIALIS
                 light.vp_or_position
             } else {
                 let v = sub3(light.vp_or_position, eye);
-                let r = rsq(dot3(v, v));
+                let v = [ftz(v[0]), ftz(v[1]), ftz(v[2])];
+                let r = rsq(dot_self_ftz(v));
                 if light.distance_attenuation {
                     let d = 1.0 / r;
                     // Mesa builds (r·(1/r), d, d²) for the dot with (kc, kl, kq).
@@ -748,8 +789,13 @@ fn shade<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool, const SPECIALIS
             };
             if light.spot {
                 let s = dot3([-vp[0], -vp[1], -vp[2]], light.spot_direction);
-                let inside = if light.cos_cutoff < s { 1.0 } else { 0.0 };
-                let spot = inside * pow_llvmpipe(s.abs(), light.spot_exponent);
+                // A select, not 0 × pow: llvmpipe's compiled SLT·POW leaves 0 outside the
+                // cone even when the dot is NaN (a light exactly on the vertex).
+                let spot = if light.cos_cutoff < s {
+                    pow_llvmpipe(s.abs(), light.spot_exponent)
+                } else {
+                    0.0
+                };
                 att = Some(match att {
                     Some(distance) => distance * spot,
                     None => spot,

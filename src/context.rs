@@ -5,6 +5,9 @@
 use crate::pipeline::{self, ObjVertex, Primitive};
 use crate::raster::Framebuffer;
 use crate::state::State;
+use crate::state::arrays::{ClientArrays, ClientAttribEntry};
+use crate::state::attrib_stack::AttribEntry;
+use crate::state::display_list::DisplayLists;
 use crate::state::lighting::{Material, MaterialChange};
 use crate::state::vertex_attrib::{self, ImmediateFormat};
 use crate::types::GLenum;
@@ -65,6 +68,12 @@ pub struct Context {
     pub rendered: bool,
     /// Mesa's immediate-mode vertex format, which decides what glColor3f does to alpha.
     pub immediate: ImmediateFormat,
+    /// Display lists and the list being compiled.
+    pub lists: DisplayLists,
+    /// Client vertex arrays.
+    pub arrays: ClientArrays,
+    pub client_attrib_stack: Vec<ClientAttribEntry>,
+    pub attrib_stack: Vec<AttribEntry>,
 }
 
 impl Context {
@@ -86,6 +95,10 @@ impl Context {
             },
             rendered: false,
             immediate: ImmediateFormat::default(),
+            lists: DisplayLists::default(),
+            arrays: ClientArrays::default(),
+            client_attrib_stack: Vec::new(),
+            attrib_stack: Vec::new(),
         }
     }
 

@@ -29,35 +29,39 @@
 #define GL_FALSE 0
 #define GL_TRUE 1
 
-typedef unsigned int GLenum;
-
-typedef unsigned char GLboolean;
-
 typedef int GLint;
 
-typedef float GLfloat;
-
-typedef double GLdouble;
-
-typedef unsigned char GLubyte;
+typedef unsigned int GLenum;
 
 typedef int GLsizei;
 
-typedef double GLclampd;
-
-typedef float GLclampf;
-
-typedef unsigned int GLbitfield;
+typedef void GLvoid;
 
 typedef unsigned int GLuint;
 
-typedef void GLvoid;
+typedef unsigned int GLbitfield;
+
+typedef float GLfloat;
+
+typedef float GLclampf;
+
+typedef double GLdouble;
+
+typedef unsigned short GLushort;
+
+typedef unsigned char GLubyte;
+
+typedef unsigned char GLboolean;
+
+typedef double GLclampd;
 
 typedef short GLshort;
 
 typedef signed char GLbyte;
 
-typedef unsigned short GLushort;
+typedef long GLsizeiptr;
+
+typedef long GLintptr;
 
 #define GL_BYTE 0x1400
 #define GL_UNSIGNED_BYTE 0x1401
@@ -927,6 +931,92 @@ typedef unsigned short GLushort;
 extern "C" {
 #endif // __cplusplus
 
+void glVertexPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glNormalPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glTexCoordPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glEdgeFlagPointer(GLsizei stride, const GLvoid *ptr);
+
+void glIndexPointer(GLenum type_, GLsizei stride, const GLvoid *ptr);
+
+void glEnableClientState(GLenum cap);
+
+void glDisableClientState(GLenum cap);
+
+void glArrayElement(GLint i);
+
+void glDrawArrays(GLenum mode, GLint first, GLsizei count);
+
+void glDrawElements(GLenum mode, GLsizei count, GLenum type_, const GLvoid *indices);
+
+void glDrawRangeElements(GLenum mode,
+                         GLuint start,
+                         GLuint end,
+                         GLsizei count,
+                         GLenum type_,
+                         const GLvoid *indices);
+
+void glMultiDrawArrays(GLenum mode, const GLint *first, const GLsizei *count, GLsizei primcount);
+
+void glMultiDrawElements(GLenum mode,
+                         const GLsizei *count,
+                         GLenum type_,
+                         const GLvoid *const *indices,
+                         GLsizei primcount);
+
+void glInterleavedArrays(GLenum format, GLsizei stride, const GLvoid *pointer);
+
+void glGetPointerv(GLenum pname, GLvoid **params);
+
+void glPushClientAttrib(GLbitfield mask);
+
+void glPopClientAttrib(void);
+
+void glFogf(GLenum pname, GLfloat param);
+
+void glFogi(GLenum pname, GLint param);
+
+void glFogfv(GLenum pname, const GLfloat *params);
+
+void glFogiv(GLenum pname, const GLint *params);
+
+void glAlphaFunc(GLenum func, GLclampf ref_);
+
+void glBlendFunc(GLenum sfactor, GLenum dfactor);
+
+void glBlendFuncSeparate(GLenum sfactorRGB,
+                         GLenum dfactorRGB,
+                         GLenum sfactorAlpha,
+                         GLenum dfactorAlpha);
+
+void glBlendColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha);
+
+void glBlendEquation(GLenum mode);
+
+void glBlendEquationSeparate(GLenum modeRGB, GLenum modeAlpha);
+
+void glStencilFunc(GLenum func, GLint ref_, GLuint mask);
+
+void glStencilOp(GLenum fail, GLenum zfail, GLenum zpass);
+
+void glLogicOp(GLenum opcode);
+
+void glPolygonOffset(GLfloat factor, GLfloat units);
+
+void glClipPlane(GLenum plane, const GLdouble *equation);
+
+void glGetClipPlane(GLenum plane, GLdouble *equation);
+
+void glLineStipple(GLint factor, GLushort pattern);
+
+void glPolygonStipple(const GLubyte *mask);
+
+void glGetPolygonStipple(GLubyte *mask);
+
 void glEnable(GLenum cap);
 
 void glDisable(GLenum cap);
@@ -1084,6 +1174,814 @@ void glGetMaterialfv(GLenum face, GLenum pname, GLfloat *params);
 void glGetMaterialiv(GLenum face, GLenum pname, GLint *params);
 
 void glColorMaterial(GLenum face, GLenum mode);
+
+void glNewList(GLuint list, GLenum mode);
+
+void glEndList(void);
+
+void glCallList(GLuint list);
+
+void glCallLists(GLsizei n, GLenum type_, const GLvoid *lists);
+
+GLuint glGenLists(GLsizei range);
+
+void glDeleteLists(GLuint list, GLsizei range);
+
+GLboolean glIsList(GLuint list);
+
+void glListBase(GLuint base);
+
+void glPushAttrib(GLbitfield mask);
+
+void glPopAttrib(void);
+
+void glDrawBuffer(GLenum mode);
+
+void glReadBuffer(GLenum mode);
+
+GLint glRenderMode(GLenum mode);
+
+GLboolean glIsTexture(GLuint texture);
+
+void glPassThrough(GLfloat token);
+
+void glInitNames(void);
+
+void glLoadName(GLuint name);
+
+void glPushName(GLuint name);
+
+void glPopName(void);
+
+void glActiveTexture(GLenum texture);
+
+void glClientActiveTexture(GLenum texture);
+
+GLboolean glIsQuery(GLuint id);
+
+GLboolean glIsBuffer(GLuint buffer);
+
+void glEdgeFlag(GLboolean flag);
+
+void glEdgeFlagv(const GLboolean *flag);
+
+void glIndexd(GLdouble c);
+
+void glIndexf(GLfloat c);
+
+void glIndexi(GLint c);
+
+void glIndexs(GLshort c);
+
+void glIndexub(GLubyte c);
+
+void glIndexdv(const GLdouble *c);
+
+void glIndexfv(const GLfloat *c);
+
+void glIndexiv(const GLint *c);
+
+void glIndexsv(const GLshort *c);
+
+void glIndexubv(const GLubyte *c);
+
+void glTexCoord1d(GLdouble s);
+
+void glTexCoord1f(GLfloat s);
+
+void glTexCoord1i(GLint s);
+
+void glTexCoord1s(GLshort s);
+
+void glTexCoord2d(GLdouble s, GLdouble t);
+
+void glTexCoord2f(GLfloat s, GLfloat t);
+
+void glTexCoord2i(GLint s, GLint t);
+
+void glTexCoord2s(GLshort s, GLshort t);
+
+void glTexCoord3d(GLdouble s, GLdouble t, GLdouble r);
+
+void glTexCoord3f(GLfloat s, GLfloat t, GLfloat r);
+
+void glTexCoord3i(GLint s, GLint t, GLint r);
+
+void glTexCoord3s(GLshort s, GLshort t, GLshort r);
+
+void glTexCoord4d(GLdouble s, GLdouble t, GLdouble r, GLdouble q);
+
+void glTexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+
+void glTexCoord4i(GLint s, GLint t, GLint r, GLint q);
+
+void glTexCoord4s(GLshort s, GLshort t, GLshort r, GLshort q);
+
+void glTexCoord1dv(const GLdouble *v);
+
+void glTexCoord1fv(const GLfloat *v);
+
+void glTexCoord1iv(const GLint *v);
+
+void glTexCoord1sv(const GLshort *v);
+
+void glTexCoord2dv(const GLdouble *v);
+
+void glTexCoord2fv(const GLfloat *v);
+
+void glTexCoord2iv(const GLint *v);
+
+void glTexCoord2sv(const GLshort *v);
+
+void glTexCoord3dv(const GLdouble *v);
+
+void glTexCoord3fv(const GLfloat *v);
+
+void glTexCoord3iv(const GLint *v);
+
+void glTexCoord3sv(const GLshort *v);
+
+void glTexCoord4dv(const GLdouble *v);
+
+void glTexCoord4fv(const GLfloat *v);
+
+void glTexCoord4iv(const GLint *v);
+
+void glTexCoord4sv(const GLshort *v);
+
+void glMultiTexCoord1d(GLenum target, GLdouble s);
+
+void glMultiTexCoord1dv(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord1f(GLenum target, GLfloat s);
+
+void glMultiTexCoord1fv(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord1i(GLenum target, GLint s);
+
+void glMultiTexCoord1iv(GLenum target, const GLint *v);
+
+void glMultiTexCoord1s(GLenum target, GLshort s);
+
+void glMultiTexCoord1sv(GLenum target, const GLshort *v);
+
+void glMultiTexCoord2d(GLenum target, GLdouble s, GLdouble t);
+
+void glMultiTexCoord2dv(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord2f(GLenum target, GLfloat s, GLfloat t);
+
+void glMultiTexCoord2fv(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord2i(GLenum target, GLint s, GLint t);
+
+void glMultiTexCoord2iv(GLenum target, const GLint *v);
+
+void glMultiTexCoord2s(GLenum target, GLshort s, GLshort t);
+
+void glMultiTexCoord2sv(GLenum target, const GLshort *v);
+
+void glMultiTexCoord3d(GLenum target, GLdouble s, GLdouble t, GLdouble r);
+
+void glMultiTexCoord3dv(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord3f(GLenum target, GLfloat s, GLfloat t, GLfloat r);
+
+void glMultiTexCoord3fv(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord3i(GLenum target, GLint s, GLint t, GLint r);
+
+void glMultiTexCoord3iv(GLenum target, const GLint *v);
+
+void glMultiTexCoord3s(GLenum target, GLshort s, GLshort t, GLshort r);
+
+void glMultiTexCoord3sv(GLenum target, const GLshort *v);
+
+void glMultiTexCoord4d(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLdouble q);
+
+void glMultiTexCoord4dv(GLenum target, const GLdouble *v);
+
+void glMultiTexCoord4f(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q);
+
+void glMultiTexCoord4fv(GLenum target, const GLfloat *v);
+
+void glMultiTexCoord4i(GLenum target, GLint s, GLint t, GLint r, GLint q);
+
+void glMultiTexCoord4iv(GLenum target, const GLint *v);
+
+void glMultiTexCoord4s(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q);
+
+void glMultiTexCoord4sv(GLenum target, const GLshort *v);
+
+void glFogCoordf(GLfloat coord);
+
+void glFogCoordfv(const GLfloat *coord);
+
+void glFogCoordd(GLdouble coord);
+
+void glFogCoorddv(const GLdouble *coord);
+
+void glSecondaryColor3b(GLbyte red, GLbyte green, GLbyte blue);
+
+void glSecondaryColor3bv(const GLbyte *v);
+
+void glSecondaryColor3d(GLdouble red, GLdouble green, GLdouble blue);
+
+void glSecondaryColor3dv(const GLdouble *v);
+
+void glSecondaryColor3f(GLfloat red, GLfloat green, GLfloat blue);
+
+void glSecondaryColor3fv(const GLfloat *v);
+
+void glSecondaryColor3i(GLint red, GLint green, GLint blue);
+
+void glSecondaryColor3iv(const GLint *v);
+
+void glSecondaryColor3s(GLshort red, GLshort green, GLshort blue);
+
+void glSecondaryColor3sv(const GLshort *v);
+
+void glSecondaryColor3ub(GLubyte red, GLubyte green, GLubyte blue);
+
+void glSecondaryColor3ubv(const GLubyte *v);
+
+void glSecondaryColor3ui(GLuint red, GLuint green, GLuint blue);
+
+void glSecondaryColor3uiv(const GLuint *v);
+
+void glSecondaryColor3us(GLushort red, GLushort green, GLushort blue);
+
+void glSecondaryColor3usv(const GLushort *v);
+
+void glClearIndex(GLfloat c);
+
+void glIndexMask(GLuint mask);
+
+void glClearAccum(GLfloat red, GLfloat green, GLfloat blue, GLfloat alpha);
+
+void glFogCoordPointer(GLenum type_, GLsizei stride, const GLvoid *pointer);
+
+void glSecondaryColorPointer(GLint size, GLenum type_, GLsizei stride, const GLvoid *pointer);
+
+void glAccum(GLenum op, GLfloat value);
+
+void glRasterPos2d(GLdouble x, GLdouble y);
+
+void glRasterPos2f(GLfloat x, GLfloat y);
+
+void glRasterPos2i(GLint x, GLint y);
+
+void glRasterPos2s(GLshort x, GLshort y);
+
+void glRasterPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+void glRasterPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+void glRasterPos3i(GLint x, GLint y, GLint z);
+
+void glRasterPos3s(GLshort x, GLshort y, GLshort z);
+
+void glRasterPos4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w);
+
+void glRasterPos4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w);
+
+void glRasterPos4i(GLint x, GLint y, GLint z, GLint w);
+
+void glRasterPos4s(GLshort x, GLshort y, GLshort z, GLshort w);
+
+void glRasterPos2dv(const GLdouble *v);
+
+void glRasterPos2fv(const GLfloat *v);
+
+void glRasterPos2iv(const GLint *v);
+
+void glRasterPos2sv(const GLshort *v);
+
+void glRasterPos3dv(const GLdouble *v);
+
+void glRasterPos3fv(const GLfloat *v);
+
+void glRasterPos3iv(const GLint *v);
+
+void glRasterPos3sv(const GLshort *v);
+
+void glRasterPos4dv(const GLdouble *v);
+
+void glRasterPos4fv(const GLfloat *v);
+
+void glRasterPos4iv(const GLint *v);
+
+void glRasterPos4sv(const GLshort *v);
+
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor);
+
+void glPixelTransferf(GLenum pname, GLfloat param);
+
+void glPixelTransferi(GLenum pname, GLint param);
+
+void glPixelMapfv(GLenum map, GLsizei mapsize, const GLfloat *values);
+
+void glPixelMapuiv(GLenum map, GLsizei mapsize, const GLuint *values);
+
+void glPixelMapusv(GLenum map, GLsizei mapsize, const GLushort *values);
+
+void glGetPixelMapfv(GLenum map, GLfloat *values);
+
+void glGetPixelMapuiv(GLenum map, GLuint *values);
+
+void glGetPixelMapusv(GLenum map, GLushort *values);
+
+void glBitmap(GLsizei width,
+              GLsizei height,
+              GLfloat xorig,
+              GLfloat yorig,
+              GLfloat xmove,
+              GLfloat ymove,
+              const GLubyte *bitmap);
+
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type_, const GLvoid *pixels);
+
+void glCopyPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum type_);
+
+void glTexGend(GLenum coord, GLenum pname, GLdouble param);
+
+void glTexGenf(GLenum coord, GLenum pname, GLfloat param);
+
+void glTexGeni(GLenum coord, GLenum pname, GLint param);
+
+void glTexGendv(GLenum coord, GLenum pname, const GLdouble *params);
+
+void glTexGenfv(GLenum coord, GLenum pname, const GLfloat *params);
+
+void glTexGeniv(GLenum coord, GLenum pname, const GLint *params);
+
+void glGetTexGendv(GLenum coord, GLenum pname, GLdouble *params);
+
+void glGetTexGenfv(GLenum coord, GLenum pname, GLfloat *params);
+
+void glGetTexGeniv(GLenum coord, GLenum pname, GLint *params);
+
+void glTexEnvf(GLenum target, GLenum pname, GLfloat param);
+
+void glTexEnvi(GLenum target, GLenum pname, GLint param);
+
+void glTexEnvfv(GLenum target, GLenum pname, const GLfloat *params);
+
+void glTexEnviv(GLenum target, GLenum pname, const GLint *params);
+
+void glGetTexEnvfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetTexEnviv(GLenum target, GLenum pname, GLint *params);
+
+void glTexParameterf(GLenum target, GLenum pname, GLfloat param);
+
+void glTexParameteri(GLenum target, GLenum pname, GLint param);
+
+void glTexParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+
+void glTexParameteriv(GLenum target, GLenum pname, const GLint *params);
+
+void glGetTexParameterfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetTexParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glGetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat *params);
+
+void glGetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint *params);
+
+void glTexImage1D(GLenum target,
+                  GLint level,
+                  GLint internalFormat,
+                  GLsizei width,
+                  GLint border,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *pixels);
+
+void glTexImage2D(GLenum target,
+                  GLint level,
+                  GLint internalFormat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLint border,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *pixels);
+
+void glGetTexImage(GLenum target, GLint level, GLenum format, GLenum type_, GLvoid *pixels);
+
+void glGenTextures(GLsizei n, GLuint *textures);
+
+void glDeleteTextures(GLsizei n, const GLuint *textures);
+
+void glBindTexture(GLenum target, GLuint texture);
+
+void glPrioritizeTextures(GLsizei n, const GLuint *textures, const GLclampf *priorities);
+
+GLboolean glAreTexturesResident(GLsizei n, const GLuint *textures, GLboolean *residences);
+
+void glTexSubImage1D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLsizei width,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glTexSubImage2D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glCopyTexImage1D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLint border);
+
+void glCopyTexImage2D(GLenum target,
+                      GLint level,
+                      GLenum internalformat,
+                      GLint x,
+                      GLint y,
+                      GLsizei width,
+                      GLsizei height,
+                      GLint border);
+
+void glCopyTexSubImage1D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width);
+
+void glCopyTexSubImage2D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
+void glMap1d(GLenum target,
+             GLdouble u1,
+             GLdouble u2,
+             GLint stride,
+             GLint order,
+             const GLdouble *points);
+
+void glMap1f(GLenum target,
+             GLfloat u1,
+             GLfloat u2,
+             GLint stride,
+             GLint order,
+             const GLfloat *points);
+
+void glMap2d(GLenum target,
+             GLdouble u1,
+             GLdouble u2,
+             GLint ustride,
+             GLint uorder,
+             GLdouble v1,
+             GLdouble v2,
+             GLint vstride,
+             GLint vorder,
+             const GLdouble *points);
+
+void glMap2f(GLenum target,
+             GLfloat u1,
+             GLfloat u2,
+             GLint ustride,
+             GLint uorder,
+             GLfloat v1,
+             GLfloat v2,
+             GLint vstride,
+             GLint vorder,
+             const GLfloat *points);
+
+void glGetMapdv(GLenum target, GLenum query, GLdouble *v);
+
+void glGetMapfv(GLenum target, GLenum query, GLfloat *v);
+
+void glGetMapiv(GLenum target, GLenum query, GLint *v);
+
+void glEvalCoord1d(GLdouble u);
+
+void glEvalCoord1f(GLfloat u);
+
+void glEvalCoord1dv(const GLdouble *u);
+
+void glEvalCoord1fv(const GLfloat *u);
+
+void glEvalCoord2d(GLdouble u, GLdouble v);
+
+void glEvalCoord2f(GLfloat u, GLfloat v);
+
+void glEvalCoord2dv(const GLdouble *u);
+
+void glEvalCoord2fv(const GLfloat *u);
+
+void glMapGrid1d(GLint un, GLdouble u1, GLdouble u2);
+
+void glMapGrid1f(GLint un, GLfloat u1, GLfloat u2);
+
+void glMapGrid2d(GLint un, GLdouble u1, GLdouble u2, GLint vn, GLdouble v1, GLdouble v2);
+
+void glMapGrid2f(GLint un, GLfloat u1, GLfloat u2, GLint vn, GLfloat v1, GLfloat v2);
+
+void glEvalPoint1(GLint i);
+
+void glEvalPoint2(GLint i, GLint j);
+
+void glEvalMesh1(GLenum mode, GLint i1, GLint i2);
+
+void glEvalMesh2(GLenum mode, GLint i1, GLint i2, GLint j1, GLint j2);
+
+void glFeedbackBuffer(GLsizei size, GLenum type_, GLfloat *buffer);
+
+void glSelectBuffer(GLsizei size, GLuint *buffer);
+
+void glTexImage3D(GLenum target,
+                  GLint level,
+                  GLint internalFormat,
+                  GLsizei width,
+                  GLsizei height,
+                  GLsizei depth,
+                  GLint border,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *pixels);
+
+void glTexSubImage3D(GLenum target,
+                     GLint level,
+                     GLint xoffset,
+                     GLint yoffset,
+                     GLint zoffset,
+                     GLsizei width,
+                     GLsizei height,
+                     GLsizei depth,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *pixels);
+
+void glCopyTexSubImage3D(GLenum target,
+                         GLint level,
+                         GLint xoffset,
+                         GLint yoffset,
+                         GLint zoffset,
+                         GLint x,
+                         GLint y,
+                         GLsizei width,
+                         GLsizei height);
+
+void glColorTable(GLenum target,
+                  GLenum internalformat,
+                  GLsizei width,
+                  GLenum format,
+                  GLenum type_,
+                  const GLvoid *table);
+
+void glColorSubTable(GLenum target,
+                     GLsizei start,
+                     GLsizei count,
+                     GLenum format,
+                     GLenum type_,
+                     const GLvoid *data);
+
+void glColorTableParameteriv(GLenum target, GLenum pname, const GLint *params);
+
+void glColorTableParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+
+void glCopyColorSubTable(GLenum target, GLsizei start, GLint x, GLint y, GLsizei width);
+
+void glCopyColorTable(GLenum target, GLenum internalformat, GLint x, GLint y, GLsizei width);
+
+void glGetColorTable(GLenum target, GLenum format, GLenum type_, GLvoid *table);
+
+void glGetColorTableParameterfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetColorTableParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glHistogram(GLenum target, GLsizei width, GLenum internalformat, GLboolean sink);
+
+void glResetHistogram(GLenum target);
+
+void glGetHistogram(GLenum target, GLboolean reset, GLenum format, GLenum type_, GLvoid *values);
+
+void glGetHistogramParameterfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetHistogramParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glMinmax(GLenum target, GLenum internalformat, GLboolean sink);
+
+void glResetMinmax(GLenum target);
+
+void glGetMinmax(GLenum target, GLboolean reset, GLenum format, GLenum types, GLvoid *values);
+
+void glGetMinmaxParameterfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetMinmaxParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glConvolutionFilter1D(GLenum target,
+                           GLenum internalformat,
+                           GLsizei width,
+                           GLenum format,
+                           GLenum type_,
+                           const GLvoid *image);
+
+void glConvolutionFilter2D(GLenum target,
+                           GLenum internalformat,
+                           GLsizei width,
+                           GLsizei height,
+                           GLenum format,
+                           GLenum type_,
+                           const GLvoid *image);
+
+void glConvolutionParameterf(GLenum target, GLenum pname, GLfloat params);
+
+void glConvolutionParameterfv(GLenum target, GLenum pname, const GLfloat *params);
+
+void glConvolutionParameteri(GLenum target, GLenum pname, GLint params);
+
+void glConvolutionParameteriv(GLenum target, GLenum pname, const GLint *params);
+
+void glCopyConvolutionFilter1D(GLenum target,
+                               GLenum internalformat,
+                               GLint x,
+                               GLint y,
+                               GLsizei width);
+
+void glCopyConvolutionFilter2D(GLenum target,
+                               GLenum internalformat,
+                               GLint x,
+                               GLint y,
+                               GLsizei width,
+                               GLsizei height);
+
+void glGetConvolutionFilter(GLenum target, GLenum format, GLenum type_, GLvoid *image);
+
+void glGetConvolutionParameterfv(GLenum target, GLenum pname, GLfloat *params);
+
+void glGetConvolutionParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glSeparableFilter2D(GLenum target,
+                         GLenum internalformat,
+                         GLsizei width,
+                         GLsizei height,
+                         GLenum format,
+                         GLenum type_,
+                         const GLvoid *row,
+                         const GLvoid *column);
+
+void glGetSeparableFilter(GLenum target,
+                          GLenum format,
+                          GLenum type_,
+                          GLvoid *row,
+                          GLvoid *column,
+                          GLvoid *span);
+
+void glCompressedTexImage1D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLint border,
+                            GLsizei imageSize,
+                            const GLvoid *data);
+
+void glCompressedTexImage2D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLsizei height,
+                            GLint border,
+                            GLsizei imageSize,
+                            const GLvoid *data);
+
+void glCompressedTexImage3D(GLenum target,
+                            GLint level,
+                            GLenum internalformat,
+                            GLsizei width,
+                            GLsizei height,
+                            GLsizei depth,
+                            GLint border,
+                            GLsizei imageSize,
+                            const GLvoid *data);
+
+void glCompressedTexSubImage1D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLsizei width,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const GLvoid *data);
+
+void glCompressedTexSubImage2D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLint yoffset,
+                               GLsizei width,
+                               GLsizei height,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const GLvoid *data);
+
+void glCompressedTexSubImage3D(GLenum target,
+                               GLint level,
+                               GLint xoffset,
+                               GLint yoffset,
+                               GLint zoffset,
+                               GLsizei width,
+                               GLsizei height,
+                               GLsizei depth,
+                               GLenum format,
+                               GLsizei imageSize,
+                               const GLvoid *data);
+
+void glGetCompressedTexImage(GLenum target, GLint lod, GLvoid *img);
+
+void glSampleCoverage(GLclampf value, GLboolean invert);
+
+void glPointParameterf(GLenum pname, GLfloat param);
+
+void glPointParameterfv(GLenum pname, const GLfloat *params);
+
+void glPointParameteri(GLenum pname, GLint param);
+
+void glPointParameteriv(GLenum pname, const GLint *params);
+
+void glWindowPos2d(GLdouble x, GLdouble y);
+
+void glWindowPos2dv(const GLdouble *v);
+
+void glWindowPos2f(GLfloat x, GLfloat y);
+
+void glWindowPos2fv(const GLfloat *v);
+
+void glWindowPos2i(GLint x, GLint y);
+
+void glWindowPos2iv(const GLint *v);
+
+void glWindowPos2s(GLshort x, GLshort y);
+
+void glWindowPos2sv(const GLshort *v);
+
+void glWindowPos3d(GLdouble x, GLdouble y, GLdouble z);
+
+void glWindowPos3dv(const GLdouble *v);
+
+void glWindowPos3f(GLfloat x, GLfloat y, GLfloat z);
+
+void glWindowPos3fv(const GLfloat *v);
+
+void glWindowPos3i(GLint x, GLint y, GLint z);
+
+void glWindowPos3iv(const GLint *v);
+
+void glWindowPos3s(GLshort x, GLshort y, GLshort z);
+
+void glWindowPos3sv(const GLshort *v);
+
+void glGenQueries(GLsizei n, GLuint *ids);
+
+void glDeleteQueries(GLsizei n, const GLuint *ids);
+
+void glBeginQuery(GLenum target, GLuint id);
+
+void glEndQuery(GLenum target);
+
+void glGetQueryiv(GLenum target, GLenum pname, GLint *params);
+
+void glGetQueryObjectiv(GLuint id, GLenum pname, GLint *params);
+
+void glGetQueryObjectuiv(GLuint id, GLenum pname, GLuint *params);
+
+void glBindBuffer(GLenum target, GLuint buffer);
+
+void glDeleteBuffers(GLsizei n, const GLuint *buffers);
+
+void glGenBuffers(GLsizei n, GLuint *buffers);
+
+void glBufferData(GLenum target, GLsizeiptr size, const GLvoid *data, GLenum usage);
+
+void glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const GLvoid *data);
+
+void glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, GLvoid *data);
+
+GLvoid *glMapBuffer(GLenum target, GLenum access);
+
+GLboolean glUnmapBuffer(GLenum target);
+
+void glGetBufferParameteriv(GLenum target, GLenum pname, GLint *params);
+
+void glGetBufferPointerv(GLenum target, GLenum pname, GLvoid **params);
 
 void glVertex2s(GLshort x, GLshort y);
 

@@ -2,9 +2,10 @@
 //! glGet*, glReadPixels. Each is a shim over a `Context` method.
 #![allow(non_snake_case)]
 
-use super::{read_params, with_context, with_context_value, write_params};
+use super::{read_params, submit, with_context, with_context_value, write_params};
 use crate::context::{Context, GlError, GlResult};
 use crate::enums::*;
+use crate::state::display_list::Command;
 use crate::state::get::GetValue;
 use crate::types::*;
 
@@ -15,13 +16,13 @@ fn boolean(b: GLboolean) -> bool {
 /// glEnable.
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnable(cap: GLenum) {
-    with_context(|ctx| ctx.set_enabled(cap, true))
+    submit(Command::Enable(cap))
 }
 
 /// glDisable.
 #[unsafe(no_mangle)]
 pub extern "C" fn glDisable(cap: GLenum) {
-    with_context(|ctx| ctx.set_enabled(cap, false))
+    submit(Command::Disable(cap))
 }
 
 /// glIsEnabled.
@@ -57,6 +58,17 @@ fn get_into<T: Copy>(
             | GL_EDGE_FLAG
     ) {
         ctx.immediate.flush_current();
+    }
+    if let Some(value) = ctx.list_value(pname) {
+        let value = GetValue::int(value);
+        // SAFETY: the caller provides room for the values of `pname`.
+        return unsafe { write_params(params, &convert(&value)) };
+    }
+    if let Some(values) = ctx.array_value(pname) {
+        ctx.outside_begin_end()?;
+        let value = GetValue::ints(&values);
+        // SAFETY: as above.
+        return unsafe { write_params(params, &convert(&value)) };
     }
     let value = ctx.get(pname)?;
     // SAFETY: the caller provides room for the values of `pname`.
@@ -122,7 +134,7 @@ pub extern "C" fn glGetString(name: GLenum) -> *const GLubyte {
 /// glHint.
 #[unsafe(no_mangle)]
 pub extern "C" fn glHint(target: GLenum, mode: GLenum) {
-    with_context(|ctx| ctx.hint(target, mode))
+    submit(Command::Hint(target, mode))
 }
 
 /// glFlush: copies to the OSMesa buffer if anything was rendered since the last copy.
@@ -161,67 +173,67 @@ pub extern "C" fn glPixelStoref(pname: GLenum, param: GLfloat) {
 /// glViewport.
 #[unsafe(no_mangle)]
 pub extern "C" fn glViewport(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    with_context(|ctx| ctx.viewport(x, y, width, height))
+    submit(Command::Viewport([x, y, width, height]))
 }
 
 /// glDepthRange.
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthRange(near_val: GLclampd, far_val: GLclampd) {
-    with_context(|ctx| ctx.depth_range(near_val, far_val))
+    submit(Command::DepthRange(near_val, far_val))
 }
 
 /// glClearColor.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    with_context(|ctx| ctx.clear_color(red, green, blue, alpha))
+    submit(Command::ClearColor([red, green, blue, alpha]))
 }
 
 /// glClearDepth.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearDepth(depth: GLclampd) {
-    with_context(|ctx| ctx.clear_depth(depth))
+    submit(Command::ClearDepth(depth))
 }
 
 /// glClearStencil.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClearStencil(s: GLint) {
-    with_context(|ctx| ctx.clear_stencil(s))
+    submit(Command::ClearStencil(s))
 }
 
 /// glClear.
 #[unsafe(no_mangle)]
 pub extern "C" fn glClear(mask: GLbitfield) {
-    with_context(|ctx| ctx.clear(mask))
+    submit(Command::Clear(mask))
 }
 
 /// glColorMask.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMask(red: GLboolean, green: GLboolean, blue: GLboolean, alpha: GLboolean) {
-    with_context(|ctx| ctx.color_mask([red, green, blue, alpha].map(boolean)))
+    submit(Command::ColorMask([red, green, blue, alpha].map(boolean)))
 }
 
 /// glDepthMask.
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthMask(flag: GLboolean) {
-    with_context(|ctx| ctx.depth_mask(boolean(flag)))
+    submit(Command::DepthMask(boolean(flag)))
 }
 
 /// glDepthFunc.
 #[unsafe(no_mangle)]
 pub extern "C" fn glDepthFunc(func: GLenum) {
-    with_context(|ctx| ctx.depth_func(func))
+    submit(Command::DepthFunc(func))
 }
 
 /// glStencilMask.
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilMask(mask: GLuint) {
-    with_context(|ctx| ctx.stencil_mask(mask))
+    submit(Command::StencilMask(mask))
 }
 
 /// glScissor.
 #[unsafe(no_mangle)]
 pub extern "C" fn glScissor(x: GLint, y: GLint, width: GLsizei, height: GLsizei) {
-    with_context(|ctx| ctx.scissor(x, y, width, height))
+    submit(Command::Scissor([x, y, width, height]))
 }
 
 /// glReadPixels.
@@ -258,13 +270,13 @@ pub unsafe extern "C" fn glReadPixels(
 /// glMatrixMode.
 #[unsafe(no_mangle)]
 pub extern "C" fn glMatrixMode(mode: GLenum) {
-    with_context(|ctx| ctx.matrix_mode(mode))
+    submit(Command::MatrixMode(mode))
 }
 
 /// glLoadIdentity.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLoadIdentity() {
-    with_context(|ctx| ctx.load_identity())
+    submit(Command::LoadIdentity)
 }
 
 /// Read a 4x4 matrix; `transpose` for the row-major glLoad/MultTransposeMatrix.
@@ -291,7 +303,7 @@ unsafe fn read_matrix<T: Copy + Default + Into<f64>>(
 /// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
-    with_context(|ctx| ctx.load_matrix(&unsafe { read_matrix(m, false) }?))
+    with_context(|ctx| ctx.submit(Command::LoadMatrix(unsafe { read_matrix(m, false) }?)))
 }
 
 /// glLoadMatrixd.
@@ -300,7 +312,7 @@ pub unsafe extern "C" fn glLoadMatrixf(m: *const GLfloat) {
 /// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
-    with_context(|ctx| ctx.load_matrix(&unsafe { read_matrix(m, false) }?))
+    with_context(|ctx| ctx.submit(Command::LoadMatrix(unsafe { read_matrix(m, false) }?)))
 }
 
 /// glMultMatrixf.
@@ -309,7 +321,7 @@ pub unsafe extern "C" fn glLoadMatrixd(m: *const GLdouble) {
 /// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
-    with_context(|ctx| ctx.mult_matrix(&unsafe { read_matrix(m, false) }?))
+    with_context(|ctx| ctx.submit(Command::MultMatrix(unsafe { read_matrix(m, false) }?)))
 }
 
 /// glMultMatrixd.
@@ -318,7 +330,7 @@ pub unsafe extern "C" fn glMultMatrixf(m: *const GLfloat) {
 /// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
-    with_context(|ctx| ctx.mult_matrix(&unsafe { read_matrix(m, false) }?))
+    with_context(|ctx| ctx.submit(Command::MultMatrix(unsafe { read_matrix(m, false) }?)))
 }
 
 /// glLoadTransposeMatrixf.
@@ -327,7 +339,7 @@ pub unsafe extern "C" fn glMultMatrixd(m: *const GLdouble) {
 /// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
-    with_context(|ctx| ctx.load_matrix(&unsafe { read_matrix(m, true) }?))
+    with_context(|ctx| ctx.submit(Command::LoadMatrix(unsafe { read_matrix(m, true) }?)))
 }
 
 /// glLoadTransposeMatrixd.
@@ -336,7 +348,7 @@ pub unsafe extern "C" fn glLoadTransposeMatrixf(m: *const GLfloat) {
 /// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
-    with_context(|ctx| ctx.load_matrix(&unsafe { read_matrix(m, true) }?))
+    with_context(|ctx| ctx.submit(Command::LoadMatrix(unsafe { read_matrix(m, true) }?)))
 }
 
 /// glMultTransposeMatrixf.
@@ -345,7 +357,7 @@ pub unsafe extern "C" fn glLoadTransposeMatrixd(m: *const GLdouble) {
 /// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
-    with_context(|ctx| ctx.mult_matrix(&unsafe { read_matrix(m, true) }?))
+    with_context(|ctx| ctx.submit(Command::MultMatrix(unsafe { read_matrix(m, true) }?)))
 }
 
 /// glMultTransposeMatrixd.
@@ -354,55 +366,60 @@ pub unsafe extern "C" fn glMultTransposeMatrixf(m: *const GLfloat) {
 /// `m` must be null or point to 16 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMultTransposeMatrixd(m: *const GLdouble) {
-    with_context(|ctx| ctx.mult_matrix(&unsafe { read_matrix(m, true) }?))
+    with_context(|ctx| ctx.submit(Command::MultMatrix(unsafe { read_matrix(m, true) }?)))
 }
 
 /// glPushMatrix.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPushMatrix() {
-    with_context(|ctx| ctx.push_matrix())
+    submit(Command::PushMatrix)
 }
 
 /// glPopMatrix.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopMatrix() {
-    with_context(|ctx| ctx.pop_matrix())
+    submit(Command::PopMatrix)
 }
 
 /// glTranslatef.
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslatef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_context(|ctx| ctx.translate(x, y, z))
+    submit(Command::Translate([x, y, z]))
 }
 
 /// glTranslated (converted to float, as Mesa does).
 #[unsafe(no_mangle)]
 pub extern "C" fn glTranslated(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_context(|ctx| ctx.translate(x as f32, y as f32, z as f32))
+    submit(Command::Translate([x as f32, y as f32, z as f32]))
 }
 
 /// glRotatef.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRotatef(angle: GLfloat, x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_context(|ctx| ctx.rotate(angle, x, y, z))
+    submit(Command::Rotate([angle, x, y, z]))
 }
 
 /// glRotated (converted to float, as Mesa does).
 #[unsafe(no_mangle)]
 pub extern "C" fn glRotated(angle: GLdouble, x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_context(|ctx| ctx.rotate(angle as f32, x as f32, y as f32, z as f32))
+    submit(Command::Rotate([
+        angle as f32,
+        x as f32,
+        y as f32,
+        z as f32,
+    ]))
 }
 
 /// glScalef.
 #[unsafe(no_mangle)]
 pub extern "C" fn glScalef(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_context(|ctx| ctx.scale(x, y, z))
+    submit(Command::Scale([x, y, z]))
 }
 
 /// glScaled (converted to float, as Mesa does).
 #[unsafe(no_mangle)]
 pub extern "C" fn glScaled(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_context(|ctx| ctx.scale(x as f32, y as f32, z as f32))
+    submit(Command::Scale([x as f32, y as f32, z as f32]))
 }
 
 /// glFrustum.
@@ -415,7 +432,9 @@ pub extern "C" fn glFrustum(
     near_val: GLdouble,
     far_val: GLdouble,
 ) {
-    with_context(|ctx| ctx.frustum(left, right, bottom, top, near_val, far_val))
+    submit(Command::Frustum([
+        left, right, bottom, top, near_val, far_val,
+    ]))
 }
 
 /// glOrtho.
@@ -428,53 +447,55 @@ pub extern "C" fn glOrtho(
     near_val: GLdouble,
     far_val: GLdouble,
 ) {
-    with_context(|ctx| ctx.ortho(left, right, bottom, top, near_val, far_val))
+    submit(Command::Ortho([
+        left, right, bottom, top, near_val, far_val,
+    ]))
 }
 
 /// glBegin.
 #[unsafe(no_mangle)]
 pub extern "C" fn glBegin(mode: GLenum) {
-    with_context(|ctx| ctx.begin(mode))
+    submit(Command::Begin(mode))
 }
 
 /// glEnd.
 #[unsafe(no_mangle)]
 pub extern "C" fn glEnd() {
-    with_context(|ctx| ctx.end())
+    submit(Command::End)
 }
 
 /// glFrontFace.
 #[unsafe(no_mangle)]
 pub extern "C" fn glFrontFace(mode: GLenum) {
-    with_context(|ctx| ctx.front_face(mode))
+    submit(Command::FrontFace(mode))
 }
 
 /// glCullFace.
 #[unsafe(no_mangle)]
 pub extern "C" fn glCullFace(mode: GLenum) {
-    with_context(|ctx| ctx.cull_face(mode))
+    submit(Command::CullFace(mode))
 }
 
 /// glPolygonMode.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPolygonMode(face: GLenum, mode: GLenum) {
-    with_context(|ctx| ctx.polygon_mode(face, mode))
+    submit(Command::PolygonMode(face, mode))
 }
 
 /// glShadeModel.
 #[unsafe(no_mangle)]
 pub extern "C" fn glShadeModel(mode: GLenum) {
-    with_context(|ctx| ctx.shade_model(mode))
+    submit(Command::ShadeModel(mode))
 }
 
 /// glLineWidth.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLineWidth(width: GLfloat) {
-    with_context(|ctx| ctx.line_width(width))
+    submit(Command::LineWidth(width))
 }
 
 /// glPointSize.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPointSize(size: GLfloat) {
-    with_context(|ctx| ctx.point_size(size))
+    submit(Command::PointSize(size))
 }

@@ -4,7 +4,8 @@
 //! safe `Context` method; scalar forms pass `[param, 0, 0, 0]` as Mesa does.
 
 use crate::context::GlError;
-use crate::ffi::{read_params, with_context, write_params};
+use crate::ffi::{read_params, submit, with_context, write_params};
+use crate::state::display_list::Command;
 use crate::state::lighting::{
     light_index, light_model_param_count, light_param_count, material_param_count,
 };
@@ -12,12 +13,12 @@ use crate::types::{GLenum, GLfloat, GLint};
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
-    with_context(|ctx| ctx.light(light, pname, &[param, 0.0, 0.0, 0.0]));
+    submit(Command::Light(light, pname, [param, 0.0, 0.0, 0.0]));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLighti(light: GLenum, pname: GLenum, param: GLint) {
-    with_context(|ctx| ctx.light_int(light, pname, &[param, 0, 0, 0]));
+    submit(Command::LightInt(light, pname, [param, 0, 0, 0]));
 }
 
 /// # Safety
@@ -31,7 +32,7 @@ pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const 
         // SAFETY: GL requires `params` to hold the pname's values.
         let values =
             unsafe { read_params::<GLfloat, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.light(light, pname, &values)
+        ctx.submit(Command::Light(light, pname, values))
     });
 }
 
@@ -46,7 +47,7 @@ pub unsafe extern "C" fn glLightiv(light: GLenum, pname: GLenum, params: *const 
         // SAFETY: as in glLightfv.
         let values =
             unsafe { read_params::<GLint, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.light_int(light, pname, &values)
+        ctx.submit(Command::LightInt(light, pname, values))
     });
 }
 
@@ -74,12 +75,12 @@ pub unsafe extern "C" fn glGetLightiv(light: GLenum, pname: GLenum, params: *mut
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModelf(pname: GLenum, param: GLfloat) {
-    with_context(|ctx| ctx.light_model(pname, &[param, 0.0, 0.0, 0.0]));
+    submit(Command::LightModel(pname, [param, 0.0, 0.0, 0.0]));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightModeli(pname: GLenum, param: GLint) {
-    with_context(|ctx| ctx.light_model_int(pname, &[param, 0, 0, 0]));
+    submit(Command::LightModelInt(pname, [param, 0, 0, 0]));
 }
 
 /// # Safety
@@ -92,7 +93,7 @@ pub unsafe extern "C" fn glLightModelfv(pname: GLenum, params: *const GLfloat) {
         // SAFETY: GL requires `params` to hold the pname's values.
         let values =
             unsafe { read_params::<GLfloat, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.light_model(pname, &values)
+        ctx.submit(Command::LightModel(pname, values))
     });
 }
 
@@ -106,18 +107,18 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
         // SAFETY: as in glLightModelfv.
         let values =
             unsafe { read_params::<GLint, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.light_model_int(pname, &values)
+        ctx.submit(Command::LightModelInt(pname, values))
     });
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    with_context(|ctx| ctx.material(face, pname, &[param, 0.0, 0.0, 0.0]));
+    submit(Command::Material(face, pname, [param, 0.0, 0.0, 0.0]));
 }
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
-    with_context(|ctx| ctx.material_int(face, pname, &[param, 0, 0, 0]));
+    submit(Command::MaterialInt(face, pname, [param, 0, 0, 0]));
 }
 
 /// # Safety
@@ -129,7 +130,7 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
         // SAFETY: GL requires `params` to hold the pname's values.
         let values =
             unsafe { read_params::<GLfloat, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.material(face, pname, &values)
+        ctx.submit(Command::Material(face, pname, values))
     });
 }
 
@@ -142,7 +143,7 @@ pub unsafe extern "C" fn glMaterialiv(face: GLenum, pname: GLenum, params: *cons
         // SAFETY: as in glMaterialfv.
         let values =
             unsafe { read_params::<GLint, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.material_int(face, pname, &values)
+        ctx.submit(Command::MaterialInt(face, pname, values))
     });
 }
 
@@ -176,5 +177,5 @@ pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *m
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
-    with_context(|ctx| ctx.color_material(face, mode));
+    submit(Command::ColorMaterial(face, mode));
 }

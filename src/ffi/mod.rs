@@ -4,11 +4,25 @@
 //! safe Rust, record the GL error. No panic crosses the boundary ([`with_context`] catches
 //! it and records GL_OUT_OF_MEMORY-like failure as GL_INVALID_OPERATION); without a current
 //! context every call is a no-op; a null pointer where GL needs one is GL_INVALID_VALUE.
+//!
+//! **Display lists.** A command that GL compiles into display lists (GL 1.5 §5.4: all but
+//! queries, client state, glReadPixels, glPixelStore, glFlush/glFinish, glGen/Delete/IsList,
+//! glNewList/glEndList, glFeedbackBuffer/glSelectBuffer/glRenderMode) must not call its
+//! `Context` method directly: read its pointer arguments first, build a
+//! [`Command`](crate::state::display_list::Command) (add a variant and its arm in
+//! `Context::execute_state` for a new command) and pass it to [`submit`] (or
+//! `ctx.submit(command)` inside [`with_context`]), which records it while a list is being
+//! compiled and runs it otherwise. Commands that execute immediately keep calling `Context`
+//! methods. Vertex array draws are dereferenced into commands (`arrays.rs`).
 
+pub mod arrays;
 pub mod convert;
+pub mod fragment;
 pub mod gl;
 pub mod lighting;
+pub mod lists;
 pub mod osmesa;
+pub mod stubs;
 pub mod vertex;
 
 use crate::context::{Context, GlError, GlResult};
@@ -50,6 +64,12 @@ pub fn with_context<F: FnOnce(&mut Context) -> GlResult>(f: F) {
         Ok(result) => ctx.record(result),
         Err(_) => ctx.record(Err(GlError::InvalidOperation)),
     }
+}
+
+/// Run or record (while a display list is being compiled) a compilable command.
+#[inline]
+pub fn submit(command: crate::state::display_list::Command) {
+    with_context(|ctx| ctx.submit(command))
 }
 
 /// Like [`with_context`] for commands that return a value: `default` without a context, on

@@ -6,15 +6,13 @@
 use super::{read_params, with_context};
 use crate::context::GlError;
 use crate::ffi::convert;
+use crate::state::display_list::Command;
 use crate::types::*;
 
 /// glVertex2s.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, 0.0, 1.0);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, 0.0, 1.0])))
 }
 
 /// glVertex2sv.
@@ -26,18 +24,14 @@ pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 2 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0);
-        Ok(())
+        ctx.submit(Command::Vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]))
     })
 }
 
 /// glVertex2i.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, 0.0, 1.0);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, 0.0, 1.0])))
 }
 
 /// glVertex2iv.
@@ -49,18 +43,14 @@ pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 2 values.
         let v: [GLint; 4] = unsafe { read_params(v, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0);
-        Ok(())
+        ctx.submit(Command::Vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]))
     })
 }
 
 /// glVertex2f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2f(x: GLfloat, y: GLfloat) {
-    with_context(|ctx| {
-        ctx.vertex(x, y, 0.0, 1.0);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x, y, 0.0, 1.0])))
 }
 
 /// glVertex2fv.
@@ -72,18 +62,14 @@ pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 2 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0], v[1], 0.0, 1.0);
-        Ok(())
+        ctx.submit(Command::Vertex([v[0], v[1], 0.0, 1.0]))
     })
 }
 
 /// glVertex2d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, 0.0, 1.0);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, 0.0, 1.0])))
 }
 
 /// glVertex2dv.
@@ -95,18 +81,14 @@ pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 2 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, 0.0, 1.0);
-        Ok(())
+        ctx.submit(Command::Vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]))
     })
 }
 
 /// glVertex3s.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, z as f32, 1.0);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, 1.0])))
 }
 
 /// glVertex3sv.
@@ -118,18 +100,19 @@ pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0);
-        Ok(())
+        ctx.submit(Command::Vertex([
+            v[0] as f32,
+            v[1] as f32,
+            v[2] as f32,
+            1.0,
+        ]))
     })
 }
 
 /// glVertex3i.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, z as f32, 1.0);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, 1.0])))
 }
 
 /// glVertex3iv.
@@ -141,18 +124,19 @@ pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLint; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0);
-        Ok(())
+        ctx.submit(Command::Vertex([
+            v[0] as f32,
+            v[1] as f32,
+            v[2] as f32,
+            1.0,
+        ]))
     })
 }
 
 /// glVertex3f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_context(|ctx| {
-        ctx.vertex(x, y, z, 1.0);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x, y, z, 1.0])))
 }
 
 /// glVertex3fv.
@@ -164,18 +148,14 @@ pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0], v[1], v[2], 1.0);
-        Ok(())
+        ctx.submit(Command::Vertex([v[0], v[1], v[2], 1.0]))
     })
 }
 
 /// glVertex3d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, z as f32, 1.0);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, 1.0])))
 }
 
 /// glVertex3dv.
@@ -187,18 +167,19 @@ pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, v[2] as f32, 1.0);
-        Ok(())
+        ctx.submit(Command::Vertex([
+            v[0] as f32,
+            v[1] as f32,
+            v[2] as f32,
+            1.0,
+        ]))
     })
 }
 
 /// glVertex4s.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, z as f32, w as f32);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, w as f32])))
 }
 
 /// glVertex4sv.
@@ -210,18 +191,19 @@ pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32);
-        Ok(())
+        ctx.submit(Command::Vertex([
+            v[0] as f32,
+            v[1] as f32,
+            v[2] as f32,
+            v[3] as f32,
+        ]))
     })
 }
 
 /// glVertex4i.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, z as f32, w as f32);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, w as f32])))
 }
 
 /// glVertex4iv.
@@ -233,18 +215,19 @@ pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLint; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32);
-        Ok(())
+        ctx.submit(Command::Vertex([
+            v[0] as f32,
+            v[1] as f32,
+            v[2] as f32,
+            v[3] as f32,
+        ]))
     })
 }
 
 /// glVertex4f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
-    with_context(|ctx| {
-        ctx.vertex(x, y, z, w);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x, y, z, w])))
 }
 
 /// glVertex4fv.
@@ -256,18 +239,14 @@ pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0], v[1], v[2], v[3]);
-        Ok(())
+        ctx.submit(Command::Vertex([v[0], v[1], v[2], v[3]]))
     })
 }
 
 /// glVertex4d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
-    with_context(|ctx| {
-        ctx.vertex(x as f32, y as f32, z as f32, w as f32);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, w as f32])))
 }
 
 /// glVertex4dv.
@@ -279,8 +258,12 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.vertex(v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32);
-        Ok(())
+        ctx.submit(Command::Vertex([
+            v[0] as f32,
+            v[1] as f32,
+            v[2] as f32,
+            v[3] as f32,
+        ]))
     })
 }
 
@@ -288,13 +271,12 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::byte_to_float(red),
             convert::byte_to_float(green),
             convert::byte_to_float(blue),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -307,13 +289,12 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLbyte; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::byte_to_float(v[0]),
             convert::byte_to_float(v[1]),
             convert::byte_to_float(v[2]),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -321,13 +302,12 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::short_to_float(red),
             convert::short_to_float(green),
             convert::short_to_float(blue),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -340,13 +320,12 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::short_to_float(v[0]),
             convert::short_to_float(v[1]),
             convert::short_to_float(v[2]),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -354,13 +333,12 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::int_to_float(red),
             convert::int_to_float(green),
             convert::int_to_float(blue),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -373,23 +351,19 @@ pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLint; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::int_to_float(v[0]),
             convert::int_to_float(v[1]),
             convert::int_to_float(v[2]),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
 /// glColor3f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
-    with_context(|ctx| {
-        ctx.color3([red, green, blue]);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Color3([red, green, blue])))
 }
 
 /// glColor3fv.
@@ -401,8 +375,7 @@ pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color3([v[0], v[1], v[2]]);
-        Ok(())
+        ctx.submit(Command::Color3([v[0], v[1], v[2]]))
     })
 }
 
@@ -410,8 +383,12 @@ pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
     with_context(|ctx| {
-        ctx.color([red as f32, green as f32, blue as f32, 1.0]);
-        Ok(())
+        ctx.submit(Command::Color4([
+            red as f32,
+            green as f32,
+            blue as f32,
+            1.0,
+        ]))
     })
 }
 
@@ -424,8 +401,12 @@ pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([v[0] as f32, v[1] as f32, v[2] as f32, 1.0]);
-        Ok(())
+        ctx.submit(Command::Color4([
+            v[0] as f32,
+            v[1] as f32,
+            v[2] as f32,
+            1.0,
+        ]))
     })
 }
 
@@ -433,13 +414,12 @@ pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::ubyte_to_float(red),
             convert::ubyte_to_float(green),
             convert::ubyte_to_float(blue),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -452,13 +432,12 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLubyte; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::ubyte_to_float(v[0]),
             convert::ubyte_to_float(v[1]),
             convert::ubyte_to_float(v[2]),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -466,13 +445,12 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::ushort_to_float(red),
             convert::ushort_to_float(green),
             convert::ushort_to_float(blue),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -485,13 +463,12 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLushort; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::ushort_to_float(v[0]),
             convert::ushort_to_float(v[1]),
             convert::ushort_to_float(v[2]),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -499,13 +476,12 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::uint_to_float(red),
             convert::uint_to_float(green),
             convert::uint_to_float(blue),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -518,13 +494,12 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLuint; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::uint_to_float(v[0]),
             convert::uint_to_float(v[1]),
             convert::uint_to_float(v[2]),
             1.0,
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -532,13 +507,12 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::byte_to_float(red),
             convert::byte_to_float(green),
             convert::byte_to_float(blue),
             convert::byte_to_float(alpha),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -551,13 +525,12 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLbyte; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::byte_to_float(v[0]),
             convert::byte_to_float(v[1]),
             convert::byte_to_float(v[2]),
             convert::byte_to_float(v[3]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -565,13 +538,12 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::short_to_float(red),
             convert::short_to_float(green),
             convert::short_to_float(blue),
             convert::short_to_float(alpha),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -584,13 +556,12 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::short_to_float(v[0]),
             convert::short_to_float(v[1]),
             convert::short_to_float(v[2]),
             convert::short_to_float(v[3]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -598,13 +569,12 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::int_to_float(red),
             convert::int_to_float(green),
             convert::int_to_float(blue),
             convert::int_to_float(alpha),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -617,23 +587,19 @@ pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLint; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::int_to_float(v[0]),
             convert::int_to_float(v[1]),
             convert::int_to_float(v[2]),
             convert::int_to_float(v[3]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
 /// glColor4f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4f(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
-    with_context(|ctx| {
-        ctx.color([red, green, blue, alpha]);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Color4([red, green, blue, alpha])))
 }
 
 /// glColor4fv.
@@ -645,8 +611,7 @@ pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([v[0], v[1], v[2], v[3]]);
-        Ok(())
+        ctx.submit(Command::Color4([v[0], v[1], v[2], v[3]]))
     })
 }
 
@@ -654,8 +619,12 @@ pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alpha: GLdouble) {
     with_context(|ctx| {
-        ctx.color([red as f32, green as f32, blue as f32, alpha as f32]);
-        Ok(())
+        ctx.submit(Command::Color4([
+            red as f32,
+            green as f32,
+            blue as f32,
+            alpha as f32,
+        ]))
     })
 }
 
@@ -668,8 +637,12 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32]);
-        Ok(())
+        ctx.submit(Command::Color4([
+            v[0] as f32,
+            v[1] as f32,
+            v[2] as f32,
+            v[3] as f32,
+        ]))
     })
 }
 
@@ -677,13 +650,12 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha: GLubyte) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::ubyte_to_float(red),
             convert::ubyte_to_float(green),
             convert::ubyte_to_float(blue),
             convert::ubyte_to_float(alpha),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -696,13 +668,12 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLubyte; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::ubyte_to_float(v[0]),
             convert::ubyte_to_float(v[1]),
             convert::ubyte_to_float(v[2]),
             convert::ubyte_to_float(v[3]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -710,13 +681,12 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::ushort_to_float(red),
             convert::ushort_to_float(green),
             convert::ushort_to_float(blue),
             convert::ushort_to_float(alpha),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -729,13 +699,12 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLushort; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::ushort_to_float(v[0]),
             convert::ushort_to_float(v[1]),
             convert::ushort_to_float(v[2]),
             convert::ushort_to_float(v[3]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -743,13 +712,12 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
     with_context(|ctx| {
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::uint_to_float(red),
             convert::uint_to_float(green),
             convert::uint_to_float(blue),
             convert::uint_to_float(alpha),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -762,13 +730,12 @@ pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLuint; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.color([
+        ctx.submit(Command::Color4([
             convert::uint_to_float(v[0]),
             convert::uint_to_float(v[1]),
             convert::uint_to_float(v[2]),
             convert::uint_to_float(v[3]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -776,12 +743,11 @@ pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
     with_context(|ctx| {
-        ctx.normal([
+        ctx.submit(Command::Normal([
             convert::byte_to_float(nx),
             convert::byte_to_float(ny),
             convert::byte_to_float(nz),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -794,12 +760,11 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLbyte; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.normal([
+        ctx.submit(Command::Normal([
             convert::byte_to_float(v[0]),
             convert::byte_to_float(v[1]),
             convert::byte_to_float(v[2]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -807,12 +772,11 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
     with_context(|ctx| {
-        ctx.normal([
+        ctx.submit(Command::Normal([
             convert::short_to_float(nx),
             convert::short_to_float(ny),
             convert::short_to_float(nz),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -825,12 +789,11 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.normal([
+        ctx.submit(Command::Normal([
             convert::short_to_float(v[0]),
             convert::short_to_float(v[1]),
             convert::short_to_float(v[2]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -838,12 +801,11 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
     with_context(|ctx| {
-        ctx.normal([
+        ctx.submit(Command::Normal([
             convert::int_to_float(nx),
             convert::int_to_float(ny),
             convert::int_to_float(nz),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
@@ -856,22 +818,18 @@ pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLint; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.normal([
+        ctx.submit(Command::Normal([
             convert::int_to_float(v[0]),
             convert::int_to_float(v[1]),
             convert::int_to_float(v[2]),
-        ]);
-        Ok(())
+        ]))
     })
 }
 
 /// glNormal3f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3f(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
-    with_context(|ctx| {
-        ctx.normal([nx, ny, nz]);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Normal([nx, ny, nz])))
 }
 
 /// glNormal3fv.
@@ -883,18 +841,14 @@ pub unsafe extern "C" fn glNormal3fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.normal([v[0], v[1], v[2]]);
-        Ok(())
+        ctx.submit(Command::Normal([v[0], v[1], v[2]]))
     })
 }
 
 /// glNormal3d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3d(nx: GLdouble, ny: GLdouble, nz: GLdouble) {
-    with_context(|ctx| {
-        ctx.normal([nx as f32, ny as f32, nz as f32]);
-        Ok(())
-    })
+    with_context(|ctx| ctx.submit(Command::Normal([nx as f32, ny as f32, nz as f32])))
 }
 
 /// glNormal3dv.
@@ -906,15 +860,14 @@ pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.normal([v[0] as f32, v[1] as f32, v[2] as f32]);
-        Ok(())
+        ctx.submit(Command::Normal([v[0] as f32, v[1] as f32, v[2] as f32]))
     })
 }
 
 /// glRects.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRects(x1: GLshort, y1: GLshort, x2: GLshort, y2: GLshort) {
-    with_context(|ctx| ctx.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32))
+    with_context(|ctx| ctx.submit(Command::Rect([x1 as f32, y1 as f32, x2 as f32, y2 as f32])))
 }
 
 /// glRectsv.
@@ -928,14 +881,19 @@ pub unsafe extern "C" fn glRectsv(v1: *const GLshort, v2: *const GLshort) {
         let v1: [GLshort; 2] = unsafe { read_params(v1, 2) }.ok_or(GlError::InvalidValue)?;
         // SAFETY: as above.
         let v2: [GLshort; 2] = unsafe { read_params(v2, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.rect(v1[0] as f32, v1[1] as f32, v2[0] as f32, v2[1] as f32)
+        ctx.submit(Command::Rect([
+            v1[0] as f32,
+            v1[1] as f32,
+            v2[0] as f32,
+            v2[1] as f32,
+        ]))
     })
 }
 
 /// glRecti.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRecti(x1: GLint, y1: GLint, x2: GLint, y2: GLint) {
-    with_context(|ctx| ctx.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32))
+    with_context(|ctx| ctx.submit(Command::Rect([x1 as f32, y1 as f32, x2 as f32, y2 as f32])))
 }
 
 /// glRectiv.
@@ -949,14 +907,19 @@ pub unsafe extern "C" fn glRectiv(v1: *const GLint, v2: *const GLint) {
         let v1: [GLint; 2] = unsafe { read_params(v1, 2) }.ok_or(GlError::InvalidValue)?;
         // SAFETY: as above.
         let v2: [GLint; 2] = unsafe { read_params(v2, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.rect(v1[0] as f32, v1[1] as f32, v2[0] as f32, v2[1] as f32)
+        ctx.submit(Command::Rect([
+            v1[0] as f32,
+            v1[1] as f32,
+            v2[0] as f32,
+            v2[1] as f32,
+        ]))
     })
 }
 
 /// glRectf.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRectf(x1: GLfloat, y1: GLfloat, x2: GLfloat, y2: GLfloat) {
-    with_context(|ctx| ctx.rect(x1, y1, x2, y2))
+    with_context(|ctx| ctx.submit(Command::Rect([x1, y1, x2, y2])))
 }
 
 /// glRectfv.
@@ -970,14 +933,14 @@ pub unsafe extern "C" fn glRectfv(v1: *const GLfloat, v2: *const GLfloat) {
         let v1: [GLfloat; 2] = unsafe { read_params(v1, 2) }.ok_or(GlError::InvalidValue)?;
         // SAFETY: as above.
         let v2: [GLfloat; 2] = unsafe { read_params(v2, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.rect(v1[0], v1[1], v2[0], v2[1])
+        ctx.submit(Command::Rect([v1[0], v1[1], v2[0], v2[1]]))
     })
 }
 
 /// glRectd.
 #[unsafe(no_mangle)]
 pub extern "C" fn glRectd(x1: GLdouble, y1: GLdouble, x2: GLdouble, y2: GLdouble) {
-    with_context(|ctx| ctx.rect(x1 as f32, y1 as f32, x2 as f32, y2 as f32))
+    with_context(|ctx| ctx.submit(Command::Rect([x1 as f32, y1 as f32, x2 as f32, y2 as f32])))
 }
 
 /// glRectdv.
@@ -991,6 +954,11 @@ pub unsafe extern "C" fn glRectdv(v1: *const GLdouble, v2: *const GLdouble) {
         let v1: [GLdouble; 2] = unsafe { read_params(v1, 2) }.ok_or(GlError::InvalidValue)?;
         // SAFETY: as above.
         let v2: [GLdouble; 2] = unsafe { read_params(v2, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.rect(v1[0] as f32, v1[1] as f32, v2[0] as f32, v2[1] as f32)
+        ctx.submit(Command::Rect([
+            v1[0] as f32,
+            v1[1] as f32,
+            v2[0] as f32,
+            v2[1] as f32,
+        ]))
     })
 }

@@ -6,20 +6,74 @@
 use super::viewport::ViewportTransform;
 use crate::raster::WindowVertex;
 
+/// The view-volume planes; user clip planes follow them as planes 6.. (outcode bits 6..).
+pub(crate) const VIEW_PLANES: u32 = 6;
+/// User clip planes (GL_MAX_CLIP_PLANES).
+pub(crate) const MAX_USER_PLANES: usize = 8;
 /// Outcode bits, one per plane, in the order the draw module tests and clips them.
-pub(crate) const PLANE_COUNT: u32 = 6;
+pub(crate) const PLANE_COUNT: u32 = VIEW_PLANES + MAX_USER_PLANES as u32;
+
+/// The enabled user clip planes in clip space (unused slots are never tested).
+pub(crate) type UserPlanes = [[f32; 4]; MAX_USER_PLANES];
+
+/// No user clip planes.
+#[cfg(test)]
+pub(crate) const NO_PLANES: UserPlanes = [[0.0; 4]; MAX_USER_PLANES];
 
 /// Which planes `clip` is outside of: bit 0 x > w, 1 x < -w, 2 y > w, 3 y < -w, 4 z < -w,
 /// 5 z > w. Comparisons are unordered, so a NaN coordinate is outside every plane.
 #[inline]
-pub(crate) fn outcode(clip: [f32; 4]) -> u8 {
+pub(crate) fn outcode(clip: [f32; 4]) -> u16 {
     let [x, y, z, w] = clip;
-    (outside(x, w) as u8)
-        | ((outside(0.0, x + w) as u8) << 1)
-        | ((outside(y, w) as u8) << 2)
-        | ((outside(0.0, y + w) as u8) << 3)
-        | ((outside(0.0, z + w) as u8) << 4)
-        | ((outside(z, w) as u8) << 5)
+    (outside(x, w) as u16)
+        | ((outside(0.0, x + w) as u16) << 1)
+        | ((outside(y, w) as u16) << 2)
+        | ((outside(0.0, y + w) as u16) << 3)
+        | ((outside(0.0, z + w) as u16) << 4)
+        | ((outside(z, w) as u16) << 5)
+}
+
+/// The enabled user clip planes taken from eye to clip space as Mesa's state update does
+/// (the eye-space equation times the inverse projection, row vector on the left), with the
+/// enabled mask.
+pub(crate) fn user_planes(state: &crate::state::State) -> (UserPlanes, u8) {
+    let f = &state.fragment;
+    let mut planes = [[0.0f32; 4]; MAX_USER_PLANES];
+    if f.clip_enabled == 0 {
+        return (planes, 0);
+    }
+    let inv = state.matrices.projection().inverse().to_cols_array_2d();
+    for (i, plane) in planes.iter_mut().enumerate() {
+        if f.clip_enabled & (1 << i) != 0 {
+            let e = f.clip_planes[i];
+            *plane = core::array::from_fn(|j| {
+                e[0] * inv[j][0] + e[1] * inv[j][1] + e[2] * inv[j][2] + e[3] * inv[j][3]
+            });
+        }
+    }
+    (planes, f.clip_enabled)
+}
+
+/// The draw module's dot product of a clip position with a plane, left to right.
+#[inline]
+fn dot4(a: [f32; 4], b: [f32; 4]) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]
+}
+
+/// Outcode bits 6.. for the user planes in `enabled` (bit i = plane i): outside when the
+/// distance is below zero (a NaN distance is inside, as the draw module's compare has it).
+#[inline]
+pub(crate) fn user_outcode(clip: [f32; 4], planes: &UserPlanes, enabled: u8) -> u16 {
+    let mut code = 0u16;
+    let mut remaining = enabled;
+    while remaining != 0 {
+        let i = remaining.trailing_zeros() as usize;
+        remaining &= remaining - 1;
+        if dot4(clip, planes[i]) < 0.0 {
+            code |= 1 << (VIEW_PLANES as usize + i);
+        }
+    }
+    code
 }
 
 /// `lhs > rhs` as an unordered comparison (true when either is NaN), like the draw module's
@@ -33,10 +87,13 @@ fn outside(lhs: f32, rhs: f32) -> bool {
 /// Signed distance of `clip` to `plane` (inside when >= 0), as the clipper's dot product
 /// computes it; any non-finite coordinate makes it NaN (0·inf in the dot product).
 #[inline]
-fn plane_distance(clip: [f32; 4], plane: u32) -> f32 {
+fn plane_distance(clip: [f32; 4], plane: u32, user: &UserPlanes) -> f32 {
     let [x, y, z, w] = clip;
     if !(x.is_finite() && y.is_finite() && z.is_finite() && w.is_finite()) {
         return f32::NAN;
+    }
+    if plane >= VIEW_PLANES {
+        return dot4(clip, user[(plane - VIEW_PLANES) as usize]);
     }
     match plane {
         0 => w - x,
@@ -100,6 +157,7 @@ fn interpolate(
                 lerp4(t, &a.specular[0], &b.specular[0]),
                 lerp4(t, &a.specular[1], &b.specular[1]),
             ],
+            fog: lerp(t, a.fog, b.fog),
         },
         vertex_edge: false,
     }
@@ -156,8 +214,9 @@ impl ClippedPolygon {
         &mut self,
         v: &[PolyVertex; 3],
         edges: [bool; 3],
-        clipmask: u8,
+        clipmask: u16,
         viewport: &ViewportTransform,
+        user: &UserPlanes,
     ) -> bool {
         self.pool[..3].copy_from_slice(v);
         self.pool_len = 3;
@@ -173,7 +232,7 @@ impl ClippedPolygon {
             if plane >= PLANE_COUNT {
                 break;
             }
-            if !self.clip_against(plane, viewport) {
+            if !self.clip_against(plane, viewport, user) {
                 return false;
             }
         }
@@ -181,7 +240,12 @@ impl ClippedPolygon {
     }
 
     /// One Sutherland–Hodgman pass from list `current` into the other list.
-    fn clip_against(&mut self, plane: u32, viewport: &ViewportTransform) -> bool {
+    fn clip_against(
+        &mut self,
+        plane: u32,
+        viewport: &ViewportTransform,
+        user: &UserPlanes,
+    ) -> bool {
         let (input, output) = (self.current, 1 - self.current);
         let n = self.len;
         // Close the loop without rotating the vertex order.
@@ -190,7 +254,7 @@ impl ClippedPolygon {
 
         let mut prev = self.lists[input][0] as usize;
         let mut prev_edge = self.edge_lists[input][0];
-        let mut prev_distance = plane_distance(self.pool[prev].clip, plane);
+        let mut prev_distance = plane_distance(self.pool[prev].clip, plane, user);
         if !prev_distance.is_finite() {
             return false;
         }
@@ -198,7 +262,7 @@ impl ClippedPolygon {
         for i in 1..=n {
             let vert = self.lists[input][i] as usize;
             let edge = self.edge_lists[input][i];
-            let distance = plane_distance(self.pool[vert].clip, plane);
+            let distance = plane_distance(self.pool[vert].clip, plane, user);
             if !distance.is_finite() {
                 return false;
             }
@@ -261,8 +325,9 @@ impl ClippedPolygon {
 pub(crate) fn clip_line(
     a: &PolyVertex,
     b: &PolyVertex,
-    outcodes: [u8; 2],
+    outcodes: [u16; 2],
     viewport: &ViewportTransform,
+    user: &UserPlanes,
 ) -> Option<[WindowVertex; 2]> {
     let (mut t0, mut t1) = (0.0f32, 0.0f32);
     let mut remaining = (outcodes[0] | outcodes[1]) as u32;
@@ -272,8 +337,8 @@ pub(crate) fn clip_line(
         if plane >= PLANE_COUNT {
             break;
         }
-        let d0 = plane_distance(a.clip, plane);
-        let d1 = plane_distance(b.clip, plane);
+        let d0 = plane_distance(a.clip, plane, user);
+        let d1 = plane_distance(b.clip, plane, user);
         if !(d0.is_finite() && d1.is_finite()) {
             return None;
         }
@@ -332,12 +397,13 @@ mod tests {
                 inv_w,
                 color: [color, color],
                 specular: [[0.0; 4]; 2],
+                fog: 0.0,
             },
             vertex_edge: true,
         }
     }
 
-    fn code(v: &PolyVertex) -> u8 {
+    fn code(v: &PolyVertex) -> u16 {
         outcode(v.clip)
     }
 
@@ -373,7 +439,7 @@ mod tests {
         let mask = code(&v[0]) | code(&v[1]) | code(&v[2]);
         assert_eq!(mask, 16);
         let mut polygon = ClippedPolygon::default();
-        assert!(polygon.clip_triangle(&v, [true; 3], mask, &viewport()));
+        assert!(polygon.clip_triangle(&v, [true; 3], mask, &viewport(), &NO_PLANES));
         assert_eq!(polygon.len(), 4);
         // Inside vertices come through untouched, in order.
         assert_eq!(*polygon.vertex(0), v[0]);
@@ -404,7 +470,7 @@ mod tests {
         ];
         let mask = code(&v[0]) | code(&v[1]) | code(&v[2]);
         let mut polygon = ClippedPolygon::default();
-        assert!(polygon.clip_triangle(&v, [true; 3], mask, &viewport()));
+        assert!(polygon.clip_triangle(&v, [true; 3], mask, &viewport(), &NO_PLANES));
         assert!(polygon.len() >= 3);
         for i in 0..polygon.len() {
             let p = polygon.vertex(i);
@@ -430,7 +496,7 @@ mod tests {
         let mask = code(&v[0]) | code(&v[1]) | code(&v[2]);
         assert_ne!(mask, 0);
         let mut polygon = ClippedPolygon::default();
-        assert!(polygon.clip_triangle(&v, [true; 3], mask, &viewport()));
+        assert!(polygon.clip_triangle(&v, [true; 3], mask, &viewport(), &NO_PLANES));
         for i in 0..polygon.len() {
             assert!(polygon.vertex(i).clip[3] > 0.0);
             assert!(polygon.vertex(i).window.y.is_finite());
@@ -445,10 +511,10 @@ mod tests {
             vertex([0.0, 0.5, 0.0, 1.0], 1.0),
         ];
         let mut polygon = ClippedPolygon::default();
-        assert!(!polygon.clip_triangle(&v, [true; 3], code(&v[0]), &viewport()));
+        assert!(!polygon.clip_triangle(&v, [true; 3], code(&v[0]), &viewport(), &NO_PLANES));
         let v = [vertex([f32::INFINITY, 0.0, 0.0, 1.0], 0.0), v[1], v[2]];
-        assert!(!polygon.clip_triangle(&v, [true; 3], code(&v[0]), &viewport()));
-        assert!(clip_line(&v[0], &v[1], [code(&v[0]), 0], &viewport()).is_none());
+        assert!(!polygon.clip_triangle(&v, [true; 3], code(&v[0]), &viewport(), &NO_PLANES));
+        assert!(clip_line(&v[0], &v[1], [code(&v[0]), 0], &viewport(), &NO_PLANES).is_none());
     }
 
     #[test]
@@ -460,7 +526,7 @@ mod tests {
         ];
         let mask = code(&v[0]) | code(&v[1]) | code(&v[2]);
         let mut polygon = ClippedPolygon::default();
-        assert!(polygon.clip_triangle(&v, [true; 3], mask, &viewport()));
+        assert!(polygon.clip_triangle(&v, [true; 3], mask, &viewport(), &NO_PLANES));
         assert!(polygon.len() >= 3);
         for i in 0..polygon.len() {
             let p = polygon.vertex(i);
@@ -468,19 +534,25 @@ mod tests {
             assert!(p.window.x.is_finite() && p.window.y.is_finite());
             assert!(p.window.color[0].iter().all(|c| (0.0..=1.0).contains(c)));
         }
-        let line = clip_line(&v[0], &v[1], [code(&v[0]), code(&v[1])], &viewport());
+        let line = clip_line(
+            &v[0],
+            &v[1],
+            [code(&v[0]), code(&v[1])],
+            &viewport(),
+            &NO_PLANES,
+        );
         assert!(line.is_none(), "the bottom edge lies far outside");
         // A segment through the view from 1e30 either way: Mesa's parameters round to
         // t0 + t1 = 1 and it is discarded; whatever comes out must be finite.
         let a = vertex([-1e30, 0.0, 0.0, 1.0], 0.0);
         let b = vertex([1e30, 0.0, 0.0, 1.0], 1.0);
-        if let Some([s, e]) = clip_line(&a, &b, [code(&a), code(&b)], &viewport()) {
+        if let Some([s, e]) = clip_line(&a, &b, [code(&a), code(&b)], &viewport(), &NO_PLANES) {
             assert!(s.x.is_finite() && e.x.is_finite());
         }
         let a = vertex([-1e6, 0.0, 0.0, 1.0], 0.0);
         let b = vertex([1e6, 0.0, 0.0, 1.0], 1.0);
-        let [s, e] =
-            clip_line(&a, &b, [code(&a), code(&b)], &viewport()).expect("crosses the view");
+        let [s, e] = clip_line(&a, &b, [code(&a), code(&b)], &viewport(), &NO_PLANES)
+            .expect("crosses the view");
         assert!(
             (s.x - 0.0).abs() < 1e-3 && (e.x - 100.0).abs() < 1e-3,
             "{s:?} {e:?}"
@@ -496,19 +568,19 @@ mod tests {
         ];
         assert_ne!(code(&v[0]) & code(&v[1]) & code(&v[2]), 0);
         let mut polygon = ClippedPolygon::default();
-        assert!(!polygon.clip_triangle(&v, [true; 3], 1, &viewport()));
+        assert!(!polygon.clip_triangle(&v, [true; 3], 1, &viewport(), &NO_PLANES));
     }
 
     #[test]
     fn line_clip_interpolates_from_the_outside_end() {
         let a = vertex([-3.0, 0.0, 0.0, 1.0], 0.0);
         let b = vertex([1.0, 0.0, 0.0, 1.0], 1.0);
-        let [s, e] = clip_line(&a, &b, [code(&a), code(&b)], &viewport()).unwrap();
+        let [s, e] = clip_line(&a, &b, [code(&a), code(&b)], &viewport(), &NO_PLANES).unwrap();
         assert_eq!(e, b.window, "the inside end keeps its exact values");
         assert_eq!(s.x, 0.0);
         assert_eq!(s.color[0][0], 0.5);
         // Both ends outside the same plane: nothing left.
         let c = vertex([-2.0, 0.5, 0.0, 1.0], 0.0);
-        assert!(clip_line(&a, &c, [code(&a), code(&c)], &viewport()).is_none());
+        assert!(clip_line(&a, &c, [code(&a), code(&c)], &viewport(), &NO_PLANES).is_none());
     }
 }

@@ -147,8 +147,17 @@ fn run<R: RasterSink>(
     sink: &mut R,
 ) {
     let viewport = ViewportTransform::new(&state.viewport, state.depth_range, fb_height);
-    let any_clipped = transform::run(state, vertices, material_changes, &viewport, scratch) != 0;
-    let config = StageConfig::new(state, plan, primitive, viewport, any_clipped);
+    let user_planes = clip::user_planes(state);
+    let any_clipped = transform::run(
+        state,
+        vertices,
+        material_changes,
+        &viewport,
+        &user_planes,
+        scratch,
+    ) != 0;
+    let mut config = StageConfig::new(state, plan, primitive, viewport, any_clipped);
+    config.user_planes = user_planes.0;
     let Scratch {
         vertices: clip_vertices,
         window,

@@ -4,7 +4,7 @@
 //! draw module's cull/twoside/unfilled stages.
 
 use super::assemble::{AssemblySink, EDGE_01, EDGE_12, EDGE_20};
-use super::clip::{ClippedPolygon, PolyVertex, clip_line};
+use super::clip::{ClippedPolygon, MAX_USER_PLANES, PolyVertex, UserPlanes, clip_line};
 use super::viewport::ViewportTransform;
 use super::{ClipVertex, Primitive};
 use crate::enums::*;
@@ -78,6 +78,13 @@ pub(crate) struct StageConfig {
     pub mode_cw: PolygonMode,
     /// The draw module, not the rasterizer, picks the back colours by the float area.
     pub float_two_side: bool,
+    /// Enabled user clip planes in clip space (set by the caller; outcodes say which apply).
+    pub user_planes: UserPlanes,
+    /// GL_LINE_STIPPLE: the draw module's stipple stage cuts lines into their "on" runs
+    /// (pattern, repeat factor).
+    pub line_stipple: Option<(u16, u32)>,
+    /// Every line restarts the stipple pattern (GL_LINES; strips and loops restart once).
+    pub stipple_reset_per_line: bool,
 }
 
 impl StageConfig {
@@ -126,6 +133,12 @@ impl StageConfig {
             mode_ccw,
             mode_cw,
             float_two_side,
+            user_planes: [[0.0; 4]; MAX_USER_PLANES],
+            line_stipple: caps.line_stipple.then(|| {
+                let f = &state.fragment;
+                (f.line_stipple_pattern, f.line_stipple_factor.max(1) as u32)
+            }),
+            stipple_reset_per_line: primitive == Primitive::Lines,
         }
     }
 }
@@ -156,14 +169,34 @@ pub(crate) fn float_det(v: &[WindowVertex; 3]) -> f32 {
     ex * fy - ey * fx
 }
 
+/// The stipple stage's interpolation: every attribute linearly in window space.
+fn screen_interp(t: f32, a: &WindowVertex, b: &WindowVertex) -> WindowVertex {
+    let lerp = |p: f32, q: f32| p + t * (q - p);
+    let lerp4 = |p: [f32; 4], q: [f32; 4]| core::array::from_fn(|i| lerp(p[i], q[i]));
+    WindowVertex {
+        x: lerp(a.x, b.x),
+        y: lerp(a.y, b.y),
+        z: lerp(a.z, b.z),
+        inv_w: lerp(a.inv_w, b.inv_w),
+        color: [lerp4(a.color[0], b.color[0]), lerp4(a.color[1], b.color[1])],
+        specular: [
+            lerp4(a.specular[0], b.specular[0]),
+            lerp4(a.specular[1], b.specular[1]),
+        ],
+        fog: lerp(a.fog, b.fog),
+    }
+}
+
 /// Runs assembled primitives of one batch through clipping and the polygon stages into `R`.
 pub(crate) struct PrimitiveStage<'a, R: RasterSink> {
     config: &'a StageConfig,
     vertices: &'a [ClipVertex],
     window: &'a [WindowVertex],
-    outcodes: &'a [u8],
+    outcodes: &'a [u16],
     raster: &'a mut R,
     polygon: &'a mut ClippedPolygon,
+    /// The stipple stage's counter (whole pixels along the major axis since the last reset).
+    stipple_counter: u32,
 }
 
 impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
@@ -171,7 +204,7 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
         config: &'a StageConfig,
         vertices: &'a [ClipVertex],
         window: &'a [WindowVertex],
-        outcodes: &'a [u8],
+        outcodes: &'a [u16],
         polygon: &'a mut ClippedPolygon,
         raster: &'a mut R,
     ) -> Self {
@@ -182,7 +215,62 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
             outcodes,
             raster,
             polygon,
+            stipple_counter: 0,
         }
+    }
+
+    /// A line to the rasterizer, through the stipple stage when line stipple is on: the
+    /// line is walked one pixel of its major axis at a time, and each run of "on" pattern
+    /// bits becomes a sub-line with attributes interpolated linearly in window space.
+    fn emit_line(&mut self, v: &[WindowVertex; 2], reset: bool) {
+        let Some((pattern, factor)) = self.config.line_stipple else {
+            self.raster.line(v);
+            return;
+        };
+        if reset {
+            self.stipple_counter = 0;
+        }
+        let dx = (v[0].x - v[1].x).abs();
+        let dy = (v[0].y - v[1].y).abs();
+        let length = dx.max(dy);
+        // The pattern advances by whole pixels: the length rounded up (0 when not finite).
+        let steps = if length.is_finite() {
+            length.ceil() as u32
+        } else {
+            0
+        };
+        let counter = self.stipple_counter;
+        let bit = |i: u32| pattern & (1 << ((counter.wrapping_add(i) / factor) & 0xf)) != 0;
+        let mut start = 0.0f32;
+        let mut on = false;
+        for i in 0..steps {
+            let result = bit(i);
+            if result != on {
+                if on {
+                    if start != i as f32 {
+                        self.emit_segment(v, start / length, i as f32 / length);
+                    }
+                } else {
+                    start = i as f32;
+                }
+                on = result;
+            }
+        }
+        if on && start < length {
+            self.emit_segment(v, start / length, 1.0);
+        }
+        self.stipple_counter = self.stipple_counter.wrapping_add(steps);
+    }
+
+    fn emit_segment(&mut self, v: &[WindowVertex; 2], t0: f32, t1: f32) {
+        let mut segment = *v;
+        if t0 > 0.0 {
+            segment[0] = screen_interp(t0, &v[0], &v[1]);
+        }
+        if t1 < 1.0 {
+            segment[1] = screen_interp(t1, &v[0], &v[1]);
+        }
+        self.raster.line(&segment);
     }
 
     fn poly_vertex(&self, index: u32, window: WindowVertex) -> PolyVertex {
@@ -237,17 +325,20 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
             }
         }
         match mode {
-            PolygonMode::Fill => self.raster.triangle(&v),
+            PolygonMode::Fill => {
+                self.stipple_counter = 0;
+                self.raster.triangle(&v)
+            }
             PolygonMode::Line => {
                 // The unfilled stage's edge order: v2→v0, v0→v1, v1→v2.
                 if edges & EDGE_20 != 0 && vertex_edges[2] {
-                    self.raster.line(&[v[2], v[0]]);
+                    self.emit_line(&[v[2], v[0]], false);
                 }
                 if edges & EDGE_01 != 0 && vertex_edges[0] {
-                    self.raster.line(&[v[0], v[1]]);
+                    self.emit_line(&[v[0], v[1]], false);
                 }
                 if edges & EDGE_12 != 0 && vertex_edges[1] {
-                    self.raster.line(&[v[1], v[2]]);
+                    self.emit_line(&[v[1], v[2]], false);
                 }
             }
             PolygonMode::Point => {
@@ -264,7 +355,7 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
     /// Clip triangle `v` and emit the polygon as a fan from its first vertex, each triangle
     /// ordered (p[i-1], p[i], p[0]) so p[0] is last (provoking), with edge flags as the
     /// clipper's emit_poly sets them.
-    fn clip_and_finish(&mut self, v: [u32; 3], w: [WindowVertex; 3], edges: u8, clipmask: u8) {
+    fn clip_and_finish(&mut self, v: [u32; 3], w: [WindowVertex; 3], edges: u8, clipmask: u16) {
         let poly = [
             self.poly_vertex(v[0], w[0]),
             self.poly_vertex(v[1], w[1]),
@@ -275,10 +366,13 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
             edges & EDGE_12 != 0,
             edges & EDGE_20 != 0,
         ];
-        if !self
-            .polygon
-            .clip_triangle(&poly, edge_in, clipmask, &self.config.viewport)
-        {
+        if !self.polygon.clip_triangle(
+            &poly,
+            edge_in,
+            clipmask,
+            &self.config.viewport,
+            &self.config.user_planes,
+        ) {
             return;
         }
         let n = self.polygon.len();
@@ -323,9 +417,10 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
             take_colors(&mut w[0], &provoking);
         }
         let codes = [self.outcodes[v[0] as usize], self.outcodes[v[1] as usize]];
+        let reset = self.config.stipple_reset_per_line;
         if codes[0] | codes[1] == 0 {
             if w.iter().all(finite) {
-                self.raster.line(&w);
+                self.emit_line(&w, reset);
             }
             return;
         }
@@ -333,10 +428,15 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
             return;
         }
         let (a, b) = (self.poly_vertex(v[0], w[0]), self.poly_vertex(v[1], w[1]));
-        if let Some(clipped) = clip_line(&a, &b, codes, &self.config.viewport)
-            && clipped.iter().all(finite)
+        if let Some(clipped) = clip_line(
+            &a,
+            &b,
+            codes,
+            &self.config.viewport,
+            &self.config.user_planes,
+        ) && clipped.iter().all(finite)
         {
-            self.raster.line(&clipped);
+            self.emit_line(&clipped, reset);
         }
     }
 
@@ -405,6 +505,7 @@ pub(crate) mod tests {
             inv_w: 1.0,
             color: [[front, 0.0, 0.0, 1.0], [back, 0.0, 0.0, 1.0]],
             specular: [[0.0; 4]; 2],
+            fog: 0.0,
         }
     }
 

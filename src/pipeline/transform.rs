@@ -4,7 +4,7 @@
 
 use glam::Mat4;
 
-use super::clip::{ClippedPolygon, outcode};
+use super::clip::{ClippedPolygon, UserPlanes, outcode, user_outcode};
 use super::viewport::ViewportTransform;
 use super::{ClipVertex, ObjVertex, lighting};
 use crate::raster::WindowVertex;
@@ -16,7 +16,7 @@ use crate::state::lighting::MaterialChange;
 pub struct Scratch {
     pub(crate) vertices: Vec<ClipVertex>,
     pub(crate) window: Vec<WindowVertex>,
-    pub(crate) outcodes: Vec<u8>,
+    pub(crate) outcodes: Vec<u16>,
     pub(crate) polygon: ClippedPolygon,
 }
 
@@ -56,8 +56,9 @@ pub(crate) fn run(
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
     viewport: &ViewportTransform,
+    user_planes: &(UserPlanes, u8),
     scratch: &mut Scratch,
-) -> u8 {
+) -> u16 {
     let columns = model_view_projection(state).to_cols_array_2d();
 
     scratch.vertices.clear();
@@ -79,9 +80,19 @@ pub(crate) fn run(
     }
 
     scratch.outcodes.clear();
-    scratch
-        .outcodes
-        .extend(scratch.vertices.iter().map(|vertex| outcode(vertex.clip)));
+    let (planes, enabled) = user_planes;
+    if *enabled == 0 {
+        scratch
+            .outcodes
+            .extend(scratch.vertices.iter().map(|vertex| outcode(vertex.clip)));
+    } else {
+        scratch.outcodes.extend(
+            scratch
+                .vertices
+                .iter()
+                .map(|vertex| outcode(vertex.clip) | user_outcode(vertex.clip, planes, *enabled)),
+        );
+    }
 
     scratch.window.clear();
     scratch.window.extend(scratch.vertices.iter().map(|vertex| {
@@ -93,16 +104,37 @@ pub(crate) fn run(
             inv_w,
             color: vertex.color,
             specular: vertex.specular,
+            fog: 0.0,
         }
     }));
+    if state.caps.fog {
+        fog_coordinates(state, vertices, &mut scratch.window);
+    }
 
     scratch.outcodes.iter().fold(0, |any, &code| any | code)
+}
+
+/// The fixed-function vertex program's fog coordinate: |z_eye|, z_eye being the dot product
+/// of the position with the modelview's third row, left to right (GL_FRAGMENT_DEPTH; a
+/// glFogCoord source is 0, the current fog coordinate we do not track).
+fn fog_coordinates(state: &State, vertices: &[ObjVertex], window: &mut [WindowVertex]) {
+    if state.fragment.fog.coord_src != crate::enums::GL_FRAGMENT_DEPTH {
+        return;
+    }
+    let m = state.matrices.modelview().to_cols_array();
+    for (out, vertex) in window.iter_mut().zip(vertices) {
+        let [x, y, z, w] = vertex.position;
+        let eye_z = x * m[2] + y * m[6] + z * m[10] + w * m[14];
+        out.fog = eye_z.abs();
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::state::matrix;
+
+    const NONE: (UserPlanes, u8) = (super::super::clip::NO_PLANES, 0);
 
     #[test]
     fn position_transform_is_column_accumulation() {
@@ -136,7 +168,7 @@ mod tests {
             color: [2.0, -1.0, 0.5, f32::NAN],
             normal: [0.0; 3],
         };
-        let any = run(&state, &[vertex], &[], &viewport, &mut scratch);
+        let any = run(&state, &[vertex], &[], &viewport, &NONE, &mut scratch);
         assert_eq!(any, 0);
         let expected = [1.0, 0.0, 0.5, 0.0];
         assert_eq!(scratch.vertices[0].color, [expected, expected]);
@@ -167,11 +199,25 @@ mod tests {
             ..inside
         };
         assert_eq!(
-            run(&state, &[inside, inside], &[], &viewport, &mut scratch),
+            run(
+                &state,
+                &[inside, inside],
+                &[],
+                &viewport,
+                &NONE,
+                &mut scratch
+            ),
             0
         );
         assert_ne!(
-            run(&state, &[inside, right], &[], &viewport, &mut scratch),
+            run(
+                &state,
+                &[inside, right],
+                &[],
+                &viewport,
+                &NONE,
+                &mut scratch
+            ),
             0
         );
         assert_eq!(scratch.outcodes, vec![0, 1]);

@@ -6,7 +6,8 @@
 use super::convert::{depth16, depth24, fmuladd, unorm8};
 use super::coverage::intersect;
 use super::framebuffer::Framebuffer;
-use super::plan::{DepthFunc, PixelRect, RasterPlan};
+use super::ops;
+use super::plan::{DepthFunc, FragmentPlan, PixelRect, RasterPlan};
 use super::setup::{Plane, SetupTriangle, Shading};
 
 /// The per-primitive constants the span loop reads.
@@ -15,6 +16,12 @@ struct SpanInputs<'a> {
     depth_func: DepthFunc,
     depth_write: bool,
     color_mask: [bool; 4],
+    /// Fog, alpha, stencil, blend, logic op, stipple (read by the general loop only).
+    fragment: &'a FragmentPlan,
+    /// The depth test runs (the general loop decides it at run time).
+    depth: bool,
+    /// Polygon stipple applies (filled triangles only).
+    stipple: bool,
 }
 
 type SpanFn = fn(&mut Framebuffer, &SpanInputs, usize, i32, i32);
@@ -65,7 +72,7 @@ fn span_body<
         let index = row + x as usize;
         let xf = x as f32;
         if DEPTH {
-            let z = s.z.at::<FUSED>(xf, yf);
+            let z = s.z.at::<FUSED>(xf, yf) + s.z_offset;
             let fragment = if Z16 { depth16(z) } else { depth24(z) };
             if !depth_passes(inputs.depth_func, fragment, fb.depth[index]) {
                 continue;
@@ -99,6 +106,163 @@ fn span_body<
         } else {
             *dst = rgba;
         }
+    }
+}
+
+/// The general loop, for any fragment operation beyond depth and colour mask, in Mesa's
+/// order: polygon stipple, colour (with fog), alpha test, stencil and depth tests with the
+/// stencil updates, then blending or the logic op, and the colour-masked store. `FOG` and
+/// the shading are compile-time; the rest is decided per primitive.
+#[inline(always)]
+fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FUSED: bool>(
+    fb: &mut Framebuffer,
+    inputs: &SpanInputs,
+    y: usize,
+    x0: i32,
+    x1: i32,
+) {
+    let s = inputs.shading;
+    let ops = inputs.fragment;
+    let row = y * fb.width;
+    let yf = y as f32;
+    let gl_row = fb.height - 1 - y;
+    let z16 = fb.depth_bits == 16;
+    for x in x0..x1 {
+        let index = row + x as usize;
+        let xf = x as f32;
+        if inputs.stipple
+            && let Some(pattern) = &ops.polygon_stipple
+            && !ops::stipple_passes(pattern, x, gl_row)
+        {
+            continue;
+        }
+        let rgba = if SMOOTH || FOG {
+            let oow = 1.0 / s.inv_w.at::<FUSED>(xf, yf);
+            let mut c = s.flat_color;
+            if SMOOTH {
+                for (ch, plane) in s.color.iter().enumerate() {
+                    c[ch] = plane.at::<FUSED>(xf, yf) * oow;
+                }
+                if SPEC {
+                    for (ch, plane) in s.specular.iter().enumerate() {
+                        c[ch] += plane.at::<FUSED>(xf, yf) * oow;
+                    }
+                }
+            }
+            if FOG && let Some(fog) = &ops.fog {
+                let f = ops::fog_factor(fog, s.fog.at::<FUSED>(xf, yf) * oow);
+                ops::apply_fog(fog, &mut c, f);
+            }
+            [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
+        } else {
+            s.rgba
+        };
+        if let Some(alpha) = &ops.alpha
+            && !ops::compare(alpha.func, u32::from(rgba[3]), u32::from(alpha.reference))
+        {
+            continue;
+        }
+        if let Some(stencil) = &ops.stencil {
+            let stored = fb.stencil[index];
+            if !ops::stencil_passes(stencil, stored) {
+                fb.stencil[index] = ops::stencil_update(stencil, stencil.fail, stored);
+                continue;
+            }
+            let mut depth_ok = true;
+            if inputs.depth {
+                let z = s.z.at::<FUSED>(xf, yf) + s.z_offset;
+                let fragment = if z16 { depth16(z) } else { depth24(z) };
+                depth_ok = depth_passes(inputs.depth_func, fragment, fb.depth[index]);
+                if depth_ok && inputs.depth_write {
+                    fb.depth[index] = fragment;
+                }
+            }
+            let op = if depth_ok {
+                stencil.zpass
+            } else {
+                stencil.zfail
+            };
+            fb.stencil[index] = ops::stencil_update(stencil, op, stored);
+            if !depth_ok {
+                continue;
+            }
+        } else if inputs.depth {
+            let z = s.z.at::<FUSED>(xf, yf) + s.z_offset;
+            let fragment = if z16 { depth16(z) } else { depth24(z) };
+            if !depth_passes(inputs.depth_func, fragment, fb.depth[index]) {
+                continue;
+            }
+            if inputs.depth_write {
+                fb.depth[index] = fragment;
+            }
+        }
+        let dst = &mut fb.color[index];
+        let out = if let Some(op) = ops.logic {
+            core::array::from_fn(|ch| ops::logic(op, rgba[ch], dst[ch]))
+        } else if let Some(blend) = &ops.blend {
+            ops::blend(blend, rgba, *dst)
+        } else {
+            rgba
+        };
+        for ch in 0..4 {
+            if inputs.color_mask[ch] {
+                dst[ch] = out[ch];
+            }
+        }
+    }
+}
+
+fn span_ops_plain<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
+    fb: &mut Framebuffer,
+    inputs: &SpanInputs,
+    y: usize,
+    x0: i32,
+    x1: i32,
+) {
+    span_ops_body::<SMOOTH, SPEC, FOG, false>(fb, inputs, y, x0, x1);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn span_ops_fma_inner<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
+    fb: &mut Framebuffer,
+    inputs: &SpanInputs,
+    y: usize,
+    x0: i32,
+    x1: i32,
+) {
+    span_ops_body::<SMOOTH, SPEC, FOG, true>(fb, inputs, y, x0, x1);
+}
+
+#[cfg(target_arch = "x86_64")]
+fn span_ops_fma<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
+    fb: &mut Framebuffer,
+    inputs: &SpanInputs,
+    y: usize,
+    x0: i32,
+    x1: i32,
+) {
+    // SAFETY: only selected after `host_has_fma()` confirmed the CPU supports FMA.
+    unsafe { span_ops_fma_inner::<SMOOTH, SPEC, FOG>(fb, inputs, y, x0, x1) }
+}
+
+fn pick_ops_fused<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(fused: bool) -> SpanFn {
+    #[cfg(target_arch = "x86_64")]
+    if fused {
+        return span_ops_fma::<SMOOTH, SPEC, FOG>;
+    }
+    let _ = fused;
+    span_ops_plain::<SMOOTH, SPEC, FOG>
+}
+
+fn pick_ops(smooth: bool, spec: bool, fog: bool, fused: bool) -> SpanFn {
+    match (smooth, spec, fog) {
+        (true, true, true) => pick_ops_fused::<true, true, true>(fused),
+        (true, true, false) => pick_ops_fused::<true, true, false>(fused),
+        (true, false, true) => pick_ops_fused::<true, false, true>(fused),
+        (true, false, false) => pick_ops_fused::<true, false, false>(fused),
+        (false, _, true) => pick_ops_fused::<false, false, true>(fused),
+        (false, _, false) => pick_ops_fused::<false, false, false>(fused),
     }
 }
 
@@ -210,19 +374,27 @@ fn pick_colour<const DEPTH: bool, const Z16: bool>(
     }
 }
 
+fn depth_usable(fb: &Framebuffer, plan: &RasterPlan) -> bool {
+    plan.depth_test && fb.depth_bits > 0 && fb.depth.len() >= fb.width * fb.height
+}
+
 /// The span loop for this plan, buffer and primitive, or `None` when fragments can change
 /// nothing (all colour channels masked and no depth write).
 fn choose_span(fb: &Framebuffer, plan: &RasterPlan, shading: &Shading) -> Option<SpanFn> {
-    let pixels = fb.width * fb.height;
-    let depth = plan.depth_test && fb.depth_bits > 0 && fb.depth.len() >= pixels;
+    let depth = depth_usable(fb, plan);
     let any_colour = plan.color_mask.iter().any(|&m| m);
-    if !(any_colour || depth && plan.depth_write) {
+    let stencil_writes = plan.fragment.stencil.is_some_and(|s| s.write_mask != 0);
+    if !(any_colour || depth && plan.depth_write || stencil_writes) {
         return None;
     }
     let masked = !plan.color_mask.iter().all(|&m| m);
     let smooth = shading.smooth;
     let spec = smooth && plan.color_sum;
     let fused = host_has_fma();
+    let fog = plan.fragment.fog.is_some();
+    if fog || plan.fragment.any_ops() {
+        return Some(pick_ops(smooth, spec, fog, fused));
+    }
     Some(match (depth, fb.depth_bits == 16) {
         (true, true) => pick_colour::<true, true>(smooth, spec, masked, fused),
         (true, false) => pick_colour::<true, false>(smooth, spec, masked, fused),
@@ -255,11 +427,18 @@ pub fn rasterize(fb: &mut Framebuffer, plan: &RasterPlan, setup: &SetupTriangle,
     let Some(area) = writable(fb, rect).and_then(|r| intersect(r, setup.coverage.bounds)) else {
         return;
     };
+    let mut fragment = plan.fragment;
+    if fragment.stencil.is_some() && fb.stencil.len() < fb.width * fb.height {
+        fragment.stencil = None;
+    }
     let inputs = SpanInputs {
         shading: &setup.shading,
         depth_func: plan.depth_func,
         depth_write: plan.depth_write,
         color_mask: plan.color_mask,
+        fragment: &fragment,
+        depth: depth_usable(fb, plan),
+        stipple: setup.is_polygon,
     };
     for y in area.y0..area.y1 {
         let (x0, x1) = setup.coverage.row_span(y, area.x0, area.x1);
@@ -312,6 +491,8 @@ mod tests {
             clip_rect: clip,
             line_width: 1.0,
             point_size: 1.0,
+            fragment: FragmentPlan::default(),
+            offset: Default::default(),
         };
         let vertex = |x: f32, y: f32, z: f32, inv_w: f32, c: f32| WindowVertex {
             x,
@@ -320,6 +501,7 @@ mod tests {
             inv_w,
             color: [[c, 1.0 - c, 0.3, 0.9]; 2],
             specular: [[0.1, c * 0.5, 0.2, 0.0]; 2],
+            fog: 0.0,
         };
         let v = [
             vertex(1.3, 2.7, 0.1, 1.0, 0.0),
@@ -334,6 +516,9 @@ mod tests {
             depth_func: plan.depth_func,
             depth_write: true,
             color_mask: plan.color_mask,
+            fragment: &plan.fragment,
+            depth: true,
+            stipple: false,
         };
         for y in 0..h as i32 {
             let (x0, x1) = setup.coverage.row_span(y, 0, w as i32);

@@ -11,6 +11,7 @@ pub mod convert;
 pub mod coverage;
 pub mod fragment;
 pub mod framebuffer;
+pub mod ops;
 pub mod plan;
 pub mod setup;
 #[cfg(test)]
@@ -37,6 +38,8 @@ pub struct WindowVertex {
     /// Secondary (separate specular) colour, `[front, back]`; only read when
     /// `RasterPlan::color_sum` is set.
     pub specular: [[f32; 4]; 2],
+    /// Fog coordinate (|z_eye| by default); only read when fog is on.
+    pub fog: f32,
 }
 
 /// What glClear writes, already resolved from the GL state.

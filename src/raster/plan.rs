@@ -62,4 +62,166 @@ pub struct RasterPlan {
     pub line_width: f32,
     /// glPointSize as given (the rasterizer rounds it as llvmpipe does).
     pub point_size: f32,
+    /// Fog, alpha, stencil, blending, logic op, polygon stipple.
+    pub fragment: FragmentPlan,
+    /// Polygon offset of filled triangles.
+    pub offset: OffsetPlan,
+}
+
+/// Comparison functions of the alpha and stencil tests (the same eight as the depth test).
+pub use DepthFunc as CompareFunc;
+
+/// glFogi(GL_FOG_MODE).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FogMode {
+    Linear,
+    Exp,
+    Exp2,
+}
+
+/// Fog as the fixed-function fragment shader evaluates it per fragment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FogPlan {
+    pub mode: FogMode,
+    /// gl_FogParamsOptimizedMESA: -1/(end-start), end/(end-start), density/ln 2,
+    /// density/sqrt(ln 2).
+    pub params: [f32; 4],
+    /// The (clamped) fog colour's rgb.
+    pub color: [f32; 3],
+}
+
+/// Alpha test in 8 bits (§4.6): the reference already converted to unorm8.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct AlphaPlan {
+    pub func: CompareFunc,
+    pub reference: u8,
+}
+
+/// glStencilOp actions.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StencilOp {
+    Keep,
+    Zero,
+    Replace,
+    Incr,
+    Decr,
+    Invert,
+    IncrWrap,
+    DecrWrap,
+}
+
+/// The stencil test and its updates on an 8-bit stencil buffer.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StencilPlan {
+    pub func: CompareFunc,
+    /// Clamped to [0, 255].
+    pub reference: u8,
+    pub value_mask: u8,
+    pub write_mask: u8,
+    pub fail: StencilOp,
+    pub zfail: StencilOp,
+    pub zpass: StencilOp,
+}
+
+/// Blend factors.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BlendFactor {
+    Zero,
+    One,
+    SrcColor,
+    OneMinusSrcColor,
+    DstColor,
+    OneMinusDstColor,
+    SrcAlpha,
+    OneMinusSrcAlpha,
+    DstAlpha,
+    OneMinusDstAlpha,
+    SrcAlphaSaturate,
+    ConstantColor,
+    OneMinusConstantColor,
+    ConstantAlpha,
+    OneMinusConstantAlpha,
+}
+
+/// Blending in 8-bit integers (§0 #11).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BlendPlan {
+    pub src_rgb: BlendFactor,
+    pub dst_rgb: BlendFactor,
+    pub src_alpha: BlendFactor,
+    pub dst_alpha: BlendFactor,
+    /// GL_FUNC_ADD, GL_FUNC_SUBTRACT, GL_FUNC_REVERSE_SUBTRACT, GL_MIN or GL_MAX.
+    pub equation_rgb: u32,
+    pub equation_alpha: u32,
+    /// glBlendColor as bytes.
+    pub color: [u8; 4],
+}
+
+impl BlendPlan {
+    /// ONE, ZERO with GL_FUNC_ADD: blending that changes nothing.
+    pub fn is_replace(&self) -> bool {
+        const ADD: u32 = 0x8006;
+        self.src_rgb == BlendFactor::One
+            && self.src_alpha == BlendFactor::One
+            && self.dst_rgb == BlendFactor::Zero
+            && self.dst_alpha == BlendFactor::Zero
+            && self.equation_rgb == ADD
+            && self.equation_alpha == ADD
+    }
+}
+
+/// glLogicOp (GL_COPY is never planned: it changes nothing).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LogicOp {
+    Clear,
+    And,
+    AndReverse,
+    Copy,
+    AndInverted,
+    Noop,
+    Xor,
+    Or,
+    Nor,
+    Equiv,
+    Invert,
+    OrReverse,
+    CopyInverted,
+    OrInverted,
+    Nand,
+    Set,
+}
+
+/// The per-fragment operations beyond depth and colour mask; `None` = off. The rasterizer
+/// picks a span loop without any of them when all are off.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct FragmentPlan {
+    pub fog: Option<FogPlan>,
+    pub alpha: Option<AlphaPlan>,
+    pub stencil: Option<StencilPlan>,
+    pub blend: Option<BlendPlan>,
+    pub logic: Option<LogicOp>,
+    /// Rows in GL window coordinates (mod 32), bit 31 = column 0; triangles only.
+    pub polygon_stipple: Option<[u32; 32]>,
+}
+
+impl FragmentPlan {
+    /// Anything that needs the general per-fragment path (fog has its own switch).
+    pub fn any_ops(&self) -> bool {
+        self.alpha.is_some()
+            || self.stencil.is_some()
+            || self.blend.is_some()
+            || self.logic.is_some()
+            || self.polygon_stipple.is_some()
+    }
+}
+
+/// Polygon offset of filled triangles as llvmpipe's setup applies it (the draw module's
+/// offset stage handles lines and points of unfilled polygons).
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct OffsetPlan {
+    /// GL_POLYGON_OFFSET_FILL is on (and factor or units is non-zero).
+    pub fill: bool,
+    pub factor: f32,
+    /// glPolygonOffset's units already scaled to depth: (units ± 0.5) · 1/(2^bits − 1).
+    pub units: f32,
 }

@@ -51,6 +51,13 @@ pub struct Shading {
     /// Colours vary over the primitive; otherwise `rgba` is the final colour of every fragment.
     pub smooth: bool,
     pub rgba: [u8; 4],
+    /// The constant colour before conversion (primary plus secondary), for fog on flat
+    /// primitives.
+    pub flat_color: [f32; 4],
+    /// Fog coordinate premultiplied by 1/w (perspective-correct); used when fog is on.
+    pub fog: Plane,
+    /// Polygon offset added to every fragment's z (llvmpipe adds it after the plane).
+    pub z_offset: f32,
 }
 
 /// A primitive ready to rasterize in any pixel rectangle: coverage and attribute planes.
@@ -60,6 +67,8 @@ pub struct SetupTriangle {
     pub shading: Shading,
     /// Facing as decided from the snapped area (lines and points are front-facing).
     pub front_facing: bool,
+    /// A filled triangle (polygon stipple applies), not a line or point.
+    pub is_polygon: bool,
 }
 
 /// The plan's clip rectangle intersected with the buffer.
@@ -79,6 +88,21 @@ fn position_ok(v: &WindowVertex) -> bool {
         && v.y.is_finite()
         && v.x.abs() <= MAX_WINDOW_COORD
         && v.y.abs() <= MAX_WINDOW_COORD
+}
+
+/// The constant colour of a flat primitive before conversion (the sum is not clamped: fog
+/// may still mix it).
+fn constant_color(plan: &RasterPlan, color: [f32; 4], specular: [f32; 4]) -> [f32; 4] {
+    if plan.color_sum {
+        [
+            color[0] + specular[0],
+            color[1] + specular[1],
+            color[2] + specular[2],
+            color[3],
+        ]
+    } else {
+        color
+    }
 }
 
 /// The constant colour of a flat primitive: primary (plus secondary when summed), converted.
@@ -140,6 +164,7 @@ pub fn setup_triangle(
         coverage,
         shading,
         front_facing: front,
+        is_polygon: true,
     })
 }
 
@@ -196,9 +221,20 @@ fn triangle_shading(
         specular: [Plane::default(); 3],
         smooth: !plan.flat,
         rgba: [0; 4],
+        flat_color: [0.0; 4],
+        fog: Plane::default(),
+        z_offset: 0.0,
     };
+    if plan.offset.fill {
+        shading.z_offset = polygon_offset(plan, v);
+    }
+    if plan.fragment.fog.is_some() {
+        shading.fog = planes.plane(v.map(|p| p.fog * p.inv_w));
+    }
     if plan.flat {
-        shading.rgba = constant_rgba(plan, provoking.color[side], provoking.specular[side]);
+        let (color, specular) = (provoking.color[side], provoking.specular[side]);
+        shading.rgba = constant_rgba(plan, color, specular);
+        shading.flat_color = constant_color(plan, color, specular);
     } else {
         for ch in 0..4 {
             shading.color[ch] = planes.plane(v.map(|p| p.color[side][ch] * p.inv_w));
@@ -210,6 +246,23 @@ fn triangle_shading(
         }
     }
     shading
+}
+
+/// llvmpipe's polygon offset of a filled triangle (its setup code): the depth slopes from
+/// the float window positions in the order setup uses, the larger one times the factor,
+/// plus the pre-scaled units.
+fn polygon_offset(plan: &RasterPlan, v: [&WindowVertex; 3]) -> f32 {
+    let (dx01, dy01, dz01) = (v[0].x - v[1].x, v[0].y - v[1].y, v[0].z - v[1].z);
+    let (dx20, dy20, dz20) = (v[2].x - v[0].x, v[2].y - v[0].y, v[2].z - v[0].z);
+    let ooa = 1.0 / (dx01 * dy20 - dy01 * dx20);
+    let res1 = dz20 * dy01 - dy20 * dz01;
+    let res2 = dx20 * dz01 - dz20 * dx01;
+    let dzdx = (res1 * ooa).abs();
+    let dzdy = (res2 * ooa).abs();
+    // An unordered greater-than: a NaN slope is taken.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let max = if !(dzdx <= dzdy) { dzdx } else { dzdy };
+    plan.offset.units + max * plan.offset.factor
 }
 
 /// `x - floor(x) - 0.5`: where a coordinate sits relative to its pixel's centre.
@@ -404,10 +457,17 @@ pub fn setup_line(
         specular: [Plane::default(); 3],
         smooth: !plan.flat,
         rgba: [0; 4],
+        flat_color: [0.0; 4],
+        fog: Plane::default(),
+        z_offset: 0.0,
     };
+    if plan.fragment.fog.is_some() {
+        shading.fog = line_plane(p1.fog * p1.inv_w, p2.fog * p2.inv_w);
+    }
     if plan.flat {
         // Both vertices carry the provoking colour.
         shading.rgba = constant_rgba(plan, p2.color[0], p2.specular[0]);
+        shading.flat_color = constant_color(plan, p2.color[0], p2.specular[0]);
     } else {
         for ch in 0..4 {
             shading.color[ch] = line_plane(p1.color[0][ch] * p1.inv_w, p2.color[0][ch] * p2.inv_w);
@@ -423,6 +483,7 @@ pub fn setup_line(
         coverage,
         shading,
         front_facing: true,
+        is_polygon: false,
     })
 }
 
@@ -480,10 +541,14 @@ pub fn setup_point(plan: &RasterPlan, v: &WindowVertex, clip: PixelRect) -> Opti
         specular: [Plane::default(); 3],
         smooth: false,
         rgba: constant_rgba(plan, color, specular),
+        flat_color: constant_color(plan, color, specular),
+        fog: Plane::constant(v.fog * v.inv_w),
+        z_offset: 0.0,
     };
     Some(SetupTriangle {
         coverage,
         shading,
         front_facing: true,
+        is_polygon: false,
     })
 }

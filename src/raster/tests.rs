@@ -33,6 +33,8 @@ fn plan_for(w: usize, h: usize) -> RasterPlan {
         clip_rect: full_rect(w, h),
         line_width: 1.0,
         point_size: 1.0,
+        fragment: Default::default(),
+        offset: Default::default(),
     }
 }
 
@@ -49,6 +51,7 @@ fn gl_vertex_h(x: f32, y: f32, h: usize) -> WindowVertex {
         inv_w: 1.0,
         color: [[1.0; 4], [0.0, 0.0, 1.0, 1.0]],
         specular: [[0.0; 4]; 2],
+        fog: 0.0,
     }
 }
 

@@ -15,6 +15,10 @@ pub const MAX_VIEWPORT_DIMS: i32 = 16384;
 impl Context {
     /// glEnable / glDisable.
     pub fn set_enabled(&mut self, cap: GLenum, on: bool) -> GlResult {
+        // Mesa's compatibility profile takes the client arrays here too.
+        if self.client_state(cap).is_some() {
+            return self.set_client_state(cap, on);
+        }
         let was = self.is_enabled(cap)?;
         self.flush_vertices_if(was != on);
         if cap == GL_COLOR_MATERIAL && was != on {
@@ -26,6 +30,9 @@ impl Context {
                     .lighting
                     .track_current_color(self.state.current.color);
             }
+            return Ok(());
+        }
+        if self.state.fragment.set_cap(cap, on) {
             return Ok(());
         }
         let caps = &mut self.state.caps;
@@ -59,7 +66,13 @@ impl Context {
     /// glIsEnabled.
     pub fn is_enabled(&self, cap: GLenum) -> GlResult<bool> {
         self.outside_begin_end()?;
+        if let Some(on) = self.client_state(cap) {
+            return Ok(on);
+        }
         if let Some(on) = self.state.lighting.cap(cap) {
+            return Ok(on);
+        }
+        if let Some(on) = self.state.fragment.cap(cap) {
             return Ok(on);
         }
         let caps = &self.state.caps;

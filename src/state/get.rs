@@ -139,6 +139,9 @@ impl Context {
             };
             return Ok(GetValue::new(kind, &value.values[..value.len]));
         }
+        if let Some(value) = self.get_fragment(pname) {
+            return Ok(value);
+        }
         let s = &self.state;
         let fb = &self.framebuffer;
         let m = &s.matrices;

@@ -435,6 +435,19 @@ pub fn cos_cutoff(cutoff: f32) -> f32 {
     if c < 0.0 { 0.0 } else { c }
 }
 
+/// glMaterialiv's values as glMaterialfv's: colours map the integer range to [-1, 1],
+/// shininess and indexes convert as plain integers.
+pub fn material_int_values(pname: GLenum, params: &[i32]) -> [f32; 4] {
+    let mut out = [0.0; 4];
+    for (o, &c) in out.iter_mut().zip(params) {
+        *o = match pname {
+            GL_SHININESS | GL_COLOR_INDEXES => c as f32,
+            _ => int_to_float_color(c),
+        };
+    }
+    out
+}
+
 impl LightingState {
     /// Whether the secondary colour carries the specular term (SEPARATE_SPECULAR_COLOR with
     /// lighting on).
@@ -655,15 +668,7 @@ impl Context {
     /// where it takes effect from the next vertex on. Attributes that colour material is
     /// tracking are left alone, as in Mesa.
     pub fn material(&mut self, face: GLenum, pname: GLenum, params: &[f32]) -> GlResult {
-        let faces = faces_from_gl(face).ok_or(GlError::InvalidEnum)?;
-        let property = MaterialProperty::from_gl(pname).ok_or(GlError::InvalidEnum)?;
-        let p = need(params, property.count())?;
-        if property == MaterialProperty::Shininess && !(p[0] >= 0.0 && p[0] <= MAX_SHININESS) {
-            return Err(GlError::InvalidValue);
-        }
-        let tracked = self.state.lighting.color_material.active_mask();
-        let bits = property.bits();
-        let mask = [0, 1].map(|f| if faces[f] { bits & !tracked[f] } else { 0 });
+        let (mask, p) = self.material_update(face, pname, params)?;
         // Mesa stores materials like vertex attributes, in its vertex format.
         self.immediate.material(mask);
         if self.in_begin_end() {
@@ -685,14 +690,30 @@ impl Context {
         Ok(())
     }
 
+    /// What a glMaterial call sets, validated: the attributes per face (without those colour
+    /// material tracks, which Mesa leaves alone) and the values.
+    pub fn material_update(
+        &self,
+        face: GLenum,
+        pname: GLenum,
+        params: &[f32],
+    ) -> GlResult<(MaterialMask, [f32; 4])> {
+        let faces = faces_from_gl(face).ok_or(GlError::InvalidEnum)?;
+        let property = MaterialProperty::from_gl(pname).ok_or(GlError::InvalidEnum)?;
+        let p = need(params, property.count())?;
+        if property == MaterialProperty::Shininess && !(p[0] >= 0.0 && p[0] <= MAX_SHININESS) {
+            return Err(GlError::InvalidValue);
+        }
+        let tracked = self.state.lighting.color_material.active_mask();
+        let bits = property.bits();
+        let mask = [0, 1].map(|f| if faces[f] { bits & !tracked[f] } else { 0 });
+        Ok((mask, p))
+    }
+
     /// glMaterialiv: colours map the integer range to [-1, 1]; shininess and indexes convert
     /// as plain integers.
     pub fn material_int(&mut self, face: GLenum, pname: GLenum, params: &[i32]) -> GlResult {
-        let converted: Vec<f32> = match pname {
-            GL_SHININESS | GL_COLOR_INDEXES => params.iter().map(|&c| c as f32).collect(),
-            _ => params.iter().map(|&c| int_to_float_color(c)).collect(),
-        };
-        self.material(face, pname, &converted)
+        self.material(face, pname, &material_int_values(pname, params))
     }
 
     /// glGetMaterialfv: GL_FRONT or GL_BACK only.

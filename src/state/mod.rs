@@ -2,7 +2,11 @@
 //! values. Commands live in `impl Context` blocks (see [`crate::context`]); this module holds
 //! the data and the derivation of per-draw plans from it.
 
+pub mod arrays;
+pub mod attrib_stack;
 pub mod commands;
+pub mod display_list;
+pub mod fragment;
 pub mod get;
 pub mod lighting;
 pub mod matrix;
@@ -147,6 +151,8 @@ pub struct State {
     pub hints: [GLenum; 5],
     pub pack: PixelStore,
     pub unpack: PixelStore,
+    /// Fog, alpha test, blending, stencil, logic op, polygon offset, clip planes, stipple.
+    pub fragment: fragment::FragmentState,
 }
 
 impl State {
@@ -184,6 +190,7 @@ impl State {
             hints: [GL_DONT_CARE; 5],
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
+            fragment: fragment::FragmentState::default(),
         }
     }
 
@@ -240,6 +247,32 @@ impl State {
             clip_rect: self.clip_rect(fb),
             line_width: self.line_width,
             point_size: self.point_size,
+            fragment: self
+                .fragment
+                .plan(&self.caps, fb.stencil_bits, self.stencil_writemask),
+            offset: self.offset_plan(fb.depth_bits),
+        }
+    }
+
+    /// Polygon offset of filled triangles as llvmpipe's setup key holds it: the units are
+    /// moved half a step away from zero (so a unorm buffer rounds them as whole steps) and
+    /// scaled by the buffer's minimum resolvable difference.
+    fn offset_plan(&self, depth_bits: u32) -> crate::raster::plan::OffsetPlan {
+        let f = &self.fragment;
+        let fill =
+            self.caps.polygon_offset_fill && (f.offset_factor != 0.0 || f.offset_units != 0.0);
+        let bits = if depth_bits == 16 { 16 } else { 24 };
+        let mrd = 1.0 / f64::from((1u32 << bits) - 1);
+        let units = if f.offset_units == 0.0 {
+            0.0
+        } else {
+            let adjustment = if f.offset_units > 0.0 { 0.5 } else { -0.5 };
+            ((f64::from(f.offset_units) + adjustment) * mrd) as f32
+        };
+        crate::raster::plan::OffsetPlan {
+            fill,
+            factor: f.offset_factor,
+            units,
         }
     }
 }

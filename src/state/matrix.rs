@@ -191,3 +191,85 @@ pub fn ortho(left: f32, right: f32, bottom: f32, top: f32, near: f32, far: f32) 
         sx, 0.0, 0.0, 0.0, 0.0, sy, 0.0, 0.0, 0.0, 0.0, sz, 0.0, tx, ty, tz, 1.0,
     ])
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::Vec4;
+
+    fn close(a: &Mat4, b: &Mat4) -> bool {
+        a.to_cols_array()
+            .iter()
+            .zip(b.to_cols_array().iter())
+            .all(|(x, y)| (x - y).abs() < 1e-6)
+    }
+
+    #[test]
+    fn stacks_start_with_identity_and_mesas_depths() {
+        let m = MatrixState::default();
+        assert_eq!(*m.modelview(), Mat4::IDENTITY);
+        assert_eq!(m.modelview.max_depth, 32);
+        assert_eq!(m.projection.max_depth, 32);
+        assert_eq!(m.texture.max_depth, 10);
+        assert_eq!(m.modelview.depth(), 1);
+    }
+
+    #[test]
+    fn push_pop_overflow_and_underflow_leave_the_stack_unchanged() {
+        let mut stack = MatrixStack::new(3);
+        assert!(!stack.pop(), "popping the last matrix underflows");
+        assert_eq!(stack.depth(), 1);
+        *stack.top_mut() = translation(1.0, 2.0, 3.0);
+        assert!(stack.push());
+        assert!(stack.push());
+        assert!(!stack.push(), "a fourth matrix overflows a depth-3 stack");
+        assert_eq!(stack.depth(), 3);
+        *stack.top_mut() = Mat4::IDENTITY;
+        assert!(stack.pop());
+        assert_eq!(
+            *stack.top(),
+            translation(1.0, 2.0, 3.0),
+            "push copies the top"
+        );
+    }
+
+    #[test]
+    fn multiply_is_on_the_right() {
+        let mut m = MatrixState::default();
+        m.multiply(&translation(1.0, 0.0, 0.0));
+        m.multiply(&scaling(2.0, 2.0, 2.0));
+        // Scale first, then translate: (1,0,0) -> (2,0,0) -> (3,0,0).
+        let p = *m.modelview() * Vec4::new(1.0, 0.0, 0.0, 1.0);
+        assert_eq!(p, Vec4::new(3.0, 0.0, 0.0, 1.0));
+    }
+
+    #[test]
+    fn rotation_follows_the_right_hand_rule() {
+        let r = rotation(90.0, 0.0, 0.0, 1.0);
+        let p = r * Vec4::new(1.0, 0.0, 0.0, 1.0);
+        assert!((p - Vec4::new(0.0, 1.0, 0.0, 1.0)).abs().max_element() < 1e-6);
+        // The axis is normalised first.
+        assert!(close(
+            &rotation(30.0, 0.0, 0.0, 5.0),
+            &rotation(30.0, 0.0, 0.0, 1.0)
+        ));
+        // A zero, tiny or NaN axis gives the identity.
+        assert_eq!(rotation(45.0, 0.0, 0.0, 0.0), Mat4::IDENTITY);
+        assert_eq!(rotation(45.0, 1e-6, 0.0, 0.0), Mat4::IDENTITY);
+        assert_eq!(rotation(45.0, f32::NAN, 0.0, 1.0), Mat4::IDENTITY);
+    }
+
+    #[test]
+    fn frustum_and_ortho_match_the_spec_formulas() {
+        let f = frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0);
+        // The near plane maps to z = -1, the far plane to z = +1 after the divide.
+        let near = f * Vec4::new(0.0, 0.0, -1.0, 1.0);
+        let far = f * Vec4::new(0.0, 0.0, -10.0, 1.0);
+        assert!((near.z / near.w + 1.0).abs() < 1e-6);
+        assert!((far.z / far.w - 1.0).abs() < 1e-5);
+        assert_eq!(near.w, 1.0);
+        let o = ortho(0.0, 4.0, 0.0, 2.0, -1.0, 1.0);
+        let corner = o * Vec4::new(4.0, 2.0, -1.0, 1.0);
+        assert_eq!(corner, Vec4::new(1.0, 1.0, 1.0, 1.0));
+    }
+}

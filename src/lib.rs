@@ -15,6 +15,7 @@ pub mod ffi;
 pub mod fuzzing;
 pub mod pipeline;
 pub mod raster;
+pub mod reference;
 pub mod state;
 pub mod types;
 

@@ -153,6 +153,30 @@ int main(void)
     CHECK(p == (void *)buf);
     glGetPointerv(GL_FOG, &p);
     CHECK_ERROR(GL_INVALID_ENUM);
+    /* glCallList(0) is GL_INVALID_VALUE where it runs (also inside glBegin/glEnd), not when
+     * compiled nor when a list runs it; glCallLists of name 0 and an undefined list do nothing */
+    {
+        GLuint zero = 0, z = glGenLists(1);
+        glCallList(0);
+        CHECK_ERROR(GL_INVALID_VALUE);
+        glCallLists(1, GL_UNSIGNED_INT, &zero);
+        CHECK_ERROR(GL_NO_ERROR);
+        glNewList(z, GL_COMPILE);
+        glCallList(0);
+        glEndList();
+        CHECK_ERROR(GL_NO_ERROR);
+        glCallList(z);
+        CHECK_ERROR(GL_NO_ERROR);
+        glBegin(GL_POINTS);
+        glCallList(0);
+        glEnd();
+        CHECK_ERROR(GL_INVALID_VALUE);
+        glNewList(z, GL_COMPILE_AND_EXECUTE);
+        glCallList(0);
+        glEndList();
+        CHECK_ERROR(GL_INVALID_VALUE);
+        glDeleteLists(z, 1);
+    }
     /* null arrays with elements to read: an error, never a read (Mesa crashes here) */
     if (getenv("ON_MESA"))
         goto done;
@@ -193,6 +217,7 @@ int main(void)
     glDisableClientState(GL_VERTEX_ARRAY);
     glDisableClientState(GL_COLOR_ARRAY);
     CHECK_ERROR(GL_NO_ERROR);
+
 done:
     OSMesaDestroyContext(ctx);
     return check_summary();

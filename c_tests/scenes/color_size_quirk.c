@@ -1,10 +1,12 @@
 /* fixedgl-scene: size 192x64 budget_gt1_pct 0.02 */
-/* Mesa's vertex-format alpha quirk: after glColor4, glColor3, glColor4 (no flush between), glColor3f/3fv keeps the previous alpha until Mesa flushes its buffered vertices; one 8x8 quad per colour call, with the calls that do and do not flush (and the queries and 3-component forms that differ) in between; alpha is part of the compared image. */
+/* Mesa's vertex-format alpha quirk: after glColor4, glColor3, glColor4 (no flush between), glColor3f/3fv keeps the previous alpha until Mesa flushes its buffered vertices; one 8x8 quad per colour call, with the calls that do and do not flush (and the queries and 3-component forms that differ) in between, and the texture-coordinate, secondary-colour, fog-coordinate, edge-flag and index calls that reset the vertex format as they join it; alpha is part of the compared image. */
+#define GL_GLEXT_PROTOTYPES
 #define SCENE_WIDTH 192
 #define SCENE_HEIGHT 64
 #include "../scene.h"
 
 static int cell_index;
+static GLuint list;
 static void cell(void)
 {
     float x = (float)(cell_index % 24) * 8.0f, y = (float)(cell_index / 24) * 8.0f;
@@ -61,6 +63,17 @@ static void setup(void)
     glLoadIdentity();
     glShadeModel(GL_FLAT);
     glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    list = glGenLists(1);
+}
+
+/* The colour slot left 4 wide with 3 active components, and `n` vertices buffered. */
+static void quirk_buffered(int n)
+{
+    glFinish();
+    glColor3f(0.9f, 0.3f, 0.2f); hidden(GL_QUADS, 4);
+    glColor4f(0.2f, 0.8f, 0.4f, 0.2f);
+    glColor3f(0.4f, 0.4f, 0.9f);
+    glColor4f(0.7f, 0.6f, 0.1f, 0.2f); hidden(GL_QUADS, n);
 }
 
 static void draw(void)
@@ -227,4 +240,54 @@ static void draw(void)
     glDisable(GL_COLOR_MATERIAL);
     glDisable(GL_LIGHT0);
     glDisable(GL_LIGHTING);
+
+    /* Attributes whose values we ignore (texture coordinates, secondary colour, fog
+     * coordinate, edge flag, index) join Mesa's vertex format too: the first call of one
+     * after more than 8 buffered vertices resets it, and the probe's alpha is 1 again. */
+    quirk(0.2f); glTexCoord2f(0.0f, 0.0f); probe();
+    quirk(0.2f); glTexCoord4d(0.0, 0.0, 0.0, 1.0); probe();
+    quirk(0.2f); glTexCoord1s(3); probe();
+    quirk(0.2f); glMultiTexCoord2f(GL_TEXTURE0, 0.0f, 0.0f); probe();
+    quirk(0.2f); glMultiTexCoord3f(GL_TEXTURE1, 0.0f, 0.0f, 0.0f); probe();
+    quirk(0.2f); glSecondaryColor3f(0.0f, 0.0f, 0.0f); probe();
+    quirk(0.2f); glSecondaryColor3ub(10, 20, 30); probe();
+    quirk(0.2f); glFogCoordf(0.0f); probe();
+    quirk(0.2f); glEdgeFlag(GL_TRUE); probe();
+    quirk(0.2f); glIndexi(0); probe();
+    /* 8 buffered: no reset; 9: reset */
+    quirk_buffered(8); glTexCoord2f(0.0f, 0.0f); probe();
+    quirk_buffered(12); glTexCoord2f(0.0f, 0.0f); probe();
+    quirk_buffered(8); glFogCoordf(0.0f); probe();
+    /* already in the format (from inside a glBegin/glEnd): no reset, nor when it grows */
+    glFinish();
+    glColor3f(0.9f, 0.3f, 0.2f);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.0f, 0.0f); glSecondaryColor3f(0.0f, 0.0f, 0.0f);
+    glVertex2f(-4.0f, -4.0f); glVertex2f(-4.0f, -4.0f); glVertex2f(-4.0f, -4.0f); glVertex2f(-4.0f, -4.0f);
+    glEnd();
+    glColor4f(0.2f, 0.8f, 0.4f, 0.2f); glColor3f(0.4f, 0.4f, 0.9f); glColor4f(0.7f, 0.6f, 0.1f, 0.2f);
+    hidden(GL_QUADS, 12);
+    glTexCoord2f(0.0f, 0.0f); glSecondaryColor3f(0.0f, 0.0f, 0.0f); probe();
+    glColor4f(0.2f, 0.8f, 0.4f, 0.2f); glColor3f(0.4f, 0.4f, 0.9f); glColor4f(0.7f, 0.6f, 0.1f, 0.2f);
+    hidden(GL_QUADS, 12);
+    glTexCoord4f(0.0f, 0.0f, 0.0f, 1.0f); probe();
+    /* inside glBegin/glEnd: no reset */
+    quirk(0.2f);
+    glBegin(GL_QUADS);
+    glTexCoord2f(0.0f, 0.0f);
+    glColor3f(0.3f, 0.9f, 0.7f);
+    glVertex2f(cell_index % 24 * 8.0f + 1.0f, cell_index / 24 * 8.0f + 1.0f);
+    glVertex2f(cell_index % 24 * 8.0f + 7.0f, cell_index / 24 * 8.0f + 1.0f);
+    glVertex2f(cell_index % 24 * 8.0f + 7.0f, cell_index / 24 * 8.0f + 7.0f);
+    glVertex2f(cell_index % 24 * 8.0f + 1.0f, cell_index / 24 * 8.0f + 7.0f);
+    glEnd();
+    cell_index++;
+    /* glNewList resets the format by itself, even with only colours pending */
+    quirk(0.2f);
+    glNewList(list, GL_COMPILE);
+    glTexCoord2f(0.0f, 0.0f);
+    glEndList();
+    probe();
+    pending(); glNewList(list, GL_COMPILE); glEndList(); probe();
+    pending(); glFinish(); probe();
 }

@@ -1,13 +1,16 @@
 //! The fragment-state entry points: fog, alpha test, blending, stencil, logic op, polygon
-//! offset, user clip planes, line and polygon stipple. Each is a shim over a `Context`
-//! method in `state/fragment.rs`.
+//! offset, user clip planes, line and polygon stipple. The setters are compiled into display
+//! lists: each builds a [`Command`] and submits it (glPolygonStipple through
+//! `Context::submit_polygon_stipple`, which keeps its pattern in the list); the queries
+//! (glGetClipPlane, glGetPolygonStipple) run at once.
 #![allow(non_snake_case)]
 
 use super::convert::int_to_float;
-use super::{read_params, with_context, write_params};
+use super::{read_params, submit, with_context, write_params};
 use crate::context::{GlError, GlResult};
 use crate::enums::*;
 use crate::state::PixelStore;
+use crate::state::display_list::Command;
 use crate::types::*;
 
 /// How many values glFog*v reads for `pname`.
@@ -18,13 +21,13 @@ fn fog_count(pname: GLenum) -> usize {
 /// glFogf: Mesa passes `[param, 0, 0, 0]` on to glFogfv.
 #[unsafe(no_mangle)]
 pub extern "C" fn glFogf(pname: GLenum, param: GLfloat) {
-    with_context(|ctx| ctx.fog(pname, &[param, 0.0, 0.0, 0.0]))
+    submit(Command::Fog(pname, [param, 0.0, 0.0, 0.0]))
 }
 
 /// glFogi.
 #[unsafe(no_mangle)]
 pub extern "C" fn glFogi(pname: GLenum, param: GLint) {
-    with_context(|ctx| ctx.fog(pname, &[param as f32, 0.0, 0.0, 0.0]))
+    submit(Command::Fog(pname, [param as f32, 0.0, 0.0, 0.0]))
 }
 
 /// glFogfv.
@@ -37,7 +40,7 @@ pub unsafe extern "C" fn glFogfv(pname: GLenum, params: *const GLfloat) {
         // SAFETY: the caller provides the values of `pname`.
         let values: [f32; 4] =
             unsafe { read_params(params, fog_count(pname)) }.ok_or(GlError::InvalidValue)?;
-        ctx.fog(pname, &values)
+        ctx.submit(Command::Fog(pname, values))
     })
 }
 
@@ -56,20 +59,20 @@ pub unsafe extern "C" fn glFogiv(pname: GLenum, params: *const GLint) {
         } else {
             values.map(|v| v as f32)
         };
-        ctx.fog(pname, &floats)
+        ctx.submit(Command::Fog(pname, floats))
     })
 }
 
 /// glAlphaFunc.
 #[unsafe(no_mangle)]
 pub extern "C" fn glAlphaFunc(func: GLenum, ref_: GLclampf) {
-    with_context(|ctx| ctx.alpha_func(func, ref_))
+    submit(Command::AlphaFunc(func, ref_))
 }
 
 /// glBlendFunc.
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendFunc(sfactor: GLenum, dfactor: GLenum) {
-    with_context(|ctx| ctx.blend_func(sfactor, dfactor, sfactor, dfactor))
+    submit(Command::BlendFunc([sfactor, dfactor, sfactor, dfactor]))
 }
 
 /// glBlendFuncSeparate.
@@ -80,49 +83,54 @@ pub extern "C" fn glBlendFuncSeparate(
     sfactorAlpha: GLenum,
     dfactorAlpha: GLenum,
 ) {
-    with_context(|ctx| ctx.blend_func(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha))
+    submit(Command::BlendFunc([
+        sfactorRGB,
+        dfactorRGB,
+        sfactorAlpha,
+        dfactorAlpha,
+    ]))
 }
 
 /// glBlendColor.
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendColor(red: GLclampf, green: GLclampf, blue: GLclampf, alpha: GLclampf) {
-    with_context(|ctx| ctx.blend_color([red, green, blue, alpha]))
+    submit(Command::BlendColor([red, green, blue, alpha]))
 }
 
 /// glBlendEquation.
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendEquation(mode: GLenum) {
-    with_context(|ctx| ctx.blend_equation(mode, mode))
+    submit(Command::BlendEquation(mode, mode))
 }
 
 /// glBlendEquationSeparate.
 #[unsafe(no_mangle)]
 pub extern "C" fn glBlendEquationSeparate(modeRGB: GLenum, modeAlpha: GLenum) {
-    with_context(|ctx| ctx.blend_equation(modeRGB, modeAlpha))
+    submit(Command::BlendEquation(modeRGB, modeAlpha))
 }
 
 /// glStencilFunc.
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilFunc(func: GLenum, ref_: GLint, mask: GLuint) {
-    with_context(|ctx| ctx.stencil_func(func, ref_, mask))
+    submit(Command::StencilFunc(func, ref_, mask))
 }
 
 /// glStencilOp.
 #[unsafe(no_mangle)]
 pub extern "C" fn glStencilOp(fail: GLenum, zfail: GLenum, zpass: GLenum) {
-    with_context(|ctx| ctx.stencil_op(fail, zfail, zpass))
+    submit(Command::StencilOp([fail, zfail, zpass]))
 }
 
 /// glLogicOp.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLogicOp(opcode: GLenum) {
-    with_context(|ctx| ctx.logic_op(opcode))
+    submit(Command::LogicOp(opcode))
 }
 
 /// glPolygonOffset.
 #[unsafe(no_mangle)]
 pub extern "C" fn glPolygonOffset(factor: GLfloat, units: GLfloat) {
-    with_context(|ctx| ctx.polygon_offset(factor, units))
+    submit(Command::PolygonOffset(factor, units))
 }
 
 /// glClipPlane.
@@ -134,7 +142,7 @@ pub unsafe extern "C" fn glClipPlane(plane: GLenum, equation: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller provides 4 values.
         let eq: [f64; 4] = unsafe { read_params(equation, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.clip_plane(plane, eq)
+        ctx.submit(Command::ClipPlane(plane, eq))
     })
 }
 
@@ -154,7 +162,7 @@ pub unsafe extern "C" fn glGetClipPlane(plane: GLenum, equation: *mut GLdouble) 
 /// glLineStipple.
 #[unsafe(no_mangle)]
 pub extern "C" fn glLineStipple(factor: GLint, pattern: GLushort) {
-    with_context(|ctx| ctx.line_stipple(factor, pattern))
+    submit(Command::LineStipple(factor, pattern))
 }
 
 /// Where row `row` of a 32x32 bitmap starts and at which bit offset, under `store`.
@@ -200,7 +208,7 @@ pub unsafe extern "C" fn glPolygonStipple(mask: *const GLubyte) {
                 *row |= u32::from((byte >> shift) & 1) << (31 - x);
             }
         }
-        ctx.polygon_stipple(rows)
+        ctx.submit_polygon_stipple(rows)
     })
 }
 

@@ -20,10 +20,17 @@ pub extern "C" fn glEndList() {
     with_context(|ctx| ctx.end_list())
 }
 
-/// glCallList: an undefined list does nothing.
+/// glCallList: an undefined list does nothing; list 0 is GL_INVALID_VALUE when the call
+/// runs (not when it is only compiled, nor when a list runs it: Mesa checks at the entry).
 #[unsafe(no_mangle)]
 pub extern "C" fn glCallList(list: GLuint) {
-    submit(Command::CallList(list))
+    with_context(|ctx| {
+        ctx.submit(Command::CallList(list))?;
+        if list == 0 && ctx.executes_commands() {
+            return Err(GlError::InvalidValue);
+        }
+        Ok(())
+    })
 }
 
 /// Read name `i` of a glCallLists array of `type_`, as Mesa converts it.

@@ -18,9 +18,11 @@
 //! Generated once from Mesa's `GL/gl.h` and `GL/glext.h` prototypes, then maintained by hand.
 #![allow(non_snake_case, unused_variables, clippy::too_many_arguments)]
 
-use super::{convert, read_params, with_context, with_context_value};
+use super::{convert, read_params, submit, with_context, with_context_value};
 use crate::context::GlError;
 use crate::enums::*;
+use crate::state::display_list::Command;
+use crate::state::vertex_attrib::Attribute;
 use crate::types::*;
 use core::ffi::c_long;
 use core::sync::atomic::{AtomicBool, Ordering};
@@ -33,8 +35,6 @@ pub type GLsizeiptr = c_long;
 /// Mesa's llvmpipe has 192 combined texture image units and 8 texture coordinate sets.
 const MAX_TEXTURE_UNITS: GLenum = 192;
 const MAX_TEXTURE_COORDS: GLenum = 8;
-/// GL_COLOR_ATTACHMENT0..15: valid names that a window-system framebuffer does not have.
-const COLOR_ATTACHMENTS: core::ops::RangeInclusive<GLenum> = 0x8CE0..=0x8CEF;
 
 /// Print `fixedgl: NAME WHAT` to stderr the first time this process gets here for `warned`.
 fn warn_once(name: &str, warned: &AtomicBool, what: &str) {
@@ -64,6 +64,15 @@ macro_rules! stub {
     }};
 }
 
+/// Tell Mesa's vertex-format model about an attribute call (see
+/// [`Attribute`]): it can draw buffered vertices and reset the glColor3f alpha quirk.
+fn attribute(attribute: Attribute, components: u8) {
+    with_context(|ctx| {
+        ctx.attribute_call(attribute, components);
+        Ok(())
+    })
+}
+
 /// An attribute call: nothing to do when it sets the initial value (which we keep); any
 /// other value is ignored with a line on stderr, and no error (Mesa records none, and a
 /// program checking glGetError must go on as it does on Mesa).
@@ -86,19 +95,12 @@ fn flushing_command(result: Result<(), GlError>) {
     })
 }
 
-/// glDrawBuffer and glReadBuffer. OSMesa's front and back buffers are one buffer (drawing to
-/// GL_BACK shows in the front), so every name of it is ours; GL_NONE is not implemented.
-fn color_buffer(name: &str, warned: &AtomicBool, buffer: GLenum) {
+/// glDrawBuffer and glReadBuffer, compiled into display lists (see
+/// `Context::color_buffer`); GL_NONE is not implemented.
+fn color_buffer(name: &str, warned: &AtomicBool, buffer: GLenum, command: fn(GLenum) -> Command) {
     match buffer {
-        GL_FRONT | GL_BACK | GL_LEFT | GL_FRONT_AND_BACK | GL_FRONT_LEFT | GL_BACK_LEFT => {
-            flushing_command(Ok(()))
-        }
         GL_NONE => stub(name, warned),
-        GL_FRONT_RIGHT | GL_BACK_RIGHT | GL_RIGHT | GL_AUX0..=GL_AUX3 => {
-            flushing_command(Err(GlError::InvalidOperation))
-        }
-        b if COLOR_ATTACHMENTS.contains(&b) => flushing_command(Err(GlError::InvalidOperation)),
-        _ => flushing_command(Err(GlError::InvalidEnum)),
+        _ => submit(command(buffer)),
     }
 }
 
@@ -121,14 +123,14 @@ fn texture_unit(name: &str, warned: &AtomicBool, texture: GLenum, units: GLenum)
 #[unsafe(no_mangle)]
 pub extern "C" fn glDrawBuffer(mode: GLenum) {
     static WARNED: AtomicBool = AtomicBool::new(false);
-    color_buffer("glDrawBuffer", &WARNED, mode)
+    color_buffer("glDrawBuffer", &WARNED, mode, Command::DrawBuffer)
 }
 
 /// glReadBuffer: see [`color_buffer`].
 #[unsafe(no_mangle)]
 pub extern "C" fn glReadBuffer(mode: GLenum) {
     static WARNED: AtomicBool = AtomicBool::new(false);
-    color_buffer("glReadBuffer", &WARNED, mode)
+    color_buffer("glReadBuffer", &WARNED, mode, Command::ReadBuffer)
 }
 
 /// glRenderMode: GL_RENDER, the mode we are always in, returns 0; GL_SELECT and
@@ -225,6 +227,7 @@ pub extern "C" fn glIsBuffer(buffer: GLuint) -> GLboolean {
 /// glEdgeFlag: GL_TRUE (the initial flag, which we keep) is accepted; GL_FALSE is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glEdgeFlag(flag: GLboolean) {
+    attribute(Attribute::EdgeFlag, 1);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored("glEdgeFlag", &WARNED, flag != GL_FALSE);
 }
@@ -235,6 +238,7 @@ pub extern "C" fn glEdgeFlag(flag: GLboolean) {
 /// `flag` must be null or point to a value.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
+    attribute(Attribute::EdgeFlag, 1);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes one value.
     let value = unsafe { read_params::<GLboolean, 1>(flag, 1) };
@@ -247,267 +251,399 @@ pub unsafe extern "C" fn glEdgeFlagv(flag: *const GLboolean) {
 
 /// glIndexd: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexd(c: GLdouble) {}
+pub extern "C" fn glIndexd(c: GLdouble) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexf: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexf(c: GLfloat) {}
+pub extern "C" fn glIndexf(c: GLfloat) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexi: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexi(c: GLint) {}
+pub extern "C" fn glIndexi(c: GLint) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexs: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexs(c: GLshort) {}
+pub extern "C" fn glIndexs(c: GLshort) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexub: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexub(c: GLubyte) {}
+pub extern "C" fn glIndexub(c: GLubyte) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexdv: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexdv(c: *const GLdouble) {}
+pub extern "C" fn glIndexdv(c: *const GLdouble) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexfv: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexfv(c: *const GLfloat) {}
+pub extern "C" fn glIndexfv(c: *const GLfloat) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexiv: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexiv(c: *const GLint) {}
+pub extern "C" fn glIndexiv(c: *const GLint) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexsv: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexsv(c: *const GLshort) {}
+pub extern "C" fn glIndexsv(c: *const GLshort) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glIndexubv: accepted and ignored (colour indices never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glIndexubv(c: *const GLubyte) {}
+pub extern "C" fn glIndexubv(c: *const GLubyte) {
+    attribute(Attribute::Index, 1);
+}
 
 /// glTexCoord1d: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord1d(s: GLdouble) {}
+pub extern "C" fn glTexCoord1d(s: GLdouble) {
+    attribute(Attribute::TexCoord(0), 1);
+}
 
 /// glTexCoord1f: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord1f(s: GLfloat) {}
+pub extern "C" fn glTexCoord1f(s: GLfloat) {
+    attribute(Attribute::TexCoord(0), 1);
+}
 
 /// glTexCoord1i: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord1i(s: GLint) {}
+pub extern "C" fn glTexCoord1i(s: GLint) {
+    attribute(Attribute::TexCoord(0), 1);
+}
 
 /// glTexCoord1s: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord1s(s: GLshort) {}
+pub extern "C" fn glTexCoord1s(s: GLshort) {
+    attribute(Attribute::TexCoord(0), 1);
+}
 
 /// glTexCoord2d: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2d(s: GLdouble, t: GLdouble) {}
+pub extern "C" fn glTexCoord2d(s: GLdouble, t: GLdouble) {
+    attribute(Attribute::TexCoord(0), 2);
+}
 
 /// glTexCoord2f: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2f(s: GLfloat, t: GLfloat) {}
+pub extern "C" fn glTexCoord2f(s: GLfloat, t: GLfloat) {
+    attribute(Attribute::TexCoord(0), 2);
+}
 
 /// glTexCoord2i: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2i(s: GLint, t: GLint) {}
+pub extern "C" fn glTexCoord2i(s: GLint, t: GLint) {
+    attribute(Attribute::TexCoord(0), 2);
+}
 
 /// glTexCoord2s: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2s(s: GLshort, t: GLshort) {}
+pub extern "C" fn glTexCoord2s(s: GLshort, t: GLshort) {
+    attribute(Attribute::TexCoord(0), 2);
+}
 
 /// glTexCoord3d: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord3d(s: GLdouble, t: GLdouble, r: GLdouble) {}
+pub extern "C" fn glTexCoord3d(s: GLdouble, t: GLdouble, r: GLdouble) {
+    attribute(Attribute::TexCoord(0), 3);
+}
 
 /// glTexCoord3f: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord3f(s: GLfloat, t: GLfloat, r: GLfloat) {}
+pub extern "C" fn glTexCoord3f(s: GLfloat, t: GLfloat, r: GLfloat) {
+    attribute(Attribute::TexCoord(0), 3);
+}
 
 /// glTexCoord3i: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord3i(s: GLint, t: GLint, r: GLint) {}
+pub extern "C" fn glTexCoord3i(s: GLint, t: GLint, r: GLint) {
+    attribute(Attribute::TexCoord(0), 3);
+}
 
 /// glTexCoord3s: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord3s(s: GLshort, t: GLshort, r: GLshort) {}
+pub extern "C" fn glTexCoord3s(s: GLshort, t: GLshort, r: GLshort) {
+    attribute(Attribute::TexCoord(0), 3);
+}
 
 /// glTexCoord4d: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord4d(s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {}
+pub extern "C" fn glTexCoord4d(s: GLdouble, t: GLdouble, r: GLdouble, q: GLdouble) {
+    attribute(Attribute::TexCoord(0), 4);
+}
 
 /// glTexCoord4f: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord4f(s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {}
+pub extern "C" fn glTexCoord4f(s: GLfloat, t: GLfloat, r: GLfloat, q: GLfloat) {
+    attribute(Attribute::TexCoord(0), 4);
+}
 
 /// glTexCoord4i: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord4i(s: GLint, t: GLint, r: GLint, q: GLint) {}
+pub extern "C" fn glTexCoord4i(s: GLint, t: GLint, r: GLint, q: GLint) {
+    attribute(Attribute::TexCoord(0), 4);
+}
 
 /// glTexCoord4s: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord4s(s: GLshort, t: GLshort, r: GLshort, q: GLshort) {}
+pub extern "C" fn glTexCoord4s(s: GLshort, t: GLshort, r: GLshort, q: GLshort) {
+    attribute(Attribute::TexCoord(0), 4);
+}
 
 /// glTexCoord1dv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord1dv(v: *const GLdouble) {}
+pub extern "C" fn glTexCoord1dv(v: *const GLdouble) {
+    attribute(Attribute::TexCoord(0), 1);
+}
 
 /// glTexCoord1fv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord1fv(v: *const GLfloat) {}
+pub extern "C" fn glTexCoord1fv(v: *const GLfloat) {
+    attribute(Attribute::TexCoord(0), 1);
+}
 
 /// glTexCoord1iv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord1iv(v: *const GLint) {}
+pub extern "C" fn glTexCoord1iv(v: *const GLint) {
+    attribute(Attribute::TexCoord(0), 1);
+}
 
 /// glTexCoord1sv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord1sv(v: *const GLshort) {}
+pub extern "C" fn glTexCoord1sv(v: *const GLshort) {
+    attribute(Attribute::TexCoord(0), 1);
+}
 
 /// glTexCoord2dv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2dv(v: *const GLdouble) {}
+pub extern "C" fn glTexCoord2dv(v: *const GLdouble) {
+    attribute(Attribute::TexCoord(0), 2);
+}
 
 /// glTexCoord2fv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2fv(v: *const GLfloat) {}
+pub extern "C" fn glTexCoord2fv(v: *const GLfloat) {
+    attribute(Attribute::TexCoord(0), 2);
+}
 
 /// glTexCoord2iv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2iv(v: *const GLint) {}
+pub extern "C" fn glTexCoord2iv(v: *const GLint) {
+    attribute(Attribute::TexCoord(0), 2);
+}
 
 /// glTexCoord2sv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord2sv(v: *const GLshort) {}
+pub extern "C" fn glTexCoord2sv(v: *const GLshort) {
+    attribute(Attribute::TexCoord(0), 2);
+}
 
 /// glTexCoord3dv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord3dv(v: *const GLdouble) {}
+pub extern "C" fn glTexCoord3dv(v: *const GLdouble) {
+    attribute(Attribute::TexCoord(0), 3);
+}
 
 /// glTexCoord3fv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord3fv(v: *const GLfloat) {}
+pub extern "C" fn glTexCoord3fv(v: *const GLfloat) {
+    attribute(Attribute::TexCoord(0), 3);
+}
 
 /// glTexCoord3iv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord3iv(v: *const GLint) {}
+pub extern "C" fn glTexCoord3iv(v: *const GLint) {
+    attribute(Attribute::TexCoord(0), 3);
+}
 
 /// glTexCoord3sv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord3sv(v: *const GLshort) {}
+pub extern "C" fn glTexCoord3sv(v: *const GLshort) {
+    attribute(Attribute::TexCoord(0), 3);
+}
 
 /// glTexCoord4dv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord4dv(v: *const GLdouble) {}
+pub extern "C" fn glTexCoord4dv(v: *const GLdouble) {
+    attribute(Attribute::TexCoord(0), 4);
+}
 
 /// glTexCoord4fv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord4fv(v: *const GLfloat) {}
+pub extern "C" fn glTexCoord4fv(v: *const GLfloat) {
+    attribute(Attribute::TexCoord(0), 4);
+}
 
 /// glTexCoord4iv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord4iv(v: *const GLint) {}
+pub extern "C" fn glTexCoord4iv(v: *const GLint) {
+    attribute(Attribute::TexCoord(0), 4);
+}
 
 /// glTexCoord4sv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glTexCoord4sv(v: *const GLshort) {}
+pub extern "C" fn glTexCoord4sv(v: *const GLshort) {
+    attribute(Attribute::TexCoord(0), 4);
+}
 
 /// glMultiTexCoord1d: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1d(target: GLenum, s: GLdouble) {}
+pub extern "C" fn glMultiTexCoord1d(target: GLenum, s: GLdouble) {
+    attribute(Attribute::multi_tex_coord(target), 1);
+}
 
 /// glMultiTexCoord1dv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1dv(target: GLenum, v: *const GLdouble) {}
+pub extern "C" fn glMultiTexCoord1dv(target: GLenum, v: *const GLdouble) {
+    attribute(Attribute::multi_tex_coord(target), 1);
+}
 
 /// glMultiTexCoord1f: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1f(target: GLenum, s: GLfloat) {}
+pub extern "C" fn glMultiTexCoord1f(target: GLenum, s: GLfloat) {
+    attribute(Attribute::multi_tex_coord(target), 1);
+}
 
 /// glMultiTexCoord1fv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1fv(target: GLenum, v: *const GLfloat) {}
+pub extern "C" fn glMultiTexCoord1fv(target: GLenum, v: *const GLfloat) {
+    attribute(Attribute::multi_tex_coord(target), 1);
+}
 
 /// glMultiTexCoord1i: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1i(target: GLenum, s: GLint) {}
+pub extern "C" fn glMultiTexCoord1i(target: GLenum, s: GLint) {
+    attribute(Attribute::multi_tex_coord(target), 1);
+}
 
 /// glMultiTexCoord1iv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1iv(target: GLenum, v: *const GLint) {}
+pub extern "C" fn glMultiTexCoord1iv(target: GLenum, v: *const GLint) {
+    attribute(Attribute::multi_tex_coord(target), 1);
+}
 
 /// glMultiTexCoord1s: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1s(target: GLenum, s: GLshort) {}
+pub extern "C" fn glMultiTexCoord1s(target: GLenum, s: GLshort) {
+    attribute(Attribute::multi_tex_coord(target), 1);
+}
 
 /// glMultiTexCoord1sv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord1sv(target: GLenum, v: *const GLshort) {}
+pub extern "C" fn glMultiTexCoord1sv(target: GLenum, v: *const GLshort) {
+    attribute(Attribute::multi_tex_coord(target), 1);
+}
 
 /// glMultiTexCoord2d: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2d(target: GLenum, s: GLdouble, t: GLdouble) {}
+pub extern "C" fn glMultiTexCoord2d(target: GLenum, s: GLdouble, t: GLdouble) {
+    attribute(Attribute::multi_tex_coord(target), 2);
+}
 
 /// glMultiTexCoord2dv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2dv(target: GLenum, v: *const GLdouble) {}
+pub extern "C" fn glMultiTexCoord2dv(target: GLenum, v: *const GLdouble) {
+    attribute(Attribute::multi_tex_coord(target), 2);
+}
 
 /// glMultiTexCoord2f: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2f(target: GLenum, s: GLfloat, t: GLfloat) {}
+pub extern "C" fn glMultiTexCoord2f(target: GLenum, s: GLfloat, t: GLfloat) {
+    attribute(Attribute::multi_tex_coord(target), 2);
+}
 
 /// glMultiTexCoord2fv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2fv(target: GLenum, v: *const GLfloat) {}
+pub extern "C" fn glMultiTexCoord2fv(target: GLenum, v: *const GLfloat) {
+    attribute(Attribute::multi_tex_coord(target), 2);
+}
 
 /// glMultiTexCoord2i: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2i(target: GLenum, s: GLint, t: GLint) {}
+pub extern "C" fn glMultiTexCoord2i(target: GLenum, s: GLint, t: GLint) {
+    attribute(Attribute::multi_tex_coord(target), 2);
+}
 
 /// glMultiTexCoord2iv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2iv(target: GLenum, v: *const GLint) {}
+pub extern "C" fn glMultiTexCoord2iv(target: GLenum, v: *const GLint) {
+    attribute(Attribute::multi_tex_coord(target), 2);
+}
 
 /// glMultiTexCoord2s: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2s(target: GLenum, s: GLshort, t: GLshort) {}
+pub extern "C" fn glMultiTexCoord2s(target: GLenum, s: GLshort, t: GLshort) {
+    attribute(Attribute::multi_tex_coord(target), 2);
+}
 
 /// glMultiTexCoord2sv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord2sv(target: GLenum, v: *const GLshort) {}
+pub extern "C" fn glMultiTexCoord2sv(target: GLenum, v: *const GLshort) {
+    attribute(Attribute::multi_tex_coord(target), 2);
+}
 
 /// glMultiTexCoord3d: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {}
+pub extern "C" fn glMultiTexCoord3d(target: GLenum, s: GLdouble, t: GLdouble, r: GLdouble) {
+    attribute(Attribute::multi_tex_coord(target), 3);
+}
 
 /// glMultiTexCoord3dv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3dv(target: GLenum, v: *const GLdouble) {}
+pub extern "C" fn glMultiTexCoord3dv(target: GLenum, v: *const GLdouble) {
+    attribute(Attribute::multi_tex_coord(target), 3);
+}
 
 /// glMultiTexCoord3f: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {}
+pub extern "C" fn glMultiTexCoord3f(target: GLenum, s: GLfloat, t: GLfloat, r: GLfloat) {
+    attribute(Attribute::multi_tex_coord(target), 3);
+}
 
 /// glMultiTexCoord3fv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3fv(target: GLenum, v: *const GLfloat) {}
+pub extern "C" fn glMultiTexCoord3fv(target: GLenum, v: *const GLfloat) {
+    attribute(Attribute::multi_tex_coord(target), 3);
+}
 
 /// glMultiTexCoord3i: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3i(target: GLenum, s: GLint, t: GLint, r: GLint) {}
+pub extern "C" fn glMultiTexCoord3i(target: GLenum, s: GLint, t: GLint, r: GLint) {
+    attribute(Attribute::multi_tex_coord(target), 3);
+}
 
 /// glMultiTexCoord3iv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3iv(target: GLenum, v: *const GLint) {}
+pub extern "C" fn glMultiTexCoord3iv(target: GLenum, v: *const GLint) {
+    attribute(Attribute::multi_tex_coord(target), 3);
+}
 
 /// glMultiTexCoord3s: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3s(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {}
+pub extern "C" fn glMultiTexCoord3s(target: GLenum, s: GLshort, t: GLshort, r: GLshort) {
+    attribute(Attribute::multi_tex_coord(target), 3);
+}
 
 /// glMultiTexCoord3sv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord3sv(target: GLenum, v: *const GLshort) {}
+pub extern "C" fn glMultiTexCoord3sv(target: GLenum, v: *const GLshort) {
+    attribute(Attribute::multi_tex_coord(target), 3);
+}
 
 /// glMultiTexCoord4d: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
@@ -518,11 +654,14 @@ pub extern "C" fn glMultiTexCoord4d(
     r: GLdouble,
     q: GLdouble,
 ) {
+    attribute(Attribute::multi_tex_coord(target), 4);
 }
 
 /// glMultiTexCoord4dv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4dv(target: GLenum, v: *const GLdouble) {}
+pub extern "C" fn glMultiTexCoord4dv(target: GLenum, v: *const GLdouble) {
+    attribute(Attribute::multi_tex_coord(target), 4);
+}
 
 /// glMultiTexCoord4f: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
@@ -533,19 +672,26 @@ pub extern "C" fn glMultiTexCoord4f(
     r: GLfloat,
     q: GLfloat,
 ) {
+    attribute(Attribute::multi_tex_coord(target), 4);
 }
 
 /// glMultiTexCoord4fv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4fv(target: GLenum, v: *const GLfloat) {}
+pub extern "C" fn glMultiTexCoord4fv(target: GLenum, v: *const GLfloat) {
+    attribute(Attribute::multi_tex_coord(target), 4);
+}
 
 /// glMultiTexCoord4i: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4i(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {}
+pub extern "C" fn glMultiTexCoord4i(target: GLenum, s: GLint, t: GLint, r: GLint, q: GLint) {
+    attribute(Attribute::multi_tex_coord(target), 4);
+}
 
 /// glMultiTexCoord4iv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4iv(target: GLenum, v: *const GLint) {}
+pub extern "C" fn glMultiTexCoord4iv(target: GLenum, v: *const GLint) {
+    attribute(Attribute::multi_tex_coord(target), 4);
+}
 
 /// glMultiTexCoord4s: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
@@ -556,15 +702,19 @@ pub extern "C" fn glMultiTexCoord4s(
     r: GLshort,
     q: GLshort,
 ) {
+    attribute(Attribute::multi_tex_coord(target), 4);
 }
 
 /// glMultiTexCoord4sv: accepted and ignored (texture coordinates never reach a pixel here).
 #[unsafe(no_mangle)]
-pub extern "C" fn glMultiTexCoord4sv(target: GLenum, v: *const GLshort) {}
+pub extern "C" fn glMultiTexCoord4sv(target: GLenum, v: *const GLshort) {
+    attribute(Attribute::multi_tex_coord(target), 4);
+}
 
 /// glFogCoordf: 0 (the initial fog coordinate, which we keep) is accepted; any other value is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glFogCoordf(coord: GLfloat) {
+    attribute(Attribute::FogCoord, 1);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored("glFogCoordf", &WARNED, coord == 0.0);
 }
@@ -575,6 +725,7 @@ pub extern "C" fn glFogCoordf(coord: GLfloat) {
 /// `coord` must be null or point to a value.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogCoordfv(coord: *const GLfloat) {
+    attribute(Attribute::FogCoord, 1);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes one value.
     let value = unsafe { read_params::<GLfloat, 1>(coord, 1) };
@@ -584,6 +735,7 @@ pub unsafe extern "C" fn glFogCoordfv(coord: *const GLfloat) {
 /// glFogCoordd: 0 (the initial fog coordinate, which we keep) is accepted; any other value is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glFogCoordd(coord: GLdouble) {
+    attribute(Attribute::FogCoord, 1);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored("glFogCoordd", &WARNED, coord == 0.0);
 }
@@ -594,6 +746,7 @@ pub extern "C" fn glFogCoordd(coord: GLdouble) {
 /// `coord` must be null or point to a value.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
+    attribute(Attribute::FogCoord, 1);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes one value.
     let value = unsafe { read_params::<GLdouble, 1>(coord, 1) };
@@ -603,6 +756,7 @@ pub unsafe extern "C" fn glFogCoorddv(coord: *const GLdouble) {
 /// glSecondaryColor3b: black (the initial value, which we keep) is accepted; any other colour is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glSecondaryColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored(
         "glSecondaryColor3b",
@@ -617,6 +771,7 @@ pub extern "C" fn glSecondaryColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
 /// `v` must be null or point to 3 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3bv(v: *const GLbyte) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes 3 values.
     let rgb = unsafe { read_params::<GLbyte, 3>(v, 3) };
@@ -630,6 +785,7 @@ pub unsafe extern "C" fn glSecondaryColor3bv(v: *const GLbyte) {
 /// glSecondaryColor3d: black (the initial value, which we keep) is accepted; any other colour is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glSecondaryColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored(
         "glSecondaryColor3d",
@@ -644,6 +800,7 @@ pub extern "C" fn glSecondaryColor3d(red: GLdouble, green: GLdouble, blue: GLdou
 /// `v` must be null or point to 3 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3dv(v: *const GLdouble) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes 3 values.
     let rgb = unsafe { read_params::<GLdouble, 3>(v, 3) };
@@ -657,6 +814,7 @@ pub unsafe extern "C" fn glSecondaryColor3dv(v: *const GLdouble) {
 /// glSecondaryColor3f: black (the initial value, which we keep) is accepted; any other colour is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glSecondaryColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored(
         "glSecondaryColor3f",
@@ -671,6 +829,7 @@ pub extern "C" fn glSecondaryColor3f(red: GLfloat, green: GLfloat, blue: GLfloat
 /// `v` must be null or point to 3 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3fv(v: *const GLfloat) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes 3 values.
     let rgb = unsafe { read_params::<GLfloat, 3>(v, 3) };
@@ -684,6 +843,7 @@ pub unsafe extern "C" fn glSecondaryColor3fv(v: *const GLfloat) {
 /// glSecondaryColor3i: black (the initial value, which we keep) is accepted; any other colour is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glSecondaryColor3i(red: GLint, green: GLint, blue: GLint) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored(
         "glSecondaryColor3i",
@@ -698,6 +858,7 @@ pub extern "C" fn glSecondaryColor3i(red: GLint, green: GLint, blue: GLint) {
 /// `v` must be null or point to 3 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3iv(v: *const GLint) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes 3 values.
     let rgb = unsafe { read_params::<GLint, 3>(v, 3) };
@@ -711,6 +872,7 @@ pub unsafe extern "C" fn glSecondaryColor3iv(v: *const GLint) {
 /// glSecondaryColor3s: black (the initial value, which we keep) is accepted; any other colour is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glSecondaryColor3s(red: GLshort, green: GLshort, blue: GLshort) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored(
         "glSecondaryColor3s",
@@ -725,6 +887,7 @@ pub extern "C" fn glSecondaryColor3s(red: GLshort, green: GLshort, blue: GLshort
 /// `v` must be null or point to 3 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3sv(v: *const GLshort) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes 3 values.
     let rgb = unsafe { read_params::<GLshort, 3>(v, 3) };
@@ -738,6 +901,7 @@ pub unsafe extern "C" fn glSecondaryColor3sv(v: *const GLshort) {
 /// glSecondaryColor3ub: black (the initial value, which we keep) is accepted; any other colour is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glSecondaryColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored(
         "glSecondaryColor3ub",
@@ -752,6 +916,7 @@ pub extern "C" fn glSecondaryColor3ub(red: GLubyte, green: GLubyte, blue: GLubyt
 /// `v` must be null or point to 3 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3ubv(v: *const GLubyte) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes 3 values.
     let rgb = unsafe { read_params::<GLubyte, 3>(v, 3) };
@@ -765,6 +930,7 @@ pub unsafe extern "C" fn glSecondaryColor3ubv(v: *const GLubyte) {
 /// glSecondaryColor3ui: black (the initial value, which we keep) is accepted; any other colour is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glSecondaryColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored(
         "glSecondaryColor3ui",
@@ -779,6 +945,7 @@ pub extern "C" fn glSecondaryColor3ui(red: GLuint, green: GLuint, blue: GLuint) 
 /// `v` must be null or point to 3 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3uiv(v: *const GLuint) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes 3 values.
     let rgb = unsafe { read_params::<GLuint, 3>(v, 3) };
@@ -792,6 +959,7 @@ pub unsafe extern "C" fn glSecondaryColor3uiv(v: *const GLuint) {
 /// glSecondaryColor3us: black (the initial value, which we keep) is accepted; any other colour is ignored with a warning.
 #[unsafe(no_mangle)]
 pub extern "C" fn glSecondaryColor3us(red: GLushort, green: GLushort, blue: GLushort) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     initial_or_ignored(
         "glSecondaryColor3us",
@@ -806,6 +974,7 @@ pub extern "C" fn glSecondaryColor3us(red: GLushort, green: GLushort, blue: GLus
 /// `v` must be null or point to 3 values.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glSecondaryColor3usv(v: *const GLushort) {
+    attribute(Attribute::SecondaryColor, 3);
     static WARNED: AtomicBool = AtomicBool::new(false);
     // SAFETY: the caller passes 3 values.
     let rgb = unsafe { read_params::<GLushort, 3>(v, 3) };

@@ -41,21 +41,34 @@ impl Coverage {
         let n = xs.len();
         debug_assert!((3..=4).contains(&n) && ys.len() == n);
         let mut edges = [Edge::default(); 4];
+        let coord_ok = |v: &i64| v.abs() < NARROW_COORD_LIMIT;
+        let narrow_coords = xs.iter().all(coord_ok) && ys.iter().all(coord_ok);
         for i in 0..n {
-            let j = (i + 1) % n;
-            let dcdx = i128::from(ys[i]) - i128::from(ys[j]);
-            let dcdy = i128::from(xs[i]) - i128::from(xs[j]);
-            let mut c = dcdx * i128::from(xs[i]) - dcdy * i128::from(ys[i]);
+            let j = if i + 1 == n { 0 } else { i + 1 };
             // Centres exactly on an edge belong to the primitive for which it is a left edge
             // (dcdx < 0), or, for horizontal edges, a bottom edge in GL terms (the edge runs
             // leftwards in the y-down buffer): OSMesa's bottom_edge_rule.
-            if dcdx < 0 || (dcdx == 0 && dcdy < 0) {
-                c += 1;
-            }
-            edges[i] = Edge {
-                c,
-                step_x: (dcdx * i128::from(SUBPIXEL_ONE)) as i64,
-                step_y: (dcdy * i128::from(SUBPIXEL_ONE)) as i64,
+            let bias = |dcdx: i128, dcdy: i128| i128::from(dcdx < 0 || (dcdx == 0 && dcdy < 0));
+            edges[i] = if narrow_coords {
+                // |coordinates| < 2^28: every product below fits in i64, so this is the
+                // i128 arithmetic of the other branch, exactly.
+                let dcdx = ys[i] - ys[j];
+                let dcdy = xs[i] - xs[j];
+                let c = dcdx * xs[i] - dcdy * ys[i];
+                Edge {
+                    c: i128::from(c) + bias(i128::from(dcdx), i128::from(dcdy)),
+                    step_x: dcdx * SUBPIXEL_ONE,
+                    step_y: dcdy * SUBPIXEL_ONE,
+                }
+            } else {
+                let dcdx = i128::from(ys[i]) - i128::from(ys[j]);
+                let dcdy = i128::from(xs[i]) - i128::from(xs[j]);
+                let c = dcdx * i128::from(xs[i]) - dcdy * i128::from(ys[i]);
+                Edge {
+                    c: c + bias(dcdx, dcdy),
+                    step_x: (dcdx * i128::from(SUBPIXEL_ONE)) as i64,
+                    step_y: (dcdy * i128::from(SUBPIXEL_ONE)) as i64,
+                }
             };
         }
         // Pixel centres sit at whole multiples of SUBPIXEL_ONE; a centre outside the vertices'
@@ -72,10 +85,8 @@ impl Coverage {
             },
             clip,
         )?;
-        let coord_ok = |v: &i64| v.abs() < NARROW_COORD_LIMIT;
         let pixel_ok = |v: i32| v.abs() < NARROW_PIXEL_LIMIT;
-        let narrow = xs.iter().all(coord_ok)
-            && ys.iter().all(coord_ok)
+        let narrow = narrow_coords
             && [bounds.x0, bounds.x1, bounds.y0, bounds.y1]
                 .into_iter()
                 .all(pixel_ok);
@@ -166,4 +177,68 @@ pub fn intersect(a: PixelRect, b: PixelRect) -> Option<PixelRect> {
         y1: a.y1.min(b.y1),
     };
     (r.x0 < r.x1 && r.y0 < r.y1).then_some(r)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The edges as computed entirely in i128 (the definition the i64 branch must match).
+    fn reference_edges(xs: &[i64], ys: &[i64]) -> Vec<Edge> {
+        let n = xs.len();
+        (0..n)
+            .map(|i| {
+                let j = (i + 1) % n;
+                let dcdx = i128::from(ys[i]) - i128::from(ys[j]);
+                let dcdy = i128::from(xs[i]) - i128::from(xs[j]);
+                let mut c = dcdx * i128::from(xs[i]) - dcdy * i128::from(ys[i]);
+                if dcdx < 0 || (dcdx == 0 && dcdy < 0) {
+                    c += 1;
+                }
+                Edge {
+                    c,
+                    step_x: (dcdx * i128::from(SUBPIXEL_ONE)) as i64,
+                    step_y: (dcdy * i128::from(SUBPIXEL_ONE)) as i64,
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn narrow_edges_equal_the_i128_edges() {
+        let mut state = 77_u64;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 20) as i64
+        };
+        let big = PixelRect {
+            x0: -(1 << 30),
+            y0: -(1 << 30),
+            x1: 1 << 30,
+            y1: 1 << 30,
+        };
+        let mut checked = 0;
+        for k in 0..20_000 {
+            let n = 3 + k % 2;
+            let limit = [
+                NARROW_COORD_LIMIT - 1,
+                1 << 20,
+                3000,
+                NARROW_COORD_LIMIT * 4,
+            ][k % 4];
+            let coord = |v: i64| v.rem_euclid(2 * limit + 1) - limit;
+            let xs: Vec<i64> = (0..n).map(|_| coord(next())).collect();
+            let mut ys: Vec<i64> = (0..n).map(|_| coord(next())).collect();
+            if k % 5 == 0 {
+                ys[1] = ys[0];
+            }
+            if let Some(cov) = Coverage::polygon(&xs, &ys, big) {
+                assert_eq!(cov.edges[..n], reference_edges(&xs, &ys)[..], "k {k}");
+                checked += 1;
+            }
+        }
+        assert!(checked > 10_000);
+    }
 }

@@ -4,27 +4,37 @@
 //! turns off costs nothing per pixel; it is chosen once per primitive.
 
 use super::convert::{depth16, depth24, fmuladd, unorm8};
-use super::coverage::intersect;
+use super::coverage::{Coverage, intersect};
 use super::framebuffer::Framebuffer;
 use super::ops;
 use super::plan::{DepthFunc, FragmentPlan, PixelRect, RasterPlan};
 use super::setup::{Plane, SetupTriangle, Shading};
 
 /// The per-primitive constants the span loop reads.
-struct SpanInputs<'a> {
-    shading: &'a Shading,
-    depth_func: DepthFunc,
-    depth_write: bool,
-    color_mask: [bool; 4],
+pub(super) struct SpanInputs<'a> {
+    pub(super) shading: &'a Shading,
+    pub(super) depth_func: DepthFunc,
+    pub(super) depth_write: bool,
+    pub(super) color_mask: [bool; 4],
     /// Fog, alpha, stencil, blend, logic op, stipple (read by the general loop only).
-    fragment: &'a FragmentPlan,
+    pub(super) fragment: &'a FragmentPlan,
     /// The depth test runs (the general loop decides it at run time).
-    depth: bool,
+    pub(super) depth: bool,
     /// Polygon stipple applies (filled triangles only).
-    stipple: bool,
+    pub(super) stipple: bool,
 }
 
 type SpanFn = fn(&mut Framebuffer, &SpanInputs, usize, i32, i32);
+
+/// A loop over all covered rows of a rectangle (the vector loop sets up once per primitive).
+type RowsFn = fn(&mut Framebuffer, &SpanInputs, &Coverage, PixelRect);
+
+/// The loop chosen for a primitive: per span, or over all its rows.
+#[derive(Clone, Copy)]
+enum Spans {
+    Span(SpanFn),
+    Rows(RowsFn),
+}
 
 impl Plane {
     /// The value at pixel `(x, y)` as llvmpipe evaluates it: `a0 + dadx*x`, then `+ dady*y`.
@@ -51,7 +61,7 @@ fn depth_passes(func: DepthFunc, fragment: u32, stored: u32) -> bool {
 /// Shade pixels `x0..x1` of row `y` (all covered). The const parameters select the work:
 /// depth test (and Z16 vs Z24), smooth colour, colour sum, colour mask, fused multiply-add.
 #[inline(always)]
-fn span_body<
+pub(super) fn span_body<
     const DEPTH: bool,
     const Z16: bool,
     const SMOOTH: bool,
@@ -320,6 +330,26 @@ fn span_fma<
     unsafe { span_fma_inner::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, y, x0, x1) }
 }
 
+/// The fused loop eight pixels at a time ([`super::span_simd`]); the same bytes.
+#[cfg(target_arch = "x86_64")]
+fn rows_fma_simd<
+    const DEPTH: bool,
+    const Z16: bool,
+    const SMOOTH: bool,
+    const SPEC: bool,
+    const MASKED: bool,
+>(
+    fb: &mut Framebuffer,
+    inputs: &SpanInputs,
+    coverage: &Coverage,
+    area: PixelRect,
+) {
+    // SAFETY: only selected after `span_simd::available()` confirmed AVX2 and FMA.
+    unsafe {
+        super::span_simd::rows_avx2::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area)
+    }
+}
+
 /// Whether plane evaluation should fuse multiply-adds: llvmpipe does exactly when the host
 /// has FMA (§0 #13), so the answer follows the host.
 fn host_has_fma() -> bool {
@@ -341,23 +371,40 @@ fn pick_fused<
     const MASKED: bool,
 >(
     fused: bool,
-) -> SpanFn {
+    simd: bool,
+) -> Spans {
     #[cfg(target_arch = "x86_64")]
     if fused {
-        return span_fma::<DEPTH, Z16, SMOOTH, SPEC, MASKED>;
+        if simd {
+            return Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED>);
+        }
+        return Spans::Span(span_fma::<DEPTH, Z16, SMOOTH, SPEC, MASKED>);
     }
-    let _ = fused;
-    span_plain::<DEPTH, Z16, SMOOTH, SPEC, MASKED>
+    let _ = (fused, simd);
+    Spans::Span(span_plain::<DEPTH, Z16, SMOOTH, SPEC, MASKED>)
+}
+
+/// Whether the vector span loop is available (and not turned off by `FIXEDGL_SIMD=0`).
+fn simd_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        super::span_simd::available()
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
 }
 
 fn pick_masked<const DEPTH: bool, const Z16: bool, const SMOOTH: bool, const SPEC: bool>(
     masked: bool,
     fused: bool,
-) -> SpanFn {
+    simd: bool,
+) -> Spans {
     if masked {
-        pick_fused::<DEPTH, Z16, SMOOTH, SPEC, true>(fused)
+        pick_fused::<DEPTH, Z16, SMOOTH, SPEC, true>(fused, simd)
     } else {
-        pick_fused::<DEPTH, Z16, SMOOTH, SPEC, false>(fused)
+        pick_fused::<DEPTH, Z16, SMOOTH, SPEC, false>(fused, simd)
     }
 }
 
@@ -366,11 +413,12 @@ fn pick_colour<const DEPTH: bool, const Z16: bool>(
     spec: bool,
     masked: bool,
     fused: bool,
-) -> SpanFn {
+    simd: bool,
+) -> Spans {
     match (smooth, spec) {
-        (true, true) => pick_masked::<DEPTH, Z16, true, true>(masked, fused),
-        (true, false) => pick_masked::<DEPTH, Z16, true, false>(masked, fused),
-        _ => pick_masked::<DEPTH, Z16, false, false>(masked, fused),
+        (true, true) => pick_masked::<DEPTH, Z16, true, true>(masked, fused, simd),
+        (true, false) => pick_masked::<DEPTH, Z16, true, false>(masked, fused, simd),
+        _ => pick_masked::<DEPTH, Z16, false, false>(masked, fused, simd),
     }
 }
 
@@ -380,7 +428,17 @@ fn depth_usable(fb: &Framebuffer, plan: &RasterPlan) -> bool {
 
 /// The span loop for this plan, buffer and primitive, or `None` when fragments can change
 /// nothing (all colour channels masked and no depth write).
-fn choose_span(fb: &Framebuffer, plan: &RasterPlan, shading: &Shading) -> Option<SpanFn> {
+fn choose_span(fb: &Framebuffer, plan: &RasterPlan, shading: &Shading) -> Option<Spans> {
+    choose_span_with(fb, plan, shading, simd_available())
+}
+
+/// [`choose_span`] with the vector loop allowed or not (the bytes are the same either way).
+fn choose_span_with(
+    fb: &Framebuffer,
+    plan: &RasterPlan,
+    shading: &Shading,
+    simd: bool,
+) -> Option<Spans> {
     let depth = depth_usable(fb, plan);
     let any_colour = plan.color_mask.iter().any(|&m| m);
     let stencil_writes = plan.fragment.stencil.is_some_and(|s| s.write_mask != 0);
@@ -393,12 +451,12 @@ fn choose_span(fb: &Framebuffer, plan: &RasterPlan, shading: &Shading) -> Option
     let fused = host_has_fma();
     let fog = plan.fragment.fog.is_some();
     if fog || plan.fragment.any_ops() {
-        return Some(pick_ops(smooth, spec, fog, fused));
+        return Some(Spans::Span(pick_ops(smooth, spec, fog, fused)));
     }
     Some(match (depth, fb.depth_bits == 16) {
-        (true, true) => pick_colour::<true, true>(smooth, spec, masked, fused),
-        (true, false) => pick_colour::<true, false>(smooth, spec, masked, fused),
-        _ => pick_colour::<false, false>(smooth, spec, masked, fused),
+        (true, true) => pick_colour::<true, true>(smooth, spec, masked, fused, simd),
+        (true, false) => pick_colour::<true, false>(smooth, spec, masked, fused, simd),
+        _ => pick_colour::<false, false>(smooth, spec, masked, fused, simd),
     })
 }
 
@@ -424,26 +482,63 @@ pub fn rasterize(fb: &mut Framebuffer, plan: &RasterPlan, setup: &SetupTriangle,
     let Some(span) = choose_span(fb, plan, &setup.shading) else {
         return;
     };
+    rasterize_with(fb, plan, setup, rect, span);
+}
+
+/// [`rasterize`] with the vector span loop allowed or not, for tests that compare the two.
+#[cfg(test)]
+pub(super) fn rasterize_simd(
+    fb: &mut Framebuffer,
+    plan: &RasterPlan,
+    setup: &SetupTriangle,
+    rect: PixelRect,
+    simd: bool,
+) {
+    if let Some(span) = choose_span_with(fb, plan, &setup.shading, simd) {
+        rasterize_with(fb, plan, setup, rect, span);
+    }
+}
+
+fn rasterize_with(
+    fb: &mut Framebuffer,
+    plan: &RasterPlan,
+    setup: &SetupTriangle,
+    rect: PixelRect,
+    spans: Spans,
+) {
     let Some(area) = writable(fb, rect).and_then(|r| intersect(r, setup.coverage.bounds)) else {
         return;
     };
-    let mut fragment = plan.fragment;
-    if fragment.stencil.is_some() && fb.stencil.len() < fb.width * fb.height {
-        fragment.stencil = None;
-    }
+    // The fragment plan is large (it holds the stipple pattern): copy it only to drop a
+    // stencil test the buffer cannot run.
+    let without_stencil;
+    let fragment = if plan.fragment.stencil.is_some() && fb.stencil.len() < fb.width * fb.height {
+        without_stencil = FragmentPlan {
+            stencil: None,
+            ..plan.fragment
+        };
+        &without_stencil
+    } else {
+        &plan.fragment
+    };
     let inputs = SpanInputs {
         shading: &setup.shading,
         depth_func: plan.depth_func,
         depth_write: plan.depth_write,
         color_mask: plan.color_mask,
-        fragment: &fragment,
+        fragment,
         depth: depth_usable(fb, plan),
         stipple: setup.is_polygon,
     };
-    for y in area.y0..area.y1 {
-        let (x0, x1) = setup.coverage.row_span(y, area.x0, area.x1);
-        if x0 < x1 {
-            span(fb, &inputs, y as usize, x0, x1);
+    match spans {
+        Spans::Rows(rows) => rows(fb, &inputs, &setup.coverage, area),
+        Spans::Span(span) => {
+            for y in area.y0..area.y1 {
+                let (x0, x1) = setup.coverage.row_span(y, area.x0, area.x1);
+                if x0 < x1 {
+                    span(fb, &inputs, y as usize, x0, x1);
+                }
+            }
         }
     }
 }
@@ -510,7 +605,9 @@ mod tests {
         ];
         let mut fb = Framebuffer::new(w, h, 24, 0);
         let setup = setup_triangle(&plan, &v, clip).unwrap();
-        let span = pick_colour::<true, false>(true, true, false, fused);
+        let Spans::Span(span) = pick_colour::<true, false>(true, true, false, fused, false) else {
+            unreachable!("the scalar loops work per span");
+        };
         let inputs = SpanInputs {
             shading: &setup.shading,
             depth_func: plan.depth_func,

@@ -14,6 +14,8 @@ pub mod framebuffer;
 pub mod ops;
 pub mod plan;
 pub mod setup;
+#[cfg(target_arch = "x86_64")]
+mod span_simd;
 #[cfg(test)]
 mod tests;
 

@@ -1019,3 +1019,88 @@ fn clear_colour_depth_and_stencil() {
     assert!(fb.depth.iter().all(|&d| d == direct));
     assert_eq!(direct, (0.1f64 * 16_777_215.0).round() as u32);
 }
+
+// ---------------------------------------------------------------- vector span loop
+
+/// The eight-pixel span loop (AVX2) writes exactly the scalar loop's colour and depth bytes,
+/// for every depth function, Z16 and Z24, flat and smooth, colour sum, colour masks, depth
+/// writes on and off, polygon offset, colours and depths outside [0, 1] and degenerate 1/w.
+#[test]
+fn vector_span_loop_gives_the_scalar_bytes() {
+    let funcs = [
+        DepthFunc::Never,
+        DepthFunc::Less,
+        DepthFunc::Equal,
+        DepthFunc::LessEqual,
+        DepthFunc::Greater,
+        DepthFunc::NotEqual,
+        DepthFunc::GreaterEqual,
+        DepthFunc::Always,
+    ];
+    let (w, h) = (203usize, 131usize);
+    let clip = full_rect(w, h);
+    let mut rng = Lcg(4242);
+    let mut lit_total = 0;
+    for round in 0..48 {
+        let depth_bits = if round % 3 == 0 { 16 } else { 24 };
+        let mut scalar = Framebuffer::new(w, h, depth_bits, 0);
+        let start = (rng.next() & 0xffff) * if depth_bits == 16 { 1 } else { 255 };
+        scalar.depth.fill(start);
+        let mut vector = scalar.clone();
+        for k in 0..60 {
+            let mut v = [WindowVertex::default(); 3];
+            for vert in &mut v {
+                vert.x = rng.unit() * 260.0 - 30.0;
+                vert.y = rng.unit() * 170.0 - 20.0;
+                vert.z = rng.unit() * 1.6 - 0.3;
+                vert.inv_w = if rng.next().is_multiple_of(97) {
+                    0.0
+                } else {
+                    0.05 + rng.unit() * 2.0
+                };
+                let c = |rng: &mut Lcg| rng.unit() * 1.4 - 0.2;
+                vert.color[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
+                vert.specular[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
+            }
+            let bits = rng.next();
+            let p = RasterPlan {
+                flat: bits & 7 == 0,
+                color_sum: bits & 8 != 0,
+                depth_test: bits & 0x30 != 0,
+                depth_func: funcs[(bits >> 6) as usize % 8],
+                depth_write: bits & 0x200 != 0 || k % 2 == 0,
+                color_mask: if bits & 0x400 != 0 {
+                    [
+                        bits & 0x800 != 0,
+                        bits & 0x1000 != 0,
+                        true,
+                        bits & 0x2000 != 0,
+                    ]
+                } else {
+                    [true; 4]
+                },
+                offset: plan::OffsetPlan {
+                    fill: bits & 0x4000 != 0,
+                    factor: 1.5,
+                    units: 3.0 / 16_777_215.0,
+                },
+                ..plan_for(w, h)
+            };
+            let Some(setup) = setup_triangle(&p, &v, clip) else {
+                continue;
+            };
+            fragment::rasterize_simd(&mut scalar, &p, &setup, clip, false);
+            fragment::rasterize_simd(&mut vector, &p, &setup, clip, true);
+        }
+        assert!(
+            scalar.color == vector.color,
+            "colour differs in round {round}"
+        );
+        assert!(
+            scalar.depth == vector.depth,
+            "depth differs in round {round}"
+        );
+        lit_total += scalar.color.iter().filter(|c| **c != [0; 4]).count();
+    }
+    assert!(lit_total > 48 * 203 * 131 / 2);
+}

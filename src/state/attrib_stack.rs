@@ -34,6 +34,8 @@ fn restore_group(bit: GLbitfield, state: &mut State, saved: &State) {
             state.line_width = saved.line_width;
             caps.line_smooth = old.line_smooth;
             caps.line_stipple = old.line_stipple;
+            state.fragment.line_stipple_factor = saved.fragment.line_stipple_factor;
+            state.fragment.line_stipple_pattern = saved.fragment.line_stipple_pattern;
         }
         GL_POLYGON_BIT => {
             state.cull_face_mode = saved.cull_face_mode;
@@ -45,6 +47,11 @@ fn restore_group(bit: GLbitfield, state: &mut State, saved: &State) {
             caps.polygon_offset_fill = old.polygon_offset_fill;
             caps.polygon_offset_line = old.polygon_offset_line;
             caps.polygon_offset_point = old.polygon_offset_point;
+            state.fragment.offset_factor = saved.fragment.offset_factor;
+            state.fragment.offset_units = saved.fragment.offset_units;
+        }
+        GL_POLYGON_STIPPLE_BIT => {
+            state.fragment.polygon_stipple = saved.fragment.polygon_stipple;
         }
         GL_LIGHTING_BIT => {
             // GL_NORMALIZE and GL_RESCALE_NORMAL belong to the transform group.
@@ -54,7 +61,10 @@ fn restore_group(bit: GLbitfield, state: &mut State, saved: &State) {
             state.lighting.rescale_normal = rescale;
             state.shade_model = saved.shade_model;
         }
-        GL_FOG_BIT => caps.fog = old.fog,
+        GL_FOG_BIT => {
+            caps.fog = old.fog;
+            state.fragment.fog = saved.fragment.fog;
+        }
         GL_DEPTH_BUFFER_BIT => {
             caps.depth_test = old.depth_test;
             state.depth_func = saved.depth_func;
@@ -65,6 +75,7 @@ fn restore_group(bit: GLbitfield, state: &mut State, saved: &State) {
             caps.stencil_test = old.stencil_test;
             state.clear_stencil = saved.clear_stencil;
             state.stencil_writemask = saved.stencil_writemask;
+            state.fragment.stencil = saved.fragment.stencil;
         }
         GL_VIEWPORT_BIT => {
             state.viewport = saved.viewport;
@@ -74,6 +85,9 @@ fn restore_group(bit: GLbitfield, state: &mut State, saved: &State) {
             state.matrices.mode = saved.matrices.mode;
             state.lighting.normalize = saved.lighting.normalize;
             state.lighting.rescale_normal = saved.lighting.rescale_normal;
+            // The eye-space planes as saved (not transformed again), and their enables.
+            state.fragment.clip_planes = saved.fragment.clip_planes;
+            state.fragment.clip_enabled = saved.fragment.clip_enabled;
         }
         GL_ENABLE_BIT => {
             // Every enable: the caps and lighting's.
@@ -86,6 +100,7 @@ fn restore_group(bit: GLbitfield, state: &mut State, saved: &State) {
             for (light, old) in l.lights.iter_mut().zip(&s.lights) {
                 light.enabled = old.enabled;
             }
+            state.fragment.clip_enabled = saved.fragment.clip_enabled;
         }
         GL_COLOR_BUFFER_BIT => {
             caps.alpha_test = old.alpha_test;
@@ -94,7 +109,14 @@ fn restore_group(bit: GLbitfield, state: &mut State, saved: &State) {
             caps.color_logic_op = old.color_logic_op;
             state.color_mask = saved.color_mask;
             state.clear_color = saved.clear_color;
+            let (f, old) = (&mut state.fragment, &saved.fragment);
+            f.alpha_func = old.alpha_func;
+            f.alpha_ref = old.alpha_ref;
+            f.blend = old.blend;
+            f.logic_op = old.logic_op;
+            state.draw_buffer = saved.draw_buffer;
         }
+        GL_PIXEL_MODE_BIT => state.read_buffer = saved.read_buffer,
         GL_HINT_BIT => state.hints = saved.hints,
         GL_SCISSOR_BIT => {
             caps.scissor_test = old.scissor_test;

@@ -12,7 +12,35 @@ use glam::Mat4;
 /// GL_MAX_VIEWPORT_DIMS, as Mesa reports it.
 pub const MAX_VIEWPORT_DIMS: i32 = 16384;
 
+/// GL_COLOR_ATTACHMENT0..15: valid names that a window-system framebuffer does not have.
+const COLOR_ATTACHMENTS: core::ops::RangeInclusive<GLenum> = 0x8CE0..=0x8CEF;
+
 impl Context {
+    /// glDrawBuffer (`read` false) and glReadBuffer (`read` true). OSMesa's front and back
+    /// buffers are one buffer (drawing to GL_BACK shows in the front), so every name of it
+    /// is ours and only selects what glGet reports (Mesa keeps the name as given); the right
+    /// and aux buffers and colour attachments do not exist (GL_INVALID_OPERATION). Mesa
+    /// draws buffered vertices first, even on an error. GL_NONE is a stub in the C API.
+    pub fn color_buffer(&mut self, read: bool, buffer: GLenum) -> GlResult {
+        self.outside_begin_end()?;
+        self.flush_vertices();
+        match buffer {
+            GL_FRONT | GL_BACK | GL_LEFT | GL_FRONT_AND_BACK | GL_FRONT_LEFT | GL_BACK_LEFT => {
+                if read {
+                    self.state.read_buffer = buffer;
+                } else {
+                    self.state.draw_buffer = buffer;
+                }
+                Ok(())
+            }
+            GL_NONE | GL_FRONT_RIGHT | GL_BACK_RIGHT | GL_RIGHT | GL_AUX0..=GL_AUX3 => {
+                Err(GlError::InvalidOperation)
+            }
+            b if COLOR_ATTACHMENTS.contains(&b) => Err(GlError::InvalidOperation),
+            _ => Err(GlError::InvalidEnum),
+        }
+    }
+
     /// glEnable / glDisable.
     pub fn set_enabled(&mut self, cap: GLenum, on: bool) -> GlResult {
         // Mesa's compatibility profile takes the client arrays here too.
@@ -468,6 +496,17 @@ impl Context {
             self.state
                 .lighting
                 .track_current_color(self.state.current.color);
+        }
+    }
+
+    /// An attribute call whose value we ignore (texture coordinates, secondary colour, fog
+    /// coordinate, edge flag, colour index) with `n` components: only Mesa's vertex format
+    /// sees it. A list being compiled with GL_COMPILE records nothing (the value would not
+    /// reach a pixel) and leaves immediate mode alone.
+    #[inline]
+    pub fn attribute_call(&mut self, attribute: crate::state::vertex_attrib::Attribute, n: u8) {
+        if self.executes_commands() {
+            self.immediate.attribute(attribute, n);
         }
     }
 

@@ -83,6 +83,26 @@ pub enum Command {
     ListBase(u32),
     PushAttrib(GLbitfield),
     PopAttrib,
+    /// glFog* with the values as floats (1 value, or 4 for GL_FOG_COLOR; the rest 0).
+    Fog(GLenum, [f32; 4]),
+    AlphaFunc(GLenum, f32),
+    /// glBlendFuncSeparate (glBlendFunc repeats its pair): src/dst RGB, src/dst alpha.
+    BlendFunc([GLenum; 4]),
+    BlendColor([f32; 4]),
+    /// glBlendEquationSeparate (glBlendEquation repeats its mode).
+    BlendEquation(GLenum, GLenum),
+    StencilFunc(GLenum, i32, u32),
+    StencilOp([GLenum; 3]),
+    LogicOp(GLenum),
+    PolygonOffset(f32, f32),
+    /// glClipPlane with the object-space equation (taken to eye space when it runs).
+    ClipPlane(GLenum, [f64; 4]),
+    LineStipple(i32, u16),
+    /// glPolygonStipple: the unpacked pattern is index `.0` of the list's pattern table
+    /// (kept out of `Command` to keep it small); see [`Context::submit_polygon_stipple`].
+    PolygonStipple(u32),
+    DrawBuffer(GLenum),
+    ReadBuffer(GLenum),
 }
 
 impl Command {
@@ -106,6 +126,8 @@ impl Command {
 pub struct List {
     commands: Vec<Command>,
     segments: Vec<Segment>,
+    /// The patterns of the list's glPolygonStipple commands.
+    stipples: Vec<[u32; 32]>,
 }
 
 #[derive(Clone, Debug)]
@@ -116,7 +138,7 @@ enum Segment {
 }
 
 impl List {
-    fn new(commands: Vec<Command>) -> List {
+    fn new(commands: Vec<Command>, stipples: Vec<[u32; 32]>) -> List {
         let mut segments = Vec::new();
         let mut inside = false;
         let mut node_start = None;
@@ -142,7 +164,11 @@ impl List {
         if let Some(start) = node_start {
             segments.push(Segment::Node(start, commands.len()));
         }
-        List { commands, segments }
+        List {
+            commands,
+            segments,
+            stipples,
+        }
     }
 }
 
@@ -152,6 +178,8 @@ struct Compiling {
     name: u32,
     execute: bool,
     commands: Vec<Command>,
+    /// The patterns of its glPolygonStipple commands.
+    stipples: Vec<[u32; 32]>,
     /// Between a compiled glBegin and glEnd.
     inside_begin: bool,
 }
@@ -307,6 +335,38 @@ impl Context {
             }
             Command::PushAttrib(mask) => self.push_attrib(mask),
             Command::PopAttrib => self.pop_attrib(),
+            Command::Fog(pname, p) => self.fog(pname, &p),
+            Command::AlphaFunc(func, reference) => self.alpha_func(func, reference),
+            Command::BlendFunc([sr, dr, sa, da]) => self.blend_func(sr, dr, sa, da),
+            Command::BlendColor(rgba) => self.blend_color(rgba),
+            Command::BlendEquation(rgb, alpha) => self.blend_equation(rgb, alpha),
+            Command::StencilFunc(func, reference, mask) => self.stencil_func(func, reference, mask),
+            Command::StencilOp([fail, zfail, zpass]) => self.stencil_op(fail, zfail, zpass),
+            Command::LogicOp(op) => self.logic_op(op),
+            Command::PolygonOffset(factor, units) => self.polygon_offset(factor, units),
+            Command::ClipPlane(plane, eq) => self.clip_plane(plane, eq),
+            Command::LineStipple(factor, pattern) => self.line_stipple(factor, pattern),
+            // Only a list holds the pattern: `call_list` runs this command itself.
+            Command::PolygonStipple(_) => Err(GlError::InvalidOperation),
+            Command::DrawBuffer(buffer) => self.color_buffer(false, buffer),
+            Command::ReadBuffer(buffer) => self.color_buffer(true, buffer),
+        }
+    }
+
+    /// glPolygonStipple with the pattern unpacked (at call time, with the unpack state of
+    /// then, as Mesa compiles it): recorded with its pattern in the list's table while a list
+    /// is being compiled (and run too in GL_COMPILE_AND_EXECUTE), run otherwise.
+    pub fn submit_polygon_stipple(&mut self, rows: [u32; 32]) -> GlResult {
+        let Some(list) = self.lists.compiling.as_mut() else {
+            return self.polygon_stipple(rows);
+        };
+        let index = u32::try_from(list.stipples.len()).map_err(|_| GlError::OutOfMemory)?;
+        list.stipples.push(rows);
+        list.commands.push(Command::PolygonStipple(index));
+        if list.execute {
+            self.polygon_stipple(rows)
+        } else {
+            Ok(())
         }
     }
 
@@ -372,11 +432,16 @@ impl Context {
         if self.lists.compiling() {
             return Err(GlError::InvalidOperation);
         }
+        // Mesa draws what immediate mode buffered and resets its vertex format here (even
+        // when only current attributes are pending), so a glColor3f after the list writes
+        // alpha 1 (measured on OSMesa; `c_tests/scenes/color_size_quirk.c`).
         self.immediate.flush_current();
+        self.flush_vertices();
         self.lists.compiling = Some(Compiling {
             name: list,
             execute: mode == GL_COMPILE_AND_EXECUTE,
             commands: Vec::new(),
+            stipples: Vec::new(),
             inside_begin: false,
         });
         Ok(())
@@ -389,7 +454,7 @@ impl Context {
         let Some(compiled) = self.lists.compiling.take() else {
             return Err(GlError::InvalidOperation);
         };
-        let list = List::new(compiled.commands);
+        let list = List::new(compiled.commands, compiled.stipples);
         self.lists.lists.insert(compiled.name, Arc::new(list));
         Ok(())
     }
@@ -426,7 +491,12 @@ impl Context {
         for segment in &list.segments {
             match *segment {
                 Segment::Command(i) => {
-                    let result = self.execute(list.commands[i]);
+                    let result = match list.commands[i] {
+                        Command::PolygonStipple(k) => {
+                            self.polygon_stipple(list.stipples[k as usize])
+                        }
+                        command => self.execute(command),
+                    };
                     self.record(result);
                 }
                 Segment::Node(start, end) => self.play_node(&list.commands[start..end]),

@@ -91,7 +91,8 @@ impl Default for StencilState {
         StencilState {
             func: GL_ALWAYS,
             reference: 0,
-            value_mask: !0,
+            // Mesa's initial masks are 0xff (GL says all ones; glGet shows the difference).
+            value_mask: 0xff,
             fail: GL_KEEP,
             zfail: GL_KEEP,
             zpass: GL_KEEP,
@@ -539,7 +540,8 @@ impl Context {
             GL_BLEND_COLOR => Some(GetValue::normalized(&f.blend.color.map(f64::from))),
             GL_STENCIL_FUNC => int(f.stencil.func as i64),
             GL_STENCIL_REF => int(i64::from(f.stencil.reference)),
-            GL_STENCIL_VALUE_MASK => int(i64::from(f.stencil.value_mask & 0xff)),
+            // As given (glGetIntegerv saturates values above 2^31 - 1, as Mesa does).
+            GL_STENCIL_VALUE_MASK => int(i64::from(f.stencil.value_mask)),
             GL_STENCIL_FAIL => int(f.stencil.fail as i64),
             GL_STENCIL_PASS_DEPTH_FAIL => int(f.stencil.zfail as i64),
             GL_STENCIL_PASS_DEPTH_PASS => int(f.stencil.zpass as i64),

@@ -194,6 +194,8 @@ impl Context {
             GL_FRONT_FACE => int(s.front_face as i64),
             GL_POLYGON_MODE => Ok(GetValue::ints(&s.polygon_mode.map(i64::from))),
             GL_SHADE_MODEL => int(s.shade_model as i64),
+            GL_DRAW_BUFFER => int(s.draw_buffer as i64),
+            GL_READ_BUFFER => int(s.read_buffer as i64),
             GL_LINE_WIDTH => Ok(GetValue::floats(&[f64::from(s.line_width)])),
             GL_POINT_SIZE => Ok(GetValue::floats(&[f64::from(s.point_size)])),
             // llvmpipe's limits (255 for both; granularity 0.1 for smooth lines and points).

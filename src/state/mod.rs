@@ -153,6 +153,9 @@ pub struct State {
     pub unpack: PixelStore,
     /// Fog, alpha test, blending, stencil, logic op, polygon offset, clip planes, stipple.
     pub fragment: fragment::FragmentState,
+    /// glDrawBuffer / glReadBuffer, as given (OSMesa's single-buffered default: GL_FRONT).
+    pub draw_buffer: GLenum,
+    pub read_buffer: GLenum,
 }
 
 impl State {
@@ -174,7 +177,8 @@ impl State {
             depth_func: DepthFunc::Less,
             depth_mask: true,
             color_mask: [true; 4],
-            stencil_writemask: !0,
+            // Mesa's initial value (not all ones): see `StencilState::default`.
+            stencil_writemask: 0xff,
             scissor: [0, 0, width, height],
             cull_face_mode: GL_BACK,
             front_face: GL_CCW,
@@ -191,6 +195,8 @@ impl State {
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
             fragment: fragment::FragmentState::default(),
+            draw_buffer: GL_FRONT,
+            read_buffer: GL_FRONT,
         }
     }
 

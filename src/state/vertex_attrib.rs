@@ -26,6 +26,39 @@ const MAX_PRIMS: u8 = 64;
 /// many vertices are buffered (Mesa's heuristic to keep such attributes out of the vertices).
 const ISOLATE_AFTER: u32 = 8;
 
+/// The attributes we accept and ignore (their values never reach a pixel here) that still
+/// join Mesa's vertex format, and so flush and reset it as glColor and glNormal do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Attribute {
+    /// Texture coordinates of unit `.0` (glTexCoord: 0; glMultiTexCoord: its target; Mesa
+    /// takes the unit as `target & 7`, with no error).
+    TexCoord(u32),
+    SecondaryColor,
+    FogCoord,
+    EdgeFlag,
+    Index,
+}
+
+impl Attribute {
+    /// glMultiTexCoord's attribute for `target`, as Mesa picks it.
+    pub fn multi_tex_coord(target: GLenum) -> Attribute {
+        Attribute::TexCoord(target & 7)
+    }
+
+    fn slot(self) -> usize {
+        match self {
+            Attribute::TexCoord(unit) => (unit & 7) as usize,
+            Attribute::SecondaryColor => 8,
+            Attribute::FogCoord => 9,
+            Attribute::EdgeFlag => 10,
+            Attribute::Index => 11,
+        }
+    }
+}
+
+/// Slots of [`Attribute`]: 8 texture units, secondary colour, fog coordinate, edge flag, index.
+const OTHER_SLOTS: usize = 12;
+
 /// Mesa's glBegin/glEnd vertex-format and buffer bookkeeping, per context.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ImmediateFormat {
@@ -36,6 +69,9 @@ pub struct ImmediateFormat {
     normal: bool,
     /// Material attributes in the format, as glMaterial masks (front, back).
     materials: [u8; 2],
+    /// Sizes in the format and of the last call of each [`Attribute`] (0 = not in it).
+    other_size: [u8; OTHER_SLOTS],
+    other_active: [u8; OTHER_SLOTS],
     position: bool,
     /// Between glBegin and glEnd.
     inside: bool,
@@ -62,6 +98,8 @@ impl Default for ImmediateFormat {
             color_active: 0,
             normal: false,
             materials: [0; 2],
+            other_size: [0; OTHER_SLOTS],
+            other_active: [0; OTHER_SLOTS],
             position: false,
             inside: false,
             stored: 0,
@@ -117,6 +155,25 @@ impl ImmediateFormat {
         if mask[0] & !self.materials[0] != 0 || mask[1] & !self.materials[1] != 0 {
             self.add_attribute(true);
             self.materials = [self.materials[0] | mask[0], self.materials[1] | mask[1]];
+        }
+        self.need_current = true;
+    }
+
+    /// A call of an [`Attribute`] with `n` components (1 to 4): Mesa sizes it in the format as
+    /// it sizes a colour (a larger size draws the buffer and, when it was absent, outside
+    /// glBegin/glEnd with more than 8 vertices buffered, resets the whole format, colour
+    /// included, so a later glColor3f writes alpha 1); its value does not matter.
+    #[inline]
+    pub fn attribute(&mut self, attribute: Attribute, n: u8) {
+        let i = attribute.slot();
+        if self.other_active[i] != n {
+            if n > self.other_size[i] {
+                self.add_attribute(self.other_size[i] == 0);
+                self.other_size[i] = n;
+                self.other_active[i] = n;
+            } else if n < self.other_active[i] {
+                self.other_active[i] = n;
+            }
         }
         self.need_current = true;
     }
@@ -198,7 +255,11 @@ impl ImmediateFormat {
     }
 
     fn in_format(&self) -> bool {
-        self.color_size != 0 || self.normal || self.position || self.materials != [0; 2]
+        self.color_size != 0
+            || self.normal
+            || self.position
+            || self.materials != [0; 2]
+            || self.other_size != [0; OTHER_SLOTS]
     }
 
     /// Draw the buffer, then reset the format.
@@ -239,6 +300,8 @@ impl ImmediateFormat {
         self.color_active = 0;
         self.normal = false;
         self.materials = [0; 2];
+        self.other_size = [0; OTHER_SLOTS];
+        self.other_active = [0; OTHER_SLOTS];
         self.position = false;
     }
 }
@@ -316,6 +379,37 @@ mod tests {
         let (mut f, mut c) = quirk_state();
         f.color(&mut c, 3, C3);
         assert_eq!(c, [0.3, 0.6, 0.9, 0.2]);
+    }
+
+    #[test]
+    fn a_new_ignored_attribute_resets_the_format_after_8_vertices() {
+        // quirk_state buffers 12 vertices after the colour grew to 4.
+        let (mut f, mut c) = quirk_state();
+        f.attribute(Attribute::TexCoord(0), 2);
+        assert_eq!(f.color_sizes(), (0, 0));
+        f.color(&mut c, 3, C3);
+        assert_eq!(c, C3);
+        // Once in the format (here from inside glBegin/glEnd), a later call resets nothing.
+        let mut f = ImmediateFormat::default();
+        f.begin(GL_QUADS);
+        f.attribute(Attribute::FogCoord, 1);
+        for _ in 0..4 {
+            f.vertex();
+        }
+        f.end();
+        f.color(&mut c, 4, C4);
+        f.color(&mut c, 3, C3);
+        f.color(&mut c, 4, C4);
+        for _ in 0..3 {
+            quad(&mut f);
+        }
+        f.attribute(Attribute::FogCoord, 1);
+        assert_eq!(f.color_sizes(), (4, 3));
+        // glMultiTexCoord's unit is its target & 7, as in Mesa.
+        assert_eq!(
+            Attribute::multi_tex_coord(GL_TEXTURE0 + 9),
+            Attribute::TexCoord(1)
+        );
     }
 
     #[test]

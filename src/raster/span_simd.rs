@@ -1,0 +1,272 @@
+//! The span loop of [`super::fragment`] for eight pixels at a time with AVX2 and FMA: the same
+//! IEEE operations in the same order as the scalar loop (plane `fma(dady, y, fma(dadx, x, a0))`,
+//! the divide by the 1/w plane, the unfused colour-sum add, clamp, the float product and the
+//! nearest-even conversion), so every lane gives the scalar loop's bits. Only the fused
+//! (FMA host) variant exists; the last chunk of a span uses masked loads and stores.
+
+use std::arch::x86_64::*;
+
+use super::coverage::Coverage;
+use super::fragment::{SpanInputs, span_body};
+use super::framebuffer::Framebuffer;
+use super::plan::{DepthFunc, PixelRect};
+use super::setup::Plane;
+
+/// Pixels per vector step.
+const LANES: i32 = 8;
+
+/// Whether the vector loop may be used: the host has AVX2 and FMA, and `FIXEDGL_SIMD=0` does
+/// not turn it off (the scalar loop gives the same bytes; the switch exists to show that).
+pub(super) fn available() -> bool {
+    static AVAILABLE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *AVAILABLE.get_or_init(|| {
+        let off = std::env::var_os("FIXEDGL_SIMD").is_some_and(|v| v == "0");
+        !off && std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma")
+    })
+}
+
+/// A plane broadcast to the lanes.
+#[derive(Clone, Copy)]
+struct VPlane {
+    a0: __m256,
+    dadx: __m256,
+    dady: __m256,
+}
+
+impl VPlane {
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn new(p: &Plane) -> VPlane {
+        VPlane {
+            a0: _mm256_set1_ps(p.a0),
+            dadx: _mm256_set1_ps(p.dadx),
+            dady: _mm256_set1_ps(p.dady),
+        }
+    }
+
+    /// `fma(dady, y, fma(dadx, x, a0))` per lane, as `Plane::at::<true>`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn at(&self, x: __m256, y: __m256) -> __m256 {
+        _mm256_fmadd_ps(self.dady, y, _mm256_fmadd_ps(self.dadx, x, self.a0))
+    }
+}
+
+/// `unorm8`'s clamp: `c > 0 ? min(c, 1) : 0`. MAXPS returns its second operand when either is
+/// NaN or both are zeros, so NaN and -0 become +0 as in the scalar code.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn clamp_unit(c: __m256) -> __m256 {
+    _mm256_min_ps(_mm256_max_ps(c, _mm256_setzero_ps()), _mm256_set1_ps(1.0))
+}
+
+/// Unsigned `a > b` on lanes of u32.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn gt_u32(a: __m256i, b: __m256i) -> __m256i {
+    let bias = _mm256_set1_epi32(i32::MIN);
+    _mm256_cmpgt_epi32(_mm256_xor_si256(a, bias), _mm256_xor_si256(b, bias))
+}
+
+/// The lanes where the depth test passes (all ones) for `fragment` against `stored`.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn depth_mask(func: DepthFunc, fragment: __m256i, stored: __m256i) -> __m256i {
+    let ones = _mm256_set1_epi32(-1);
+    match func {
+        DepthFunc::Never => _mm256_setzero_si256(),
+        DepthFunc::Less => gt_u32(stored, fragment),
+        DepthFunc::Equal => _mm256_cmpeq_epi32(fragment, stored),
+        DepthFunc::LessEqual => _mm256_xor_si256(gt_u32(fragment, stored), ones),
+        DepthFunc::Greater => gt_u32(fragment, stored),
+        DepthFunc::NotEqual => _mm256_xor_si256(_mm256_cmpeq_epi32(fragment, stored), ones),
+        DepthFunc::GreaterEqual => _mm256_xor_si256(gt_u32(stored, fragment), ones),
+        DepthFunc::Always => ones,
+    }
+}
+
+/// Float colour lanes to unorm8 lanes (0..=255 in each u32), as `unorm8`.
+/// CVTPS2DQ rounds with MXCSR, nearest-even, as `rint_i32`.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn unorm8(c: __m256) -> __m256i {
+    _mm256_cvtps_epi32(_mm256_mul_ps(clamp_unit(c), _mm256_set1_ps(255.0)))
+}
+
+/// The rows of `area` that `coverage` covers, each span as [`span_body`] (fused) eight pixels
+/// at a time; the plane constants are broadcast once per primitive.
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn rows_avx2<
+    const DEPTH: bool,
+    const Z16: bool,
+    const SMOOTH: bool,
+    const SPEC: bool,
+    const MASKED: bool,
+>(
+    fb: &mut Framebuffer,
+    inputs: &SpanInputs,
+    coverage: &Coverage,
+    area: PixelRect,
+) {
+    let s = inputs.shading;
+    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let z_plane = VPlane::new(&s.z);
+    let z_offset = _mm256_set1_ps(s.z_offset);
+    let inv_w = VPlane::new(&s.inv_w);
+    let color = [
+        VPlane::new(&s.color[0]),
+        VPlane::new(&s.color[1]),
+        VPlane::new(&s.color[2]),
+        VPlane::new(&s.color[3]),
+    ];
+    let specular = [
+        VPlane::new(&s.specular[0]),
+        VPlane::new(&s.specular[1]),
+        VPlane::new(&s.specular[2]),
+    ];
+    let ones = _mm256_set1_epi32(-1);
+    let flat = _mm256_set1_epi32(u32::from_le_bytes(s.rgba) as i32);
+    let keep_mask = {
+        let m = inputs.color_mask.map(|on| if on { 0 } else { 0xff_u8 });
+        _mm256_set1_epi32(u32::from_le_bytes(m) as i32)
+    };
+    for y in area.y0..area.y1 {
+        let (x0, x1) = coverage.row_span(y, area.x0, area.x1);
+        if x0 >= x1 {
+            continue;
+        }
+        let y = y as usize;
+        let row = y * fb.width;
+        let in_bounds = x0 >= 0
+            && row + x1 as usize <= fb.color.len()
+            && (!DEPTH || row + x1 as usize <= fb.depth.len());
+        if !in_bounds {
+            span_body::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>(fb, inputs, y, x0, x1);
+            continue;
+        }
+        let yv = _mm256_set1_ps(y as f32);
+        let color_ptr = fb.color.as_mut_ptr().cast::<u32>();
+        let depth_ptr = fb.depth.as_mut_ptr();
+        let mut x = x0;
+        while x < x1 {
+            let index = row + x as usize;
+            // The last chunk of a span may be short: its lanes past `x1` are computed but
+            // neither loaded from nor stored to the buffer.
+            let tail = x1 - x < LANES;
+            let live = if tail {
+                _mm256_cmpgt_epi32(_mm256_set1_epi32(x1 - x), lane)
+            } else {
+                ones
+            };
+            let xv = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x), lane));
+            let mut pass = live;
+            if DEPTH {
+                let z = _mm256_add_ps(z_plane.at(xv, yv), z_offset);
+                let zc = clamp_unit(z);
+                let fragment = if Z16 {
+                    let biased = _mm256_add_ps(
+                        _mm256_mul_ps(zc, _mm256_set1_ps(65535.0 / 65536.0)),
+                        _mm256_set1_ps(128.0),
+                    );
+                    _mm256_and_si256(_mm256_castps_si256(biased), _mm256_set1_epi32(0xffff))
+                } else {
+                    _mm256_cvtps_epi32(_mm256_mul_ps(zc, _mm256_set1_ps(16_777_215.0)))
+                };
+                // SAFETY: the live lanes are pixels `index..row + x1`, inside `fb.depth`
+                // (checked above); the masked load touches only those.
+                let stored_ptr = unsafe { depth_ptr.add(index) };
+                // SAFETY: as above.
+                let stored = unsafe { load(stored_ptr, tail, live) };
+                pass = _mm256_and_si256(depth_mask(inputs.depth_func, fragment, stored), live);
+                if _mm256_testz_si256(pass, pass) != 0 {
+                    x += LANES;
+                    continue;
+                }
+                if inputs.depth_write {
+                    let merged = _mm256_blendv_epi8(stored, fragment, pass);
+                    // SAFETY: as above.
+                    unsafe { store(stored_ptr, tail, live, merged) };
+                }
+            }
+            let rgba = if SMOOTH {
+                let oow = _mm256_div_ps(_mm256_set1_ps(1.0), inv_w.at(xv, yv));
+                let mut c = [_mm256_setzero_ps(); 4];
+                for ch in 0..4 {
+                    c[ch] = _mm256_mul_ps(color[ch].at(xv, yv), oow);
+                }
+                if SPEC {
+                    for ch in 0..3 {
+                        c[ch] = _mm256_add_ps(c[ch], _mm256_mul_ps(specular[ch].at(xv, yv), oow));
+                    }
+                }
+                let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];
+                _mm256_or_si256(
+                    _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
+                    _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
+                )
+            } else {
+                flat
+            };
+            // SAFETY: the live lanes are pixels `index..row + x1`, inside `fb.color` (checked
+            // above); each pixel is four bytes.
+            let dst_ptr = unsafe { color_ptr.add(index) };
+            let out = if MASKED || DEPTH {
+                // SAFETY: as above.
+                let dst = unsafe { load(dst_ptr, tail, live) };
+                let written = if MASKED {
+                    _mm256_or_si256(
+                        _mm256_andnot_si256(keep_mask, rgba),
+                        _mm256_and_si256(keep_mask, dst),
+                    )
+                } else {
+                    rgba
+                };
+                if DEPTH {
+                    _mm256_blendv_epi8(dst, written, pass)
+                } else {
+                    written
+                }
+            } else {
+                rgba
+            };
+            // SAFETY: as above.
+            unsafe { store(dst_ptr, tail, live, out) };
+            x += LANES;
+        }
+    }
+}
+
+/// Eight u32 from `ptr`, or (when `tail`) only the lanes of `live`, the others zero.
+///
+/// # Safety
+/// The eight u32 at `ptr` (when `tail`, those of the live lanes) are readable.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn load<T>(ptr: *mut T, tail: bool, live: __m256i) -> __m256i {
+    // SAFETY: by the caller's guarantee.
+    unsafe {
+        if tail {
+            _mm256_maskload_epi32(ptr.cast::<i32>(), live)
+        } else {
+            _mm256_loadu_si256(ptr.cast::<__m256i>())
+        }
+    }
+}
+
+/// Store eight u32 at `ptr`, or (when `tail`) only the lanes of `live`.
+///
+/// # Safety
+/// The eight u32 at `ptr` (when `tail`, those of the live lanes) are writable.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn store<T>(ptr: *mut T, tail: bool, live: __m256i, value: __m256i) {
+    // SAFETY: by the caller's guarantee.
+    unsafe {
+        if tail {
+            _mm256_maskstore_epi32(ptr.cast::<i32>(), live, value)
+        } else {
+            _mm256_storeu_si256(ptr.cast::<__m256i>(), value)
+        }
+    }
+}

@@ -242,7 +242,8 @@ impl Context {
         if count > 0 {
             self.rendered = true;
         }
-        self.finish_batch();
+        self.material_changes.clear();
+        self.batch.clear();
         // The 64-primitive limit may have drawn Mesa's buffer.
         self.sync_pending();
         // Colours set inside the batch reach the tracked material too (Mesa copies the last
@@ -253,12 +254,6 @@ impl Context {
                 .track_current_color(self.state.current.color);
         }
         Ok(())
-    }
-
-    /// After a batch has moved to the pending one: empty the open batch's buffers.
-    fn finish_batch(&mut self) {
-        self.material_changes.clear();
-        self.batch.clear();
     }
 
     /// glVertex4f (all glVertex forms end here): latch the current attributes (the colour as

@@ -52,18 +52,7 @@ fn set_current_ptr(ctx: *mut osmesa::OsMesaContext) {
 /// this does nothing; a panic is caught and recorded as GL_INVALID_OPERATION.
 #[inline]
 pub fn with_context<F: FnOnce(&mut Context) -> GlResult>(f: F) {
-    let ptr = current_ptr();
-    if ptr.is_null() {
-        return;
-    }
-    // SAFETY: CURRENT only ever holds a live context made current on this thread; a context
-    // is unbound from its thread before it is destroyed, and is current on one thread only.
-    let osmesa = unsafe { &mut *ptr };
-    let ctx = &mut osmesa.gl;
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *ctx))) {
-        Ok(result) => ctx.record(result),
-        Err(_) => ctx.record(Err(GlError::InvalidOperation)),
-    }
+    with_context_value((), f)
 }
 
 /// Run or record (while a display list is being compiled) a compilable command.
@@ -80,20 +69,16 @@ pub fn with_context_value<T, F: FnOnce(&mut Context) -> GlResult<T>>(default: T,
     if ptr.is_null() {
         return default;
     }
-    // SAFETY: as in `with_context`.
+    // SAFETY: CURRENT only ever holds a live context made current on this thread; a context
+    // is unbound from its thread before it is destroyed, and is current on one thread only.
     let osmesa = unsafe { &mut *ptr };
     let ctx = &mut osmesa.gl;
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *ctx))) {
-        Ok(Ok(value)) => value,
-        Ok(Err(error)) => {
-            ctx.record(Err(error));
-            default
-        }
-        Err(_) => {
-            ctx.record(Err(GlError::InvalidOperation));
-            default
-        }
-    }
+    let result =
+        catch_unwind(AssertUnwindSafe(|| f(&mut *ctx))).unwrap_or(Err(GlError::InvalidOperation));
+    result.unwrap_or_else(|error| {
+        ctx.record(Err(error));
+        default
+    })
 }
 
 /// Read `count` (at most `N`) values from a C array; the rest of the result is the default.

@@ -13,7 +13,7 @@ use crate::state::vertex_attrib::{self, ImmediateFormat};
 use crate::types::GLenum;
 
 /// What glGetString(GL_EXTENSIONS) lists: only what really works.
-pub const EXTENSIONS: &str = "\0";
+pub const EXTENSIONS: &str = "GL_WIN_phong_shading GL_FIXEDGL_torrance_sparrow\0";
 
 /// A GL error, as glGetError reports it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

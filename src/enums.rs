@@ -871,3 +871,16 @@ pub const GL_SRC1_RGB: GLenum = 0x8581;
 pub const GL_SRC2_RGB: GLenum = 0x8582;
 pub const GL_SRC0_ALPHA: GLenum = 0x8588;
 pub const GL_SRC2_ALPHA: GLenum = 0x858A;
+// GL_WIN_phong_shading (registered; the values are Mesa's glext.h ones).
+pub const GL_PHONG_WIN: GLenum = 0x80EA;
+pub const GL_PHONG_HINT_WIN: GLenum = 0x80EB;
+// GL_FIXEDGL_torrance_sparrow: our own extension (README "Phong shading and Torrance-Sparrow").
+// The values lie in a block no Mesa header uses (tests/headers.rs checks).
+pub const GL_FIXEDGL_SPECULAR_MODEL: GLenum = 0xF1D0;
+pub const GL_FIXEDGL_BLINN_PHONG: GLenum = 0xF1D1;
+pub const GL_FIXEDGL_TORRANCE_SPARROW: GLenum = 0xF1D2;
+pub const GL_FIXEDGL_ROUGHNESS: GLenum = 0xF1D3;
+pub const GL_FIXEDGL_FRESNEL_F0: GLenum = 0xF1D4;
+pub const GL_FIXEDGL_FRESNEL_MODEL: GLenum = 0xF1D5;
+pub const GL_FIXEDGL_FRESNEL_SCHLICK: GLenum = 0xF1D6;
+pub const GL_FIXEDGL_FRESNEL_EXACT: GLenum = 0xF1D7;

@@ -1,10 +1,12 @@
 //! Clipping in clip space against the six view-volume planes, as Mesa's draw module does it:
 //! outcodes for trivial accept/reject, Sutherland–Hodgman for triangles (with the edge flags
 //! polygon modes need), parametric clipping for lines. New vertices get linearly interpolated
-//! clip positions and colours, and window positions from the unfused viewport formula.
+//! clip positions, colours and per-pixel lighting inputs, and window positions from the
+//! unfused viewport formula.
 
 use super::viewport::ViewportTransform;
 use crate::raster::WindowVertex;
+use crate::raster::phong::PhongAttributes;
 
 /// The view-volume planes; user clip planes follow them as planes 6.. (outcode bits 6..).
 pub(crate) const VIEW_PLANES: u32 = 6;
@@ -158,8 +160,27 @@ fn interpolate(
                 lerp4(t, &a.specular[1], &b.specular[1]),
             ],
             fog: lerp(t, a.fog, b.fog),
+            phong: interpolate_phong(t, &a.phong, &b.phong),
         },
         vertex_edge: false,
+    }
+}
+
+/// GL_PHONG_WIN's per-pixel lighting inputs at `t` from `from` towards `to`: linear in clip
+/// space like the colours (so perspective-correct after the divide); the materials are
+/// `from`'s.
+#[inline]
+pub(crate) fn interpolate_phong(
+    t: f32,
+    from: &PhongAttributes,
+    to: &PhongAttributes,
+) -> PhongAttributes {
+    let lerp3 = |p: [f32; 3], q: [f32; 3]| core::array::from_fn(|i| lerp(t, p[i], q[i]));
+    PhongAttributes {
+        normal: lerp3(from.normal, to.normal),
+        eye: lerp3(from.eye, to.eye),
+        color: lerp4(t, &from.color, &to.color),
+        material: from.material,
     }
 }
 
@@ -398,6 +419,7 @@ mod tests {
                 color: [color, color],
                 specular: [[0.0; 4]; 2],
                 fog: 0.0,
+                phong: Default::default(),
             },
             vertex_edge: true,
         }

@@ -12,8 +12,8 @@
 use super::{ClipVertex, ObjVertex};
 use crate::state::State;
 use crate::state::lighting::{
-    Light, MATERIAL_AMBIENT, MATERIAL_DIFFUSE, MATERIAL_SHININESS, MATERIAL_SPECULAR, MAX_LIGHTS,
-    Material, MaterialChange, MaterialMask,
+    FresnelModel, Light, MATERIAL_AMBIENT, MATERIAL_DIFFUSE, MATERIAL_SHININESS, MATERIAL_SPECULAR,
+    MAX_LIGHTS, MIN_ROUGHNESS, Material, MaterialChange, MaterialMask, SpecularModel,
 };
 
 /// What a batch's lighting needs, resolved once per batch.
@@ -42,6 +42,8 @@ pub struct LightingPlan {
     pub needs_eye_position: bool,
     /// Every enabled light is directional and the viewer is infinite.
     pub directional_infinite: bool,
+    /// GL_FIXEDGL_SPECULAR_MODEL is GL_FIXEDGL_TORRANCE_SPARROW.
+    pub microfacet: bool,
 }
 
 /// One enabled light's per-batch constants.
@@ -72,6 +74,9 @@ struct FaceTerms {
     products: [[[f32; 3]; 3]; MAX_LIGHTS],
     scene: [f32; 4],
     shininess: f32,
+    /// Torrance-Sparrow's roughness and F0 (already clamped by glMaterial).
+    roughness: f32,
+    fresnel_f0: f32,
 }
 
 /// The modelview's inverse upper 3x3 (column-major) and whether Mesa deems it length
@@ -93,6 +98,9 @@ struct Prepared {
     normal_scale: f32,
     /// Attributes fed by the vertex colour (colour material).
     color_mask: MaterialMask,
+    /// The infinite viewer's direction (+z) in the space the lighting runs in.
+    viewer: [f32; 3],
+    fresnel: FresnelModel,
 }
 
 #[inline(always)]
@@ -451,6 +459,8 @@ fn face_terms(
             [s[0], s[1], s[2], material.diffuse[3]]
         },
         shininess: material.shininess,
+        roughness: material.roughness,
+        fresnel_f0: material.fresnel_f0,
         ..FaceTerms::default()
     };
     let parts = [
@@ -468,6 +478,12 @@ fn face_terms(
 }
 
 fn prepare(state: &State, changes: &[MaterialChange]) -> Prepared {
+    prepare_in(state, changes, true)
+}
+
+/// [`prepare`], optionally forbidding Mesa's object-space lighting (the per-pixel path
+/// interpolates eye-space normals).
+fn prepare_in(state: &State, changes: &[MaterialChange], allow_object_space: bool) -> Prepared {
     let lighting = &state.lighting;
     let modelview = state.matrices.modelview().to_cols_array();
     let nm = normal_matrix(&modelview);
@@ -488,8 +504,13 @@ fn prepare(state: &State, changes: &[MaterialChange]) -> Prepared {
     let all_directional = list().all(Light::is_directional);
     let any_spot = list().any(Light::is_spot);
     // Mesa's _NeedEyeCoords (texgen and point attenuation aside, which do not exist yet).
-    let object_space =
-        all_directional && !any_spot && !local_viewer && !separate_specular && nm.length_preserving;
+    let object_space = allow_object_space
+        && all_directional
+        && !any_spot
+        && !local_viewer
+        && !separate_specular
+        && nm.length_preserving;
+    let microfacet = lighting.model.specular_model == SpecularModel::TorranceSparrow;
 
     let mut varying = changed_mask(changes);
     let color_mask = lighting.color_material.active_mask();
@@ -499,7 +520,9 @@ fn prepare(state: &State, changes: &[MaterialChange]) -> Prepared {
     let back = &lighting.materials[1];
     let shininess_active =
         |face: usize, m: &Material| m.shininess != 0.0 || varying[face] & MATERIAL_SHININESS != 0;
-    let shininess_zero = !(shininess_active(0, front) || (two_side && shininess_active(1, back)));
+    // Torrance-Sparrow always needs the half vector.
+    let shininess_zero =
+        !(microfacet || shininess_active(0, front) || (two_side && shininess_active(1, back)));
 
     // _EyeZDir: (0, 0, 1) in eye space, the modelview's third row in object space.
     let eye_z = if object_space {
@@ -626,6 +649,7 @@ fn prepare(state: &State, changes: &[MaterialChange]) -> Prepared {
         rescale,
         needs_eye_position: local_viewer || !all_directional,
         directional_infinite: all_directional && !local_viewer,
+        microfacet,
     };
     Prepared {
         plan,
@@ -637,6 +661,8 @@ fn prepare(state: &State, changes: &[MaterialChange]) -> Prepared {
         normal_matrix: nm.inverse,
         normal_scale,
         color_mask,
+        viewer: eye_z,
+        fresnel: lighting.model.fresnel,
     }
 }
 
@@ -655,11 +681,20 @@ pub fn light_vertices(
     out: &mut [ClipVertex],
 ) {
     let p = prepare(state, material_changes);
-    match (p.plan.directional_infinite, p.plan.two_side) {
-        (true, false) => shade::<true, false, true>(&p, vertices, material_changes, out),
-        (true, true) => shade::<true, true, true>(&p, vertices, material_changes, out),
-        (false, false) => shade::<false, false, true>(&p, vertices, material_changes, out),
-        (false, true) => shade::<false, true, true>(&p, vertices, material_changes, out),
+    let c = material_changes;
+    match (
+        p.plan.directional_infinite,
+        p.plan.two_side,
+        p.plan.microfacet,
+    ) {
+        (true, false, false) => shade::<true, false, true, false>(&p, vertices, c, out),
+        (true, true, false) => shade::<true, true, true, false>(&p, vertices, c, out),
+        (false, false, false) => shade::<false, false, true, false>(&p, vertices, c, out),
+        (false, true, false) => shade::<false, true, true, false>(&p, vertices, c, out),
+        (true, false, true) => shade::<true, false, true, true>(&p, vertices, c, out),
+        (true, true, true) => shade::<true, true, true, true>(&p, vertices, c, out),
+        (false, false, true) => shade::<false, false, true, true>(&p, vertices, c, out),
+        (false, true, true) => shade::<false, true, true, true>(&p, vertices, c, out),
     }
 }
 
@@ -673,17 +708,25 @@ pub fn light_vertices_general(
     out: &mut [ClipVertex],
 ) {
     let p = prepare(state, material_changes);
-    if p.plan.two_side {
-        shade::<false, true, false>(&p, vertices, material_changes, out);
-    } else {
-        shade::<false, false, false>(&p, vertices, material_changes, out);
+    let c = material_changes;
+    match (p.plan.two_side, p.plan.microfacet) {
+        (true, false) => shade::<false, true, false, false>(&p, vertices, c, out),
+        (false, false) => shade::<false, false, false, false>(&p, vertices, c, out),
+        (true, true) => shade::<false, true, false, true>(&p, vertices, c, out),
+        (false, true) => shade::<false, false, false, true>(&p, vertices, c, out),
     }
 }
 
 /// Per-vertex evaluation. `DIRECTIONAL_INFINITE`: every light is directional and the viewer
 /// infinite (no eye position, constant VP and half vectors). `TWO_SIDE`: compute back colours.
 /// `SPECIALISED`: use the plan's active list and skip flags; false visits all eight slots.
-fn shade<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool, const SPECIALISED: bool>(
+/// `MICROFACET`: the Torrance-Sparrow specular term instead of Blinn-Phong.
+fn shade<
+    const DIRECTIONAL_INFINITE: bool,
+    const TWO_SIDE: bool,
+    const SPECIALISED: bool,
+    const MICROFACET: bool,
+>(
     p: &Prepared,
     vertices: &[ObjVertex],
     changes: &[MaterialChange],
@@ -702,6 +745,7 @@ fn shade<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool, const SPECIALIS
     } else {
         &ALL_SLOTS
     };
+    let sides = if TWO_SIDE { 0..2 } else { 0..1 };
 
     for (index, (vertex, out)) in vertices.iter().zip(out.iter_mut()).enumerate() {
         if varying {
@@ -722,29 +766,12 @@ fn shade<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool, const SPECIALIS
             }
         }
 
-        // Normal.
-        let n_in = vertex.normal;
-        let mut normal = if plan.object_space {
-            n_in
-        } else {
-            [
-                n_in[0] * inv[0] + n_in[1] * inv[1] + n_in[2] * inv[2],
-                n_in[0] * inv[3] + n_in[1] * inv[4] + n_in[2] * inv[5],
-                n_in[0] * inv[6] + n_in[1] * inv[7] + n_in[2] * inv[8],
-            ]
-        };
-        if plan.normalize {
-            normal = normalize_gpu(normal);
-        } else if plan.rescale {
-            normal = scale3(normal, p.normal_scale);
-        }
+        let normal = transform_normal(p, inv, vertex.normal);
 
         // Eye position: x*M0 + y*M1 + z*M2 + w*M3, left to right.
         let needs_eye = !DIRECTIONAL_INFINITE && (plan.needs_eye_position || !SPECIALISED);
         let (eye, eye_hat) = if needs_eye {
-            let [x, y, z, w] = vertex.position;
-            let eye: [f32; 3] =
-                core::array::from_fn(|r| x * m[r] + y * m[4 + r] + z * m[8 + r] + w * m[12 + r]);
+            let eye = eye_position(m, vertex.position);
             (
                 eye,
                 if plan.local_viewer {
@@ -757,81 +784,204 @@ fn shade<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool, const SPECIALIS
             ([0.0; 3], [0.0; 3])
         };
 
-        let front_shininess = faces[0].shininess;
-        let back_shininess = faces[1].shininess;
-        let mut color = [rgb(faces[0].scene), rgb(faces[1].scene)];
-        let mut specular = [[0.0f32; 3]; 2];
+        let (color, specular) = light_point::<DIRECTIONAL_INFINITE, SPECIALISED, MICROFACET>(
+            p,
+            &faces,
+            slots,
+            normal,
+            eye,
+            eye_hat,
+            sides.clone(),
+        );
 
-        for &slot in slots {
-            let i = slot as usize;
-            if !SPECIALISED && !plan.enabled[..plan.enabled_count as usize].contains(&slot) {
-                continue;
-            }
-            let light = &p.lights[i];
-            let directional = DIRECTIONAL_INFINITE || light.directional;
-
-            // Light vector, distance attenuation.
-            let mut att: Option<f32> = None;
-            let vp = if directional {
-                light.vp_or_position
+        let finish =
+            |c: [f32; 3], alpha: f32| [clamp01(c[0]), clamp01(c[1]), clamp01(c[2]), clamp01(alpha)];
+        let front = finish(color[0], faces[0].scene[3]);
+        let front_specular = if plan.separate_specular {
+            finish(specular[0], 1.0)
+        } else {
+            [0.0; 4]
+        };
+        if TWO_SIDE {
+            out.color = [front, finish(color[1], faces[1].scene[3])];
+            let back_specular = if plan.separate_specular {
+                finish(specular[1], 1.0)
             } else {
-                let v = sub3(light.vp_or_position, eye);
-                let v = [ftz(v[0]), ftz(v[1]), ftz(v[2])];
-                let r = rsq(dot_self_ftz(v));
-                if light.distance_attenuation {
-                    let d = 1.0 / r;
-                    // Mesa builds (r·(1/r), d, d²) for the dot with (kc, kl, kq).
-                    let k = light.attenuation;
-                    let sum = k[0] * (r * d) + k[1] * d + k[2] * (d * d);
-                    att = Some(1.0 / sum);
-                }
-                scale3(v, r)
+                [0.0; 4]
             };
-            if light.spot {
-                let s = dot3([-vp[0], -vp[1], -vp[2]], light.spot_direction);
-                // A select, not 0 × pow: llvmpipe's compiled SLT·POW leaves 0 outside the
-                // cone even when the dot is NaN (a light exactly on the vertex).
-                let spot = if light.cos_cutoff < s {
-                    pow_llvmpipe(s.abs(), light.spot_exponent)
+            out.specular = [front_specular, back_specular];
+        } else {
+            out.color = [front, front];
+            out.specular = [front_specular, front_specular];
+        }
+    }
+}
+
+/// The normal as the lighting uses it: through the normal matrix in eye space (untouched in
+/// object space), then GL_NORMALIZE or GL_RESCALE_NORMAL.
+#[inline(always)]
+fn transform_normal(p: &Prepared, inv: &[f32; 9], n_in: [f32; 3]) -> [f32; 3] {
+    let plan = &p.plan;
+    let mut normal = if plan.object_space {
+        n_in
+    } else {
+        [
+            n_in[0] * inv[0] + n_in[1] * inv[1] + n_in[2] * inv[2],
+            n_in[0] * inv[3] + n_in[1] * inv[4] + n_in[2] * inv[5],
+            n_in[0] * inv[6] + n_in[1] * inv[7] + n_in[2] * inv[8],
+        ]
+    };
+    if plan.normalize {
+        normal = normalize_gpu(normal);
+    } else if plan.rescale {
+        normal = scale3(normal, p.normal_scale);
+    }
+    normal
+}
+
+/// The eye-space position: x*M0 + y*M1 + z*M2 + w*M3, left to right.
+#[inline(always)]
+fn eye_position(m: &[f32; 16], position: [f32; 4]) -> [f32; 3] {
+    let [x, y, z, w] = position;
+    core::array::from_fn(|r| x * m[r] + y * m[4 + r] + z * m[8 + r] + w * m[12 + r])
+}
+
+/// The lighting sums of one surface point before the output clamp: primary and separate
+/// specular rgb, `[front, back]`, for the faces in `sides` (the others stay at the scene
+/// colour and zero). `normal` is the lighting normal, `eye` the eye position (unused when
+/// `DIRECTIONAL_INFINITE`), `eye_hat` its normalisation (local viewer only). Shared by the
+/// per-vertex loop and the per-pixel GL_PHONG_WIN loop ([`PixelLighting`]).
+#[inline(always)]
+fn light_point<
+    const DIRECTIONAL_INFINITE: bool,
+    const SPECIALISED: bool,
+    const MICROFACET: bool,
+>(
+    p: &Prepared,
+    faces: &[FaceTerms; 2],
+    slots: &[u8],
+    normal: [f32; 3],
+    eye: [f32; 3],
+    eye_hat: [f32; 3],
+    sides: core::ops::Range<usize>,
+) -> ([[f32; 3]; 2], [[f32; 3]; 2]) {
+    let plan = &p.plan;
+    let front_shininess = faces[0].shininess;
+    let back_shininess = faces[1].shininess;
+    let mut color = [rgb(faces[0].scene), rgb(faces[1].scene)];
+    let mut specular = [[0.0f32; 3]; 2];
+    // Torrance-Sparrow's view vector: -eye_hat for the local viewer, else +z (in the space
+    // the lighting runs in).
+    let viewer = if plan.local_viewer {
+        [-eye_hat[0], -eye_hat[1], -eye_hat[2]]
+    } else {
+        p.viewer
+    };
+    let n_dot_v = if MICROFACET {
+        dot3(normal, viewer)
+    } else {
+        0.0
+    };
+
+    for &slot in slots {
+        let i = slot as usize;
+        if !SPECIALISED && !plan.enabled[..plan.enabled_count as usize].contains(&slot) {
+            continue;
+        }
+        let light = &p.lights[i];
+        let directional = DIRECTIONAL_INFINITE || light.directional;
+
+        // Light vector, distance attenuation.
+        let mut att: Option<f32> = None;
+        let vp = if directional {
+            light.vp_or_position
+        } else {
+            let v = sub3(light.vp_or_position, eye);
+            let v = [ftz(v[0]), ftz(v[1]), ftz(v[2])];
+            let r = rsq(dot_self_ftz(v));
+            if light.distance_attenuation {
+                let d = 1.0 / r;
+                // Mesa builds (r·(1/r), d, d²) for the dot with (kc, kl, kq).
+                let k = light.attenuation;
+                let sum = k[0] * (r * d) + k[1] * d + k[2] * (d * d);
+                att = Some(1.0 / sum);
+            }
+            scale3(v, r)
+        };
+        if light.spot {
+            let s = dot3([-vp[0], -vp[1], -vp[2]], light.spot_direction);
+            // A select, not 0 × pow: llvmpipe's compiled SLT·POW leaves 0 outside the
+            // cone even when the dot is NaN (a light exactly on the vertex).
+            let spot = if light.cos_cutoff < s {
+                pow_llvmpipe(s.abs(), light.spot_exponent)
+            } else {
+                0.0
+            };
+            att = Some(match att {
+                Some(distance) => distance * spot,
+                None => spot,
+            });
+        }
+
+        let n_dot_vp = dot3(normal, vp);
+        let specular_needed = !(SPECIALISED && light.skip_specular);
+        let mut v_dot_h = 0.0f32;
+        let n_dot_h = if plan.shininess_zero || !specular_needed {
+            0.0
+        } else {
+            let h = if plan.local_viewer {
+                normalize_gpu(sub3(vp, eye_hat))
+            } else if directional {
+                light.half
+            } else {
+                normalize_gpu([vp[0] + 0.0, vp[1] + 0.0, vp[2] + 1.0])
+            };
+            if MICROFACET {
+                v_dot_h = dot3(viewer, h);
+            }
+            dot3(normal, h)
+        };
+
+        for side in sides.clone() {
+            let (x, y, w) = if side == 0 {
+                if plan.shininess_zero {
+                    (n_dot_vp, n_dot_vp, n_dot_vp)
+                } else {
+                    (n_dot_vp, n_dot_h, front_shininess)
+                }
+            } else if plan.shininess_zero {
+                (-n_dot_vp, -n_dot_vp, -n_dot_vp)
+            } else {
+                (-n_dot_vp, -n_dot_h, back_shininess)
+            };
+            let products = &faces[side].products[i];
+            let (mut diffuse_coef, mut specular_coef);
+            if MICROFACET {
+                // The back face sees the negated normal: every dot with n changes sign.
+                let sign = if side == 0 { 1.0 } else { -1.0 };
+                diffuse_coef = lit_diffuse(x);
+                specular_coef = if specular_needed && 0.0 < x {
+                    torrance_sparrow_f32(
+                        y,
+                        sign * n_dot_v,
+                        x,
+                        v_dot_h,
+                        faces[side].roughness,
+                        faces[side].fresnel_f0,
+                        p.fresnel,
+                    )
                 } else {
                     0.0
                 };
-                att = Some(match att {
-                    Some(distance) => distance * spot,
-                    None => spot,
-                });
-            }
-
-            let n_dot_vp = dot3(normal, vp);
-            let specular_needed = !(SPECIALISED && light.skip_specular);
-            let n_dot_h = if plan.shininess_zero || !specular_needed {
-                0.0
-            } else {
-                let h = if plan.local_viewer {
-                    normalize_gpu(sub3(vp, eye_hat))
-                } else if directional {
-                    light.half
-                } else {
-                    normalize_gpu([vp[0] + 0.0, vp[1] + 0.0, vp[2] + 1.0])
-                };
-                dot3(normal, h)
-            };
-
-            let sides = if TWO_SIDE { 2 } else { 1 };
-            for side in 0..sides {
-                let (x, y, w) = if side == 0 {
-                    if plan.shininess_zero {
-                        (n_dot_vp, n_dot_vp, n_dot_vp)
-                    } else {
-                        (n_dot_vp, n_dot_h, front_shininess)
+                match att {
+                    Some(a) => {
+                        diffuse_coef *= a;
+                        specular_coef *= a;
+                        color[side] = mad3(products[0], a, color[side]);
                     }
-                } else if plan.shininess_zero {
-                    (-n_dot_vp, -n_dot_vp, -n_dot_vp)
-                } else {
-                    (-n_dot_vp, -n_dot_h, back_shininess)
-                };
-                let products = &faces[side].products[i];
-                let (mut diffuse_coef, mut specular_coef);
+                    None => color[side] = add3(products[0], color[side]),
+                }
+            } else {
                 match att {
                     Some(a) => {
                         // Full LIT scaled by att, ambient included (dots replicated when the
@@ -857,38 +1007,18 @@ fn shade<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool, const SPECIALIS
                         color[side] = add3(products[0], color[side]);
                     }
                 }
-                color[side] = mad3(products[1], diffuse_coef, color[side]);
-                if specular_needed {
-                    if plan.separate_specular {
-                        specular[side] = mad3(products[2], specular_coef, specular[side]);
-                    } else {
-                        color[side] = mad3(products[2], specular_coef, color[side]);
-                    }
+            }
+            color[side] = mad3(products[1], diffuse_coef, color[side]);
+            if specular_needed {
+                if plan.separate_specular {
+                    specular[side] = mad3(products[2], specular_coef, specular[side]);
+                } else {
+                    color[side] = mad3(products[2], specular_coef, color[side]);
                 }
             }
         }
-
-        let finish =
-            |c: [f32; 3], alpha: f32| [clamp01(c[0]), clamp01(c[1]), clamp01(c[2]), clamp01(alpha)];
-        let front = finish(color[0], faces[0].scene[3]);
-        let front_specular = if plan.separate_specular {
-            finish(specular[0], 1.0)
-        } else {
-            [0.0; 4]
-        };
-        if TWO_SIDE {
-            out.color = [front, finish(color[1], faces[1].scene[3])];
-            let back_specular = if plan.separate_specular {
-                finish(specular[1], 1.0)
-            } else {
-                [0.0; 4]
-            };
-            out.specular = [front_specular, back_specular];
-        } else {
-            out.color = [front, front];
-            out.specular = [front_specular, front_specular];
-        }
     }
+    (color, specular)
 }
 
 const ALL_SLOTS: [u8; MAX_LIGHTS] = [0, 1, 2, 3, 4, 5, 6, 7];
@@ -896,4 +1026,256 @@ const ALL_SLOTS: [u8; MAX_LIGHTS] = [0, 1, 2, 3, 4, 5, 6, 7];
 #[inline(always)]
 fn lit_diffuse(x: f32) -> f32 {
     if x > 0.0 { x } else { 0.0 }
+}
+
+/// Below this `v·h` (half the length of `L + v`) the half vector is undefined (light and
+/// viewer opposite) and the Torrance-Sparrow term is 0. f32's counterpart of the reference's
+/// `HALF_VECTOR_EPSILON`; it also bounds `G / (n·v)` by `2 / 5e-7`.
+const MICROFACET_MIN_V_DOT_H: f32 = 5e-7;
+
+/// Largest exponent `tan²α / m²` for which `exp(−x)` is a normal f32 (past it the Beckmann
+/// term is taken as 0, which also keeps `cos⁴α` from underflowing).
+const BECKMANN_MAX_EXPONENT: f32 = 87.0;
+
+/// The Torrance-Sparrow specular coefficient `π·D·G·F / (4·n·v)` in f32, the formulas of
+/// `reference::lighting::torrance_sparrow` (see there and the README). Every limit is guarded
+/// explicitly: NaN or non-positive dots give 0, the dots are clamped to 1, `m` to [1e-4, ∞),
+/// `v·h` below [`MICROFACET_MIN_V_DOT_H`] gives 0, so the result is finite and ≥ 0 (at most
+/// about 1.3e14, at m = 1e-4 on a grazing view).
+pub fn torrance_sparrow_f32(
+    n_dot_h: f32,
+    n_dot_v: f32,
+    n_dot_l: f32,
+    v_dot_h: f32,
+    roughness: f32,
+    f0: f32,
+    fresnel: FresnelModel,
+) -> f32 {
+    // `!(x > 0)` is also true for NaN.
+    if !(n_dot_l > 0.0 && n_dot_v > 0.0 && n_dot_h > 0.0 && v_dot_h >= MICROFACET_MIN_V_DOT_H) {
+        return 0.0;
+    }
+    let (n_dot_h, n_dot_v, n_dot_l, v_dot_h) = (
+        n_dot_h.min(1.0),
+        n_dot_v.min(1.0),
+        n_dot_l.min(1.0),
+        v_dot_h.min(1.0),
+    );
+    let d = beckmann_f32(n_dot_h, roughness);
+    if d == 0.0 {
+        return 0.0;
+    }
+    let g_over_n_dot_v = (v_dot_h
+        .min(2.0 * n_dot_h * n_dot_v)
+        .min(2.0 * n_dot_h * n_dot_l)
+        / n_dot_v)
+        / v_dot_h;
+    let f = fresnel_factor_f32(v_dot_h, f0, fresnel);
+    core::f32::consts::PI * d * g_over_n_dot_v * f / 4.0
+}
+
+/// The Beckmann distribution `exp(−tan²α/m²) / (π m² cos⁴α)`, `cos α = n_dot_h ∈ (0, 1]`.
+pub fn beckmann_f32(n_dot_h: f32, roughness: f32) -> f32 {
+    if n_dot_h.is_nan() || n_dot_h <= 0.0 {
+        return 0.0;
+    }
+    let n_dot_h = n_dot_h.min(1.0);
+    // NaN roughness takes the smallest too (`max` returns the non-NaN operand).
+    let m = roughness.max(MIN_ROUGHNESS);
+    let m2 = m * m;
+    let c2 = n_dot_h * n_dot_h;
+    // sin²α as (1 − c)(1 + c): no cancellation near c = 1, where a small m magnifies errors.
+    let sin2 = (1.0 - n_dot_h) * (1.0 + n_dot_h);
+    let exponent = sin2 / (c2 * m2);
+    if exponent.is_nan() || exponent >= BECKMANN_MAX_EXPONENT {
+        return 0.0;
+    }
+    (-exponent).exp() / (core::f32::consts::PI * m2 * c2 * c2)
+}
+
+/// The Fresnel reflectance at `cos θ = v_dot_h` for normal-incidence reflectance `f0`
+/// (Schlick's approximation or the unpolarized dielectric equation with η from F0).
+pub fn fresnel_factor_f32(v_dot_h: f32, f0: f32, fresnel: FresnelModel) -> f32 {
+    let f0 = if f0 > 0.0 { f0.min(1.0) } else { 0.0 };
+    let c = if v_dot_h > 0.0 { v_dot_h.min(1.0) } else { 0.0 };
+    match fresnel {
+        FresnelModel::Schlick => {
+            let k = 1.0 - c;
+            let k2 = k * k;
+            f0 + (1.0 - f0) * (k2 * k2 * k)
+        }
+        FresnelModel::Exact => {
+            if f0 == 0.0 {
+                return 0.0;
+            }
+            let root = f0.sqrt();
+            if root >= 1.0 {
+                return 1.0;
+            }
+            let eta = (1.0 + root) / (1.0 - root);
+            let g = (eta * eta - 1.0 + c * c).sqrt();
+            let a = (g - c) / (g + c);
+            let b = (c * (g + c) - 1.0) / (c * (g - c) + 1.0);
+            (0.5 * a * a * (1.0 + b * b)).min(1.0)
+        }
+    }
+}
+
+/// What a GL_PHONG_WIN batch's per-pixel loop depends on, chosen once per batch: the loop is
+/// monomorphised over it so that a scene pays per pixel only for the terms its state needs.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct PixelKey {
+    /// Directional lights and an infinite viewer: no eye position per pixel.
+    pub directional_infinite: bool,
+    /// Visit only the lights that can contribute and skip zero specular terms (false: every
+    /// slot and term, the check for the specialised loops).
+    pub specialised: bool,
+    /// Torrance-Sparrow specular.
+    pub microfacet: bool,
+    /// Colour material: the interpolated colour feeds material attributes per pixel.
+    pub color_material: bool,
+}
+
+/// One batch's lighting evaluated per pixel (GL_PHONG_WIN): the per-batch constants of
+/// [`prepare`] in eye space and the materials in effect from each in-batch glMaterial call on.
+/// The lighting equation is [`light_point`], the one the per-vertex loop runs.
+pub struct PixelLighting {
+    p: Prepared,
+    /// Entry k: the materials and face terms after the batch's first k material changes.
+    epochs: Vec<([Material; 2], [FaceTerms; 2])>,
+}
+
+/// The per-pixel lighting inputs of one vertex.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PixelInputs {
+    /// Lighting normal in eye space (after the normal matrix, GL_NORMALIZE / RESCALE_NORMAL).
+    pub normal: [f32; 3],
+    /// Eye-space position.
+    pub eye: [f32; 3],
+    /// Index of the vertex's materials in [`PixelLighting`] (glMaterial inside glBegin/glEnd).
+    pub material: u32,
+}
+
+impl PixelLighting {
+    /// The lighting of a batch under `state` (GL_LIGHTING on), always in eye space.
+    pub fn new(state: &State, material_changes: &[MaterialChange]) -> PixelLighting {
+        let p = prepare_in(state, material_changes, false);
+        let enabled = p.plan.enabled;
+        let enabled = &enabled[..p.plan.enabled_count as usize];
+        let mut epochs = Vec::with_capacity(material_changes.len() + 1);
+        let mut materials = p.materials;
+        epochs.push((materials, p.faces));
+        for change in material_changes {
+            for (f, material) in materials.iter_mut().enumerate() {
+                material.set(change.mask[f], change.values);
+            }
+            let faces = materials.map(|m| face_terms(&m, p.model_ambient, &p.lights, enabled));
+            epochs.push((materials, faces));
+        }
+        PixelLighting { p, epochs }
+    }
+
+    /// The specialised key of this batch.
+    pub fn key(&self) -> PixelKey {
+        let plan = &self.p.plan;
+        PixelKey {
+            directional_infinite: plan.directional_infinite,
+            specialised: true,
+            microfacet: plan.microfacet,
+            color_material: self.p.color_mask != [0, 0],
+        }
+    }
+
+    /// Two-sided lighting: back faces take the back material and the negated normal.
+    pub fn two_side(&self) -> bool {
+        self.p.plan.two_side
+    }
+
+    /// The per-pixel inputs of each vertex, into `out` (same length as `vertices`).
+    pub fn vertex_inputs(
+        &self,
+        vertices: &[ObjVertex],
+        material_changes: &[MaterialChange],
+        mut out: impl FnMut(usize, PixelInputs),
+    ) {
+        let mut epoch = 0usize;
+        for (index, vertex) in vertices.iter().enumerate() {
+            while epoch < material_changes.len() && material_changes[epoch].vertex as usize <= index
+            {
+                epoch += 1;
+            }
+            out(
+                index,
+                PixelInputs {
+                    normal: transform_normal(&self.p, &self.p.normal_matrix, vertex.normal),
+                    eye: eye_position(&self.p.modelview, vertex.position),
+                    material: epoch as u32,
+                },
+            );
+        }
+    }
+
+    /// The lit colour of one pixel: primary plus separate specular, each clamped to [0, 1]
+    /// as the per-vertex outputs are (so the sum converts like a Gouraud fragment's), alpha
+    /// the clamped diffuse alpha. `normal` is the interpolated normal, renormalised here;
+    /// `color` the interpolated vertex colour (read with colour material only); `back`
+    /// selects the back material and negated normal when lighting is two-sided.
+    #[inline(always)]
+    pub fn shade_pixel<
+        const DIRECTIONAL_INFINITE: bool,
+        const SPECIALISED: bool,
+        const MICROFACET: bool,
+        const COLOR_MATERIAL: bool,
+    >(
+        &self,
+        material: u32,
+        normal: [f32; 3],
+        eye: [f32; 3],
+        color: [f32; 4],
+        back: bool,
+    ) -> [f32; 4] {
+        let p = &self.p;
+        let plan = &p.plan;
+        let side = usize::from(back && plan.two_side);
+        let epoch = &self.epochs[(material as usize).min(self.epochs.len() - 1)];
+        let mut faces = epoch.1;
+        if COLOR_MATERIAL {
+            let mut m = epoch.0[side];
+            m.set(p.color_mask[side], color);
+            let enabled = &plan.enabled[..plan.enabled_count as usize];
+            faces[side] = face_terms(&m, p.model_ambient, &p.lights, enabled);
+        }
+        let slots: &[u8] = if SPECIALISED {
+            &plan.active[..plan.active_count as usize]
+        } else {
+            &ALL_SLOTS
+        };
+        let normal = normalize_gpu(normal);
+        let eye_hat = if !DIRECTIONAL_INFINITE && plan.local_viewer {
+            normalize_gpu(eye)
+        } else {
+            [0.0; 3]
+        };
+        let (c, s) = light_point::<DIRECTIONAL_INFINITE, SPECIALISED, MICROFACET>(
+            p,
+            &faces,
+            slots,
+            normal,
+            eye,
+            eye_hat,
+            side..side + 1,
+        );
+        let (c, s) = (c[side], s[side]);
+        let alpha = clamp01(faces[side].scene[3]);
+        if plan.separate_specular {
+            [
+                clamp01(c[0]) + clamp01(s[0]),
+                clamp01(c[1]) + clamp01(s[1]),
+                clamp01(c[2]) + clamp01(s[2]),
+                alpha,
+            ]
+        } else {
+            [clamp01(c[0]), clamp01(c[1]), clamp01(c[2]), alpha]
+        }
+    }
 }

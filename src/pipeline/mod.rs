@@ -121,7 +121,14 @@ pub fn draw_with_scratch(
     }
     let plan = state.raster_plan(fb);
     let height = fb.height;
-    let mut sink = FramebufferSink { fb, plan: &plan };
+    let phong = state
+        .per_pixel_lighting()
+        .then(|| lighting::PixelLighting::new(state, material_changes));
+    let mut sink = FramebufferSink {
+        fb,
+        plan: &plan,
+        phong: phong.as_ref(),
+    };
     run(
         scratch,
         state,
@@ -156,6 +163,9 @@ fn run<R: RasterSink>(
         &user_planes,
         scratch,
     ) != 0;
+    if let Some(lighting) = sink.per_pixel_lighting() {
+        transform::per_pixel_inputs(lighting, vertices, material_changes, &mut scratch.window);
+    }
     let mut config = StageConfig::new(state, plan, primitive, viewport, any_clipped);
     config.user_planes = user_planes.0;
     let Scratch {

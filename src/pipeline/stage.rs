@@ -5,6 +5,7 @@
 
 use super::assemble::{AssemblySink, EDGE_01, EDGE_12, EDGE_20};
 use super::clip::{ClippedPolygon, MAX_USER_PLANES, PolyVertex, UserPlanes, clip_line};
+use super::lighting::PixelLighting;
 use super::viewport::ViewportTransform;
 use super::{ClipVertex, Primitive};
 use crate::enums::*;
@@ -17,18 +18,27 @@ pub(crate) trait RasterSink {
     fn triangle(&mut self, v: &[WindowVertex; 3]);
     fn line(&mut self, v: &[WindowVertex; 2]);
     fn point(&mut self, v: &WindowVertex);
+    /// The batch's per-pixel lighting when its triangles are lit with GL_PHONG_WIN.
+    fn per_pixel_lighting(&self) -> Option<&PixelLighting> {
+        None
+    }
 }
 
 /// The real sink: [`crate::raster`] on a framebuffer with this draw's plan.
 pub(crate) struct FramebufferSink<'a> {
     pub fb: &'a mut Framebuffer,
     pub plan: &'a RasterPlan,
+    /// GL_PHONG_WIN with lighting: triangles are lit per pixel with this.
+    pub phong: Option<&'a PixelLighting>,
 }
 
 impl RasterSink for FramebufferSink<'_> {
     #[inline]
     fn triangle(&mut self, v: &[WindowVertex; 3]) {
-        crate::raster::draw_triangle(self.fb, self.plan, v);
+        match self.phong {
+            Some(lighting) => crate::raster::phong::draw_triangle(self.fb, self.plan, lighting, v),
+            None => crate::raster::draw_triangle(self.fb, self.plan, v),
+        }
     }
     #[inline]
     fn line(&mut self, v: &[WindowVertex; 2]) {
@@ -37,6 +47,9 @@ impl RasterSink for FramebufferSink<'_> {
     #[inline]
     fn point(&mut self, v: &WindowVertex) {
         crate::raster::draw_point(self.fb, self.plan, v);
+    }
+    fn per_pixel_lighting(&self) -> Option<&PixelLighting> {
+        self.phong
     }
 }
 
@@ -184,6 +197,7 @@ fn screen_interp(t: f32, a: &WindowVertex, b: &WindowVertex) -> WindowVertex {
             lerp4(a.specular[1], b.specular[1]),
         ],
         fog: lerp(a.fog, b.fog),
+        phong: super::clip::interpolate_phong(t, &a.phong, &b.phong),
     }
 }
 
@@ -506,6 +520,7 @@ pub(crate) mod tests {
             color: [[front, 0.0, 0.0, 1.0], [back, 0.0, 0.0, 1.0]],
             specular: [[0.0; 4]; 2],
             fog: 0.0,
+            phong: Default::default(),
         }
     }
 

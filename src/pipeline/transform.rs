@@ -105,6 +105,7 @@ pub(crate) fn run(
             color: vertex.color,
             specular: vertex.specular,
             fog: 0.0,
+            phong: Default::default(),
         }
     }));
     if state.caps.fog {
@@ -112,6 +113,24 @@ pub(crate) fn run(
     }
 
     scratch.outcodes.iter().fold(0, |any, &code| any | code)
+}
+
+/// GL_PHONG_WIN's per-pixel lighting inputs of each vertex (lighting normal, eye position,
+/// materials) and its colour as given, for colour material.
+pub(crate) fn per_pixel_inputs(
+    lighting: &lighting::PixelLighting,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+    window: &mut [WindowVertex],
+) {
+    lighting.vertex_inputs(vertices, material_changes, |i, inputs| {
+        window[i].phong = crate::raster::phong::PhongAttributes {
+            normal: inputs.normal,
+            eye: inputs.eye,
+            color: vertices[i].color,
+            material: inputs.material,
+        };
+    });
 }
 
 /// The fixed-function vertex program's fog coordinate: |z_eye|, z_eye being the dot product

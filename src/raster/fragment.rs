@@ -39,13 +39,13 @@ enum Spans {
 impl Plane {
     /// The value at pixel `(x, y)` as llvmpipe evaluates it: `a0 + dadx*x`, then `+ dady*y`.
     #[inline(always)]
-    fn at<const FUSED: bool>(&self, x: f32, y: f32) -> f32 {
+    pub(super) fn at<const FUSED: bool>(&self, x: f32, y: f32) -> f32 {
         fmuladd::<FUSED>(self.dady, y, fmuladd::<FUSED>(self.dadx, x, self.a0))
     }
 }
 
 #[inline(always)]
-fn depth_passes(func: DepthFunc, fragment: u32, stored: u32) -> bool {
+pub(super) fn depth_passes(func: DepthFunc, fragment: u32, stored: u32) -> bool {
     match func {
         DepthFunc::Never => false,
         DepthFunc::Less => fragment < stored,
@@ -167,57 +167,75 @@ fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FU
         } else {
             s.rgba
         };
-        if let Some(alpha) = &ops.alpha
-            && !ops::compare(alpha.func, u32::from(rgba[3]), u32::from(alpha.reference))
-        {
-            continue;
+        fragment_tail::<FUSED>(fb, inputs, index, xf, yf, z16, rgba);
+    }
+}
+
+/// The general loop's work after the colour, for the fragment at `index` (pixel `(xf, yf)`):
+/// alpha test, stencil and depth tests with the stencil updates, blending or the logic op,
+/// and the colour-masked store.
+#[inline(always)]
+pub(super) fn fragment_tail<const FUSED: bool>(
+    fb: &mut Framebuffer,
+    inputs: &SpanInputs,
+    index: usize,
+    xf: f32,
+    yf: f32,
+    z16: bool,
+    rgba: [u8; 4],
+) {
+    let s = inputs.shading;
+    let ops = inputs.fragment;
+    if let Some(alpha) = &ops.alpha
+        && !ops::compare(alpha.func, u32::from(rgba[3]), u32::from(alpha.reference))
+    {
+        return;
+    }
+    if let Some(stencil) = &ops.stencil {
+        let stored = fb.stencil[index];
+        if !ops::stencil_passes(stencil, stored) {
+            fb.stencil[index] = ops::stencil_update(stencil, stencil.fail, stored);
+            return;
         }
-        if let Some(stencil) = &ops.stencil {
-            let stored = fb.stencil[index];
-            if !ops::stencil_passes(stencil, stored) {
-                fb.stencil[index] = ops::stencil_update(stencil, stencil.fail, stored);
-                continue;
-            }
-            let mut depth_ok = true;
-            if inputs.depth {
-                let z = s.z.at::<FUSED>(xf, yf) + s.z_offset;
-                let fragment = if z16 { depth16(z) } else { depth24(z) };
-                depth_ok = depth_passes(inputs.depth_func, fragment, fb.depth[index]);
-                if depth_ok && inputs.depth_write {
-                    fb.depth[index] = fragment;
-                }
-            }
-            let op = if depth_ok {
-                stencil.zpass
-            } else {
-                stencil.zfail
-            };
-            fb.stencil[index] = ops::stencil_update(stencil, op, stored);
-            if !depth_ok {
-                continue;
-            }
-        } else if inputs.depth {
+        let mut depth_ok = true;
+        if inputs.depth {
             let z = s.z.at::<FUSED>(xf, yf) + s.z_offset;
             let fragment = if z16 { depth16(z) } else { depth24(z) };
-            if !depth_passes(inputs.depth_func, fragment, fb.depth[index]) {
-                continue;
-            }
-            if inputs.depth_write {
+            depth_ok = depth_passes(inputs.depth_func, fragment, fb.depth[index]);
+            if depth_ok && inputs.depth_write {
                 fb.depth[index] = fragment;
             }
         }
-        let dst = &mut fb.color[index];
-        let out = if let Some(op) = ops.logic {
-            core::array::from_fn(|ch| ops::logic(op, rgba[ch], dst[ch]))
-        } else if let Some(blend) = &ops.blend {
-            ops::blend(blend, rgba, *dst)
+        let op = if depth_ok {
+            stencil.zpass
         } else {
-            rgba
+            stencil.zfail
         };
-        for ch in 0..4 {
-            if inputs.color_mask[ch] {
-                dst[ch] = out[ch];
-            }
+        fb.stencil[index] = ops::stencil_update(stencil, op, stored);
+        if !depth_ok {
+            return;
+        }
+    } else if inputs.depth {
+        let z = s.z.at::<FUSED>(xf, yf) + s.z_offset;
+        let fragment = if z16 { depth16(z) } else { depth24(z) };
+        if !depth_passes(inputs.depth_func, fragment, fb.depth[index]) {
+            return;
+        }
+        if inputs.depth_write {
+            fb.depth[index] = fragment;
+        }
+    }
+    let dst = &mut fb.color[index];
+    let out = if let Some(op) = ops.logic {
+        core::array::from_fn(|ch| ops::logic(op, rgba[ch], dst[ch]))
+    } else if let Some(blend) = &ops.blend {
+        ops::blend(blend, rgba, *dst)
+    } else {
+        rgba
+    };
+    for ch in 0..4 {
+        if inputs.color_mask[ch] {
+            dst[ch] = out[ch];
         }
     }
 }
@@ -352,7 +370,7 @@ fn rows_fma_simd<
 
 /// Whether plane evaluation should fuse multiply-adds: llvmpipe does exactly when the host
 /// has FMA (§0 #13), so the answer follows the host.
-fn host_has_fma() -> bool {
+pub(super) fn host_has_fma() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         std::arch::is_x86_feature_detected!("fma")
@@ -422,7 +440,7 @@ fn pick_colour<const DEPTH: bool, const Z16: bool>(
     }
 }
 
-fn depth_usable(fb: &Framebuffer, plan: &RasterPlan) -> bool {
+pub(super) fn depth_usable(fb: &Framebuffer, plan: &RasterPlan) -> bool {
     plan.depth_test && fb.depth_bits > 0 && fb.depth.len() >= fb.width * fb.height
 }
 
@@ -461,7 +479,7 @@ fn choose_span_with(
 }
 
 /// The part of `rect` that is safe to write in `fb` (inside the buffer and its planes).
-fn writable(fb: &Framebuffer, rect: PixelRect) -> Option<PixelRect> {
+pub(super) fn writable(fb: &Framebuffer, rect: PixelRect) -> Option<PixelRect> {
     let rows = fb
         .color
         .len()
@@ -597,6 +615,7 @@ mod tests {
             color: [[c, 1.0 - c, 0.3, 0.9]; 2],
             specular: [[0.1, c * 0.5, 0.2, 0.0]; 2],
             fog: 0.0,
+            phong: Default::default(),
         };
         let v = [
             vertex(1.3, 2.7, 0.1, 1.0, 0.0),

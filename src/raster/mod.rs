@@ -12,6 +12,7 @@ pub mod coverage;
 pub mod fragment;
 pub mod framebuffer;
 pub mod ops;
+pub mod phong;
 pub mod plan;
 pub mod setup;
 #[cfg(target_arch = "x86_64")]
@@ -42,6 +43,8 @@ pub struct WindowVertex {
     pub specular: [[f32; 4]; 2],
     /// Fog coordinate (|z_eye| by default); only read when fog is on.
     pub fog: f32,
+    /// Per-pixel lighting inputs; only read for lit GL_PHONG_WIN triangles.
+    pub phong: phong::PhongAttributes,
 }
 
 /// What glClear writes, already resolved from the GL state.

@@ -169,7 +169,7 @@ pub fn setup_triangle(
 }
 
 /// The float plane arithmetic of llvmpipe's triangle setup, from the unsnapped positions.
-struct TrianglePlanes {
+pub(super) struct TrianglePlanes {
     x0_center: f32,
     y0_center: f32,
     dx01_ooa: f32,
@@ -179,7 +179,7 @@ struct TrianglePlanes {
 }
 
 impl TrianglePlanes {
-    fn new(v: [&WindowVertex; 3]) -> TrianglePlanes {
+    pub(super) fn new(v: [&WindowVertex; 3]) -> TrianglePlanes {
         let dx01 = v[0].x - v[1].x;
         let dy01 = v[0].y - v[1].y;
         let dx20 = v[2].x - v[0].x;
@@ -195,7 +195,7 @@ impl TrianglePlanes {
         }
     }
 
-    fn plane(&self, a: [f32; 3]) -> Plane {
+    pub(super) fn plane(&self, a: [f32; 3]) -> Plane {
         let da01 = a[0] - a[1];
         let da20 = a[2] - a[0];
         let dadx = da01 * self.dy20_ooa - da20 * self.dy01_ooa;

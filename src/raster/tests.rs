@@ -52,6 +52,7 @@ fn gl_vertex_h(x: f32, y: f32, h: usize) -> WindowVertex {
         color: [[1.0; 4], [0.0, 0.0, 1.0, 1.0]],
         specular: [[0.0; 4]; 2],
         fog: 0.0,
+        phong: Default::default(),
     }
 }
 

@@ -390,10 +390,10 @@ impl Context {
         Ok(())
     }
 
-    /// glShadeModel.
+    /// glShadeModel: GL_FLAT, GL_SMOOTH or GL_PHONG_WIN (per-pixel lighting).
     pub fn shade_model(&mut self, mode: GLenum) -> GlResult {
         self.outside_begin_end()?;
-        if !matches!(mode, GL_FLAT | GL_SMOOTH) {
+        if !matches!(mode, GL_FLAT | GL_SMOOTH | GL_PHONG_WIN) {
             return Err(GlError::InvalidEnum);
         }
         self.flush_vertices_if(self.state.shade_model != mode);
@@ -574,6 +574,7 @@ pub fn hint_slot(target: GLenum) -> Option<usize> {
         GL_LINE_SMOOTH_HINT => 2,
         GL_POLYGON_SMOOTH_HINT => 3,
         GL_FOG_HINT => 4,
+        GL_PHONG_HINT_WIN => 5,
         _ => return None,
     })
 }

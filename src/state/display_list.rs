@@ -774,8 +774,8 @@ fn quads_to_triangles(prim: &mut NodePrim) {
 /// list set one).
 fn material_changes(per_vertex: &[[Material; 2]], _current: [Material; 2]) -> Vec<MaterialChange> {
     use crate::state::lighting::{
-        MATERIAL_AMBIENT, MATERIAL_DIFFUSE, MATERIAL_EMISSION, MATERIAL_SHININESS,
-        MATERIAL_SPECULAR,
+        MATERIAL_AMBIENT, MATERIAL_DIFFUSE, MATERIAL_EMISSION, MATERIAL_FRESNEL_F0,
+        MATERIAL_ROUGHNESS, MATERIAL_SHININESS, MATERIAL_SPECULAR,
     };
     let mut changes = Vec::new();
     let Some(mut previous) = per_vertex.first().copied() else {
@@ -813,6 +813,20 @@ fn material_changes(per_vertex: &[[Material; 2]], _current: [Material; 2]) -> Ve
                 push(
                     MATERIAL_SHININESS,
                     [b.shininess, 0.0, 0.0, 0.0],
+                    &mut changes,
+                );
+            }
+            if a.roughness != b.roughness {
+                push(
+                    MATERIAL_ROUGHNESS,
+                    [b.roughness, 0.0, 0.0, 0.0],
+                    &mut changes,
+                );
+            }
+            if a.fresnel_f0 != b.fresnel_f0 {
+                push(
+                    MATERIAL_FRESNEL_F0,
+                    [b.fresnel_f0, 0.0, 0.0, 0.0],
                     &mut changes,
                 );
             }

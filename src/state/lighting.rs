@@ -13,6 +13,13 @@ pub const MAX_LIGHTS: usize = 8;
 pub const MAX_SHININESS: f32 = 128.0;
 /// Mesa's MaxSpotExponent: the largest accepted GL_SPOT_EXPONENT.
 pub const MAX_SPOT_EXPONENT: f32 = 128.0;
+/// GL_FIXEDGL_ROUGHNESS: the initial value and the range values are clamped to (smaller
+/// roughness makes the Beckmann peak too sharp for f32; see `reference::lighting`).
+pub const DEFAULT_ROUGHNESS: f32 = 0.3;
+pub const MIN_ROUGHNESS: f32 = 1e-4;
+pub const MAX_ROUGHNESS: f32 = 1.0;
+/// GL_FIXEDGL_FRESNEL_F0: the initial value (a common dielectric); values clamp to [0, 1].
+pub const DEFAULT_FRESNEL_F0: f32 = 0.04;
 
 /// One light source. Position and spot direction are in eye coordinates, transformed by the
 /// modelview that was current at the glLight call.
@@ -80,6 +87,10 @@ pub struct Material {
     pub shininess: f32,
     /// GL_COLOR_INDEXES: accepted and reported, unused in RGBA mode.
     pub color_indexes: [f32; 3],
+    /// GL_FIXEDGL_ROUGHNESS: Beckmann roughness m of the Torrance-Sparrow term, in [1e-4, 1].
+    pub roughness: f32,
+    /// GL_FIXEDGL_FRESNEL_F0: reflectance at normal incidence, in [0, 1].
+    pub fresnel_f0: f32,
 }
 
 impl Default for Material {
@@ -91,6 +102,8 @@ impl Default for Material {
             emission: [0.0, 0.0, 0.0, 1.0],
             shininess: 0.0,
             color_indexes: [0.0, 1.0, 1.0],
+            roughness: DEFAULT_ROUGHNESS,
+            fresnel_f0: DEFAULT_FRESNEL_F0,
         }
     }
 }
@@ -105,6 +118,10 @@ pub enum MaterialProperty {
     Shininess,
     AmbientAndDiffuse,
     ColorIndexes,
+    /// GL_FIXEDGL_ROUGHNESS.
+    Roughness,
+    /// GL_FIXEDGL_FRESNEL_F0.
+    FresnelF0,
 }
 
 impl MaterialProperty {
@@ -117,6 +134,8 @@ impl MaterialProperty {
             GL_SHININESS => MaterialProperty::Shininess,
             GL_AMBIENT_AND_DIFFUSE => MaterialProperty::AmbientAndDiffuse,
             GL_COLOR_INDEXES => MaterialProperty::ColorIndexes,
+            GL_FIXEDGL_ROUGHNESS => MaterialProperty::Roughness,
+            GL_FIXEDGL_FRESNEL_F0 => MaterialProperty::FresnelF0,
             _ => return None,
         })
     }
@@ -130,20 +149,24 @@ impl MaterialProperty {
             MaterialProperty::Shininess => GL_SHININESS,
             MaterialProperty::AmbientAndDiffuse => GL_AMBIENT_AND_DIFFUSE,
             MaterialProperty::ColorIndexes => GL_COLOR_INDEXES,
+            MaterialProperty::Roughness => GL_FIXEDGL_ROUGHNESS,
+            MaterialProperty::FresnelF0 => GL_FIXEDGL_FRESNEL_F0,
         }
     }
 
     /// How many values glMaterialfv reads for it.
     pub fn count(self) -> usize {
         match self {
-            MaterialProperty::Shininess => 1,
+            MaterialProperty::Shininess
+            | MaterialProperty::Roughness
+            | MaterialProperty::FresnelF0 => 1,
             MaterialProperty::ColorIndexes => 3,
             _ => 4,
         }
     }
 
     /// Bits of [`MaterialMask`] per face: ambient 1, diffuse 2, specular 4, emission 8,
-    /// shininess 16, indexes 32.
+    /// shininess 16, indexes 32, roughness 64, Fresnel F0 128.
     pub fn bits(self) -> u8 {
         match self {
             MaterialProperty::Ambient => 1,
@@ -153,6 +176,8 @@ impl MaterialProperty {
             MaterialProperty::Shininess => 16,
             MaterialProperty::AmbientAndDiffuse => 3,
             MaterialProperty::ColorIndexes => 32,
+            MaterialProperty::Roughness => 64,
+            MaterialProperty::FresnelF0 => 128,
         }
     }
 }
@@ -167,6 +192,22 @@ pub const MATERIAL_SPECULAR: u8 = 4;
 pub const MATERIAL_EMISSION: u8 = 8;
 pub const MATERIAL_SHININESS: u8 = 16;
 pub const MATERIAL_INDEXES: u8 = 32;
+pub const MATERIAL_ROUGHNESS: u8 = 64;
+pub const MATERIAL_FRESNEL_F0: u8 = 128;
+
+/// GL_FIXEDGL_ROUGHNESS as stored: clamped to [1e-4, 1], NaN to the smallest.
+pub fn clamp_roughness(m: f32) -> f32 {
+    if m >= MIN_ROUGHNESS {
+        m.min(MAX_ROUGHNESS)
+    } else {
+        MIN_ROUGHNESS
+    }
+}
+
+/// GL_FIXEDGL_FRESNEL_F0 as stored: clamped to [0, 1], NaN to 0.
+pub fn clamp_fresnel_f0(f0: f32) -> f32 {
+    if f0 > 0.0 { f0.min(1.0) } else { 0.0 }
+}
 
 impl Material {
     /// Set the attributes in `bits` from `values` (shininess and indexes read the first one
@@ -190,6 +231,12 @@ impl Material {
         if bits & MATERIAL_INDEXES != 0 {
             self.color_indexes = [values[0], values[1], values[2]];
         }
+        if bits & MATERIAL_ROUGHNESS != 0 {
+            self.roughness = clamp_roughness(values[0]);
+        }
+        if bits & MATERIAL_FRESNEL_F0 != 0 {
+            self.fresnel_f0 = clamp_fresnel_f0(values[0]);
+        }
     }
 }
 
@@ -211,6 +258,30 @@ pub struct LightModel {
     pub two_side: bool,
     /// GL_LIGHT_MODEL_COLOR_CONTROL == GL_SEPARATE_SPECULAR_COLOR.
     pub separate_specular: bool,
+    /// GL_FIXEDGL_SPECULAR_MODEL.
+    pub specular_model: SpecularModel,
+    /// GL_FIXEDGL_FRESNEL_MODEL (used by Torrance-Sparrow only).
+    pub fresnel: FresnelModel,
+}
+
+/// The specular term of the lighting equation (GL_FIXEDGL_SPECULAR_MODEL).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum SpecularModel {
+    /// GL_FIXEDGL_BLINN_PHONG: GL 1.x's `max(n·h, 0)^shininess`.
+    #[default]
+    BlinnPhong,
+    /// GL_FIXEDGL_TORRANCE_SPARROW: the microfacet term of `reference::lighting`.
+    TorranceSparrow,
+}
+
+/// The Fresnel factor of Torrance-Sparrow (GL_FIXEDGL_FRESNEL_MODEL).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum FresnelModel {
+    /// GL_FIXEDGL_FRESNEL_SCHLICK.
+    #[default]
+    Schlick,
+    /// GL_FIXEDGL_FRESNEL_EXACT: the unpolarized dielectric equation.
+    Exact,
 }
 
 impl Default for LightModel {
@@ -220,6 +291,8 @@ impl Default for LightModel {
             local_viewer: false,
             two_side: false,
             separate_specular: false,
+            specular_model: SpecularModel::BlinnPhong,
+            fresnel: FresnelModel::Schlick,
         }
     }
 }
@@ -389,7 +462,11 @@ pub fn light_param_count(pname: GLenum) -> Option<usize> {
 pub fn light_model_param_count(pname: GLenum) -> Option<usize> {
     Some(match pname {
         GL_LIGHT_MODEL_AMBIENT => 4,
-        GL_LIGHT_MODEL_LOCAL_VIEWER | GL_LIGHT_MODEL_TWO_SIDE | GL_LIGHT_MODEL_COLOR_CONTROL => 1,
+        GL_LIGHT_MODEL_LOCAL_VIEWER
+        | GL_LIGHT_MODEL_TWO_SIDE
+        | GL_LIGHT_MODEL_COLOR_CONTROL
+        | GL_FIXEDGL_SPECULAR_MODEL
+        | GL_FIXEDGL_FRESNEL_MODEL => 1,
         _ => return None,
     })
 }
@@ -441,7 +518,9 @@ pub fn material_int_values(pname: GLenum, params: &[i32]) -> [f32; 4] {
     let mut out = [0.0; 4];
     for (o, &c) in out.iter_mut().zip(params) {
         *o = match pname {
-            GL_SHININESS | GL_COLOR_INDEXES => c as f32,
+            GL_SHININESS | GL_COLOR_INDEXES | GL_FIXEDGL_ROUGHNESS | GL_FIXEDGL_FRESNEL_F0 => {
+                c as f32
+            }
             _ => int_to_float_color(c),
         };
     }
@@ -518,6 +597,20 @@ impl LightingState {
                     GL_SINGLE_COLOR
                 };
                 LightingValue::one(mode as f64, ValueKind::Enum)
+            }
+            GL_FIXEDGL_SPECULAR_MODEL => {
+                let model = match self.model.specular_model {
+                    SpecularModel::BlinnPhong => GL_FIXEDGL_BLINN_PHONG,
+                    SpecularModel::TorranceSparrow => GL_FIXEDGL_TORRANCE_SPARROW,
+                };
+                LightingValue::one(model as f64, ValueKind::Enum)
+            }
+            GL_FIXEDGL_FRESNEL_MODEL => {
+                let fresnel = match self.model.fresnel {
+                    FresnelModel::Schlick => GL_FIXEDGL_FRESNEL_SCHLICK,
+                    FresnelModel::Exact => GL_FIXEDGL_FRESNEL_EXACT,
+                };
+                LightingValue::one(fresnel as f64, ValueKind::Enum)
             }
             GL_COLOR_MATERIAL_FACE => {
                 LightingValue::one(self.color_material.face as f64, ValueKind::Enum)
@@ -640,6 +733,24 @@ impl Context {
             GL_LIGHT_MODEL_AMBIENT => model.ambient = p,
             GL_LIGHT_MODEL_LOCAL_VIEWER => model.local_viewer = p[0] != 0.0,
             GL_LIGHT_MODEL_TWO_SIDE => model.two_side = p[0] != 0.0,
+            GL_FIXEDGL_SPECULAR_MODEL => {
+                model.specular_model = if p[0] == GL_FIXEDGL_BLINN_PHONG as f32 {
+                    SpecularModel::BlinnPhong
+                } else if p[0] == GL_FIXEDGL_TORRANCE_SPARROW as f32 {
+                    SpecularModel::TorranceSparrow
+                } else {
+                    return Err(GlError::InvalidEnum);
+                };
+            }
+            GL_FIXEDGL_FRESNEL_MODEL => {
+                model.fresnel = if p[0] == GL_FIXEDGL_FRESNEL_SCHLICK as f32 {
+                    FresnelModel::Schlick
+                } else if p[0] == GL_FIXEDGL_FRESNEL_EXACT as f32 {
+                    FresnelModel::Exact
+                } else {
+                    return Err(GlError::InvalidEnum);
+                };
+            }
             _ => {
                 model.separate_specular = if p[0] == GL_SINGLE_COLOR as f32 {
                     false
@@ -704,6 +815,13 @@ impl Context {
         if property == MaterialProperty::Shininess && !(p[0] >= 0.0 && p[0] <= MAX_SHININESS) {
             return Err(GlError::InvalidValue);
         }
+        // Our extension's parameters clamp rather than fail (any value is meaningful).
+        let mut p = p;
+        match property {
+            MaterialProperty::Roughness => p[0] = clamp_roughness(p[0]),
+            MaterialProperty::FresnelF0 => p[0] = clamp_fresnel_f0(p[0]),
+            _ => {}
+        }
         let tracked = self.state.lighting.color_material.active_mask();
         let bits = property.bits();
         let mask = [0, 1].map(|f| if faces[f] { bits & !tracked[f] } else { 0 });
@@ -731,6 +849,8 @@ impl Context {
             GL_EMISSION => Params::new(&m.emission),
             GL_SHININESS => Params::new(&[m.shininess]),
             GL_COLOR_INDEXES => Params::new(&m.color_indexes),
+            GL_FIXEDGL_ROUGHNESS => Params::new(&[m.roughness]),
+            GL_FIXEDGL_FRESNEL_F0 => Params::new(&[m.fresnel_f0]),
             _ => return Err(GlError::InvalidEnum),
         })
     }
@@ -738,7 +858,10 @@ impl Context {
     /// glGetMaterialiv: colours map back with FLOAT_TO_INT, shininess and indexes round.
     pub fn get_material_int(&self, face: GLenum, pname: GLenum) -> GlResult<Params<i32>> {
         let f = self.get_material(face, pname)?;
-        let color = !matches!(pname, GL_SHININESS | GL_COLOR_INDEXES);
+        let color = !matches!(
+            pname,
+            GL_SHININESS | GL_COLOR_INDEXES | GL_FIXEDGL_ROUGHNESS | GL_FIXEDGL_FRESNEL_F0
+        );
         let mut out = Params {
             values: [0; 4],
             len: f.len,

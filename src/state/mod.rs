@@ -141,14 +141,14 @@ pub struct State {
     pub front_face: GLenum,
     /// glPolygonMode per face: `[front, back]`, each GL_POINT, GL_LINE or GL_FILL.
     pub polygon_mode: [GLenum; 2],
-    /// GL_SMOOTH or GL_FLAT (GL_PHONG_WIN later).
+    /// GL_SMOOTH, GL_FLAT or GL_PHONG_WIN.
     pub shade_model: GLenum,
     pub line_width: f32,
     pub point_size: f32,
     pub current: CurrentAttribs,
     pub lighting: LightingState,
     /// glHint targets: perspective correction, point, line, polygon smooth, fog.
-    pub hints: [GLenum; 5],
+    pub hints: [GLenum; 6],
     pub pack: PixelStore,
     pub unpack: PixelStore,
     /// Fog, alpha test, blending, stencil, logic op, polygon offset, clip planes, stipple.
@@ -191,7 +191,7 @@ impl State {
                 normal: [0.0, 0.0, 1.0],
             },
             lighting: LightingState::default(),
-            hints: [GL_DONT_CARE; 5],
+            hints: [GL_DONT_CARE; 6],
             pack: PixelStore::default(),
             unpack: PixelStore::default(),
             fragment: fragment::FragmentState::default(),
@@ -225,6 +225,12 @@ impl State {
             x1: x1 as i32,
             y1: y1 as i32,
         }
+    }
+
+    /// GL_PHONG_WIN with lighting on: triangles are lit per pixel (lines and points, and
+    /// everything unlit, are shaded as with GL_SMOOTH).
+    pub fn per_pixel_lighting(&self) -> bool {
+        self.shade_model == GL_PHONG_WIN && self.lighting.enabled
     }
 
     /// The raster plan of a draw under the current state.

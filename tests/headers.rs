@@ -167,3 +167,28 @@ fn strip_comments_and_directives(text: &str) -> String {
         .collect::<Vec<_>>()
         .join(" ")
 }
+
+#[test]
+fn our_extension_enums_collide_with_no_mesa_enum() {
+    let ours = defines(&committed("gl.h"));
+    let mut mesa = defines(&mesa_header("gl.h"));
+    mesa.extend(defines(&mesa_header("glext.h")));
+    let mesa_values: BTreeMap<u64, &String> = mesa
+        .iter()
+        .filter(|(name, _)| name.starts_with("GL_") && !name.starts_with("GL_VERSION_"))
+        .map(|(name, value)| (*value, name))
+        .collect();
+    let mut checked = 0;
+    for (name, value) in ours
+        .iter()
+        .filter(|(name, _)| name.starts_with("GL_FIXEDGL_"))
+    {
+        assert!(
+            !mesa_values.contains_key(value),
+            "{name} = 0x{value:X} is also Mesa's {}",
+            mesa_values[value]
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, 8, "the GL_FIXEDGL_torrance_sparrow enums");
+}

@@ -296,3 +296,165 @@ fn pick(key: PixelKey, fused: bool) -> PhongSpanFn {
         (false, _) => pick_terms::<false, false>(key, fused),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::ObjVertex;
+    use crate::state::State;
+    use crate::state::lighting::{MaterialChange, SpecularModel};
+
+    const SIZE: usize = 48;
+
+    /// xorshift64*.
+    struct Rng(u64);
+
+    impl Rng {
+        fn unit(&mut self) -> f32 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 40) as f32 / (1u64 << 24) as f32
+        }
+        fn range(&mut self, lo: f32, hi: f32) -> f32 {
+            lo + (hi - lo) * self.unit()
+        }
+        fn color(&mut self) -> [f32; 4] {
+            [self.unit(), self.unit(), self.unit(), self.unit()]
+        }
+    }
+
+    /// A lit state exercising the terms the key can leave out: which lights, black lights,
+    /// zero specular, positional lights, local viewer, two-sided, colour material, the
+    /// specular model.
+    fn random_state(rng: &mut Rng, variant: u32) -> State {
+        let mut state = State::new(SIZE as i32, SIZE as i32);
+        let lighting = &mut state.lighting;
+        lighting.enabled = true;
+        lighting.normalize = variant & 1 != 0;
+        let directional = variant & 2 != 0;
+        lighting.model.local_viewer = !directional && variant & 4 != 0;
+        lighting.model.two_side = variant & 8 != 0;
+        lighting.model.separate_specular = variant & 16 != 0;
+        if variant & 32 != 0 {
+            lighting.color_material.enabled = true;
+        }
+        if variant & 64 != 0 {
+            lighting.model.specular_model = SpecularModel::TorranceSparrow;
+        }
+        for (i, light) in lighting.lights.iter_mut().enumerate() {
+            light.enabled = rng.unit() < 0.5 || i == 0;
+            light.ambient = rng.color();
+            light.diffuse = if rng.unit() < 0.2 {
+                [0.0; 4]
+            } else {
+                rng.color()
+            };
+            light.specular = if rng.unit() < 0.3 {
+                [0.0; 4]
+            } else {
+                rng.color()
+            };
+            let w = if directional || rng.unit() < 0.5 {
+                0.0
+            } else {
+                1.0
+            };
+            light.position = [rng.range(-2.0, 2.0), rng.range(-2.0, 2.0), 1.0, w];
+            if w == 1.0 && rng.unit() < 0.5 {
+                light.attenuation = [1.0, rng.unit(), rng.unit()];
+            }
+        }
+        for m in &mut lighting.materials {
+            m.diffuse = rng.color();
+            m.specular = if rng.unit() < 0.2 {
+                [0.0; 4]
+            } else {
+                rng.color()
+            };
+            m.shininess = rng.range(0.0, 60.0);
+            m.roughness = rng.range(0.05, 0.6);
+        }
+        state
+    }
+
+    /// Window vertices of random lit triangles (identity matrices: NDC is eye space).
+    fn triangles(
+        rng: &mut Rng,
+        lighting: &PixelLighting,
+        changes: &[MaterialChange],
+    ) -> Vec<WindowVertex> {
+        let objects: Vec<ObjVertex> = (0..18)
+            .map(|_| ObjVertex {
+                position: [
+                    rng.range(-1.2, 1.2),
+                    rng.range(-1.2, 1.2),
+                    rng.range(-0.5, 0.5),
+                    1.0,
+                ],
+                color: rng.color(),
+                normal: [
+                    rng.range(-1.0, 1.0),
+                    rng.range(-1.0, 1.0),
+                    rng.range(0.2, 1.0),
+                ],
+            })
+            .collect();
+        let mut window: Vec<WindowVertex> = objects
+            .iter()
+            .map(|o| WindowVertex {
+                x: (o.position[0] + 1.0) * SIZE as f32 / 2.0,
+                y: (1.0 - o.position[1]) * SIZE as f32 / 2.0,
+                z: (o.position[2] + 1.0) / 2.0,
+                inv_w: 1.0,
+                ..WindowVertex::default()
+            })
+            .collect();
+        lighting.vertex_inputs(&objects, changes, |i, inputs| {
+            window[i].phong = PhongAttributes {
+                normal: inputs.normal,
+                eye: inputs.eye,
+                color: objects[i].color,
+                material: inputs.material,
+            };
+        });
+        window
+    }
+
+    #[test]
+    fn specialised_loops_give_the_general_loops_bytes() {
+        let mut rng = Rng(99);
+        let mut lit_pixels = 0;
+        for variant in 0..128u32 {
+            let state = random_state(&mut rng, variant);
+            // A glMaterial call inside the batch, from vertex 9 on.
+            let changes = [MaterialChange {
+                vertex: 9,
+                mask: [crate::state::lighting::MATERIAL_DIFFUSE, 0],
+                values: rng.color(),
+            }];
+            let lighting = PixelLighting::new(&state, &changes);
+            let key = lighting.key();
+            let general = PixelKey {
+                directional_infinite: false,
+                specialised: false,
+                ..key
+            };
+            let mut fb = Framebuffer::new(SIZE, SIZE, 24, 0);
+            let plan = state.raster_plan(&fb);
+            let vertices = triangles(&mut rng, &lighting, &changes);
+            let mut images = Vec::new();
+            for k in [key, general] {
+                fb.color.fill([0; 4]);
+                fb.depth.fill(u32::MAX);
+                for t in vertices.chunks_exact(3) {
+                    draw_triangle_with(&mut fb, &plan, &lighting, k, &[t[0], t[1], t[2]]);
+                }
+                images.push(fb.color.clone());
+            }
+            assert!(images[0] == images[1], "variant {variant}: {key:?}");
+            lit_pixels += images[0].iter().filter(|p| **p != [0; 4]).count();
+        }
+        assert!(lit_pixels > 128 * SIZE * SIZE / 4, "{lit_pixels}");
+    }
+}

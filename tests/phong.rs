@@ -117,61 +117,66 @@ fn unlit_phong_is_smooth_byte_for_byte() {
 /// byte by one where c·255 is within an ulp of a half; Phong converts c itself.
 #[test]
 fn phong_of_constant_lighting_is_gouraud_within_one_step() {
-    let draw = |mode: GLenum| {
-        let mut ctx = context();
-        ctx.set_enabled(GL_LIGHTING, true).unwrap();
-        ctx.set_enabled(GL_LIGHT0, true).unwrap();
-        ctx.light(GL_LIGHT0, GL_POSITION, &[0.3, 0.4, 1.0, 0.0])
-            .unwrap();
-        ctx.light(GL_LIGHT0, GL_DIFFUSE, &[0.6, 0.5, 0.4, 1.0])
-            .unwrap();
-        ctx.material(GL_FRONT_AND_BACK, GL_DIFFUSE, &[0.5, 0.6, 0.3, 1.0])
-            .unwrap();
-        ctx.material(GL_FRONT_AND_BACK, GL_SPECULAR, &[0.3, 0.2, 0.4, 1.0])
-            .unwrap();
-        ctx.material(GL_FRONT_AND_BACK, GL_SHININESS, &[5.0])
-            .unwrap();
-        ctx.shade_model(mode).unwrap();
-        ctx.matrix_mode(GL_PROJECTION).unwrap();
-        ctx.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap();
-        ctx.matrix_mode(GL_MODELVIEW).unwrap();
-        ctx.translate(0.0, 0.0, -2.0).unwrap();
-        ctx.begin(GL_QUADS).unwrap();
-        for p in [[-1.5, -1.0], [1.0, -1.5], [1.5, 1.0], [-1.0, 1.5]] {
-            vertex(&mut ctx, [p[0], p[1], 0.0], [0.0, 0.0, 1.0], [1.0; 4]);
+    let mut rng = Rng(3);
+    let (mut differing, mut total) = (0usize, 0usize);
+    for _ in 0..24 {
+        let light = hemisphere(&mut rng, 0.2);
+        let colors: Vec<[f32; 4]> = (0..3)
+            .map(|_| [rng.unit(), rng.unit(), rng.unit(), rng.unit()])
+            .collect();
+        let shininess = rng.range(0.0, 128.0);
+        let separate = rng.unit() < 0.5;
+        let draw = |mode: GLenum| {
+            let mut ctx = context();
+            ctx.set_enabled(GL_LIGHTING, true).unwrap();
+            ctx.set_enabled(GL_LIGHT0, true).unwrap();
+            ctx.light(GL_LIGHT0, GL_POSITION, &[light[0], light[1], light[2], 0.0])
+                .unwrap();
+            ctx.light(GL_LIGHT0, GL_DIFFUSE, &colors[0]).unwrap();
+            ctx.material(GL_FRONT_AND_BACK, GL_DIFFUSE, &colors[1])
+                .unwrap();
+            ctx.material(GL_FRONT_AND_BACK, GL_SPECULAR, &colors[2])
+                .unwrap();
+            ctx.material(GL_FRONT_AND_BACK, GL_SHININESS, &[shininess])
+                .unwrap();
+            if separate {
+                ctx.light_model_int(
+                    GL_LIGHT_MODEL_COLOR_CONTROL,
+                    &[GL_SEPARATE_SPECULAR_COLOR as i32],
+                )
+                .unwrap();
+            }
+            ctx.shade_model(mode).unwrap();
+            ctx.matrix_mode(GL_PROJECTION).unwrap();
+            ctx.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 10.0).unwrap();
+            ctx.matrix_mode(GL_MODELVIEW).unwrap();
+            ctx.translate(0.0, 0.0, -2.0).unwrap();
+            ctx.begin(GL_QUADS).unwrap();
+            // Tilted, so 1/w varies over the quad; the normal is the plane's.
+            let normal = DVec3::new(-0.4, 0.2, 1.0).normalize().as_vec3().to_array();
+            for p in [[-1.5, -1.0], [1.0, -1.5], [1.5, 1.0], [-1.0, 1.5]] {
+                let z = 0.4 * p[0] - 0.2 * p[1];
+                vertex(&mut ctx, [p[0], p[1], z], normal, [1.0; 4]);
+            }
+            ctx.end().unwrap();
+            pixels(&mut ctx)
+        };
+        let (gouraud, phong) = (draw(GL_SMOOTH), draw(GL_PHONG_WIN));
+        for (g, p) in gouraud.iter().zip(&phong) {
+            for ch in 0..4 {
+                assert!(g[ch].abs_diff(p[ch]) <= 1, "{g:?} vs {p:?}");
+            }
+            differing += usize::from(g != p);
         }
-        ctx.end().unwrap();
-        pixels(&mut ctx)
-    };
-    let (gouraud, phong) = (draw(GL_SMOOTH), draw(GL_PHONG_WIN));
-    let mut equal = 0;
-    for (g, p) in gouraud.iter().zip(&phong) {
-        for ch in 0..4 {
-            assert!(g[ch].abs_diff(p[ch]) <= 1, "{g:?} vs {p:?}");
-        }
-        equal += usize::from(g == p);
+        total += gouraud.len();
+        let background = pixels(&mut context())[0];
+        let lit = phong[SIZE * SIZE / 2 + SIZE / 2];
+        assert_ne!(lit, background);
+        assert!(phong.iter().filter(|p| **p == lit).count() > SIZE * SIZE / 3);
     }
-    // Nearly all pixels are identical; the quad covers most of the buffer.
-    assert!(
-        equal * 100 >= gouraud.len() * 99,
-        "{equal} of {}",
-        gouraud.len()
-    );
-    let background = pixels(&mut context())[0];
-    let distinct = |img: &[[u8; 4]]| {
-        let mut v: Vec<[u8; 4]> = img.to_vec();
-        v.sort();
-        v.dedup();
-        v
-    };
-    println!(
-        "Gouraud {:?}\nPhong {:?}",
-        distinct(&gouraud),
-        distinct(&phong)
-    );
-    let lit = phong[SIZE * SIZE / 2 + SIZE / 2];
-    assert_ne!(lit, background);
-    assert!(phong.iter().filter(|p| **p == lit).count() > SIZE * SIZE / 3);
+    println!("{differing} of {total} pixels differ by one");
+    // Nearly all pixels are identical.
+    assert!(differing * 100 <= total, "{differing} of {total}");
 }
 
 /// One vertex of a [`Scene`], in eye space.
@@ -927,4 +932,60 @@ fn display_lists_compile_the_new_state() {
         ctx.get(GL_PHONG_HINT_WIN).unwrap().as_slice()[0] as u32,
         GL_FASTEST
     );
+}
+
+/// glMaterial between glBegin and glEnd: each triangle is lit with the materials of its
+/// provoking (last) vertex, as if it had been drawn alone with them.
+#[test]
+fn in_batch_material_changes_apply_per_triangle() {
+    let setup = |ctx: &mut Context| {
+        ctx.set_enabled(GL_LIGHTING, true).unwrap();
+        ctx.set_enabled(GL_LIGHT0, true).unwrap();
+        ctx.light(GL_LIGHT0, GL_POSITION, &[0.0, 0.0, 1.0, 1.0])
+            .unwrap();
+        ctx.material(GL_FRONT, GL_SPECULAR, &[1.0; 4]).unwrap();
+        ctx.material(GL_FRONT, GL_SHININESS, &[30.0]).unwrap();
+        ctx.shade_model(GL_PHONG_WIN).unwrap();
+    };
+    let left = [[-0.9, -0.9, -0.5], [-0.1, -0.9, -0.5], [-0.5, 0.9, -0.5]];
+    let right = [[0.1, -0.9, -0.5], [0.9, -0.9, -0.5], [0.5, 0.9, -0.5]];
+    let red = [0.8, 0.1, 0.1, 1.0];
+    let blue = [0.1, 0.1, 0.8, 1.0];
+    let triangle = |ctx: &mut Context, t: &[[f32; 3]; 3]| {
+        for p in t {
+            ctx.normal([p[0] * 0.5, p[1] * 0.5, 1.0]);
+            ctx.vertex(p[0], p[1], p[2], 1.0);
+        }
+    };
+    let mut batched = context();
+    setup(&mut batched);
+    batched.begin(GL_TRIANGLES).unwrap();
+    batched.material(GL_FRONT, GL_DIFFUSE, &red).unwrap();
+    triangle(&mut batched, &left);
+    batched.material(GL_FRONT, GL_DIFFUSE, &blue).unwrap();
+    batched
+        .material(GL_FRONT, GL_FIXEDGL_ROUGHNESS, &[0.2])
+        .unwrap();
+    triangle(&mut batched, &right);
+    batched.end().unwrap();
+
+    let mut separate = context();
+    setup(&mut separate);
+    separate.material(GL_FRONT, GL_DIFFUSE, &red).unwrap();
+    separate.begin(GL_TRIANGLES).unwrap();
+    triangle(&mut separate, &left);
+    separate.end().unwrap();
+    separate.material(GL_FRONT, GL_DIFFUSE, &blue).unwrap();
+    separate
+        .material(GL_FRONT, GL_FIXEDGL_ROUGHNESS, &[0.2])
+        .unwrap();
+    separate.begin(GL_TRIANGLES).unwrap();
+    triangle(&mut separate, &right);
+    separate.end().unwrap();
+
+    let (a, b) = (pixels(&mut batched), pixels(&mut separate));
+    let reddish = a.iter().filter(|p| p[0] > 2 * p[2]).count();
+    let bluish = a.iter().filter(|p| p[2] > 2 * p[0] && p[2] > 120).count();
+    assert!(reddish > 200 && bluish > 200, "{reddish} {bluish}");
+    assert!(a == b);
 }

@@ -1041,7 +1041,7 @@ const BECKMANN_MAX_EXPONENT: f32 = 87.0;
 /// `reference::lighting::torrance_sparrow` (see there and the README). Every limit is guarded
 /// explicitly: NaN or non-positive dots give 0, the dots are clamped to 1, `m` to [1e-4, ∞),
 /// `v·h` below [`MICROFACET_MIN_V_DOT_H`] gives 0, so the result is finite and ≥ 0 (at most
-/// about 1.3e14, at m = 1e-4 on a grazing view).
+/// about 1e14, at m = 1e-4 on a grazing view).
 pub fn torrance_sparrow_f32(
     n_dot_h: f32,
     n_dot_v: f32,
@@ -1238,13 +1238,18 @@ impl PixelLighting {
         let plan = &p.plan;
         let side = usize::from(back && plan.two_side);
         let epoch = &self.epochs[(material as usize).min(self.epochs.len() - 1)];
-        let mut faces = epoch.1;
-        if COLOR_MATERIAL {
+        let tracked;
+        let faces = if COLOR_MATERIAL {
             let mut m = epoch.0[side];
             m.set(p.color_mask[side], color);
             let enabled = &plan.enabled[..plan.enabled_count as usize];
+            let mut faces = epoch.1;
             faces[side] = face_terms(&m, p.model_ambient, &p.lights, enabled);
-        }
+            tracked = faces;
+            &tracked
+        } else {
+            &epoch.1
+        };
         let slots: &[u8] = if SPECIALISED {
             &plan.active[..plan.active_count as usize]
         } else {
@@ -1258,7 +1263,7 @@ impl PixelLighting {
         };
         let (c, s) = light_point::<DIRECTIONAL_INFINITE, SPECIALISED, MICROFACET>(
             p,
-            &faces,
+            faces,
             slots,
             normal,
             eye,

@@ -120,6 +120,7 @@ pub fn draw_with_scratch(
         return;
     }
     let plan = state.raster_plan(fb);
+    crate::trace::draw_plan(state, &plan, material_changes);
     let height = fb.height;
     let mut sink = FramebufferSink { fb, plan: &plan };
     run(

@@ -1,13 +1,16 @@
 //! fixedgl-report: differential harness comparing fixedgl with Mesa's OSMesa.
 //!
 //! Usage: `fixedgl-report --out DIR [--frames N] [--scenes a,b,...] [--check] [--lib PATH]
-//!         [--rounds N] [--lp-threads N] [--timeout SECS]`
+//!         [--rounds N] [--lp-threads N] [--timeout SECS]`, or `fixedgl-report --bench ...`
+//! for the benchmark (see `bench.rs`).
 //!
 //! Every scene in `c_tests/scenes/` is built twice (against Mesa's headers with
 //! `-lOSMesa`, and against `include/` with `-lfixedgl`), run under Mesa llvmpipe (the
 //! reference), Mesa softpipe (the yardstick), fixedgl linked and fixedgl through
 //! `LD_PRELOAD`, and compared. See `c_tests/scene.h` for the scene protocol.
 
+mod bench;
+mod curves;
 mod metrics;
 mod plot;
 mod report;
@@ -115,7 +118,7 @@ fn parse_args() -> Result<Args, String> {
     Ok(a)
 }
 
-fn absolute(p: &Path) -> PathBuf {
+pub(crate) fn absolute(p: &Path) -> PathBuf {
     fs::canonicalize(p).unwrap_or_else(|_| {
         if p.is_absolute() {
             p.to_path_buf()
@@ -141,7 +144,7 @@ fn median(mut v: Vec<f64>) -> Option<f64> {
 }
 
 /// Builds and runs a small OSMesa program; Err with a message when OSMesa is unusable.
-fn probe_osmesa(build: &Path, timeout: Duration) -> Result<(), String> {
+pub(crate) fn probe_osmesa(build: &Path, timeout: Duration) -> Result<(), String> {
     let src = build.join("osmesa_probe.c");
     let exe = build.join("osmesa_probe");
     let code = "#include <GL/gl.h>\n#include <GL/osmesa.h>\n#include <stddef.h>\n\
@@ -624,6 +627,10 @@ fn fmt_pct(m: &Option<metrics::Metrics>) -> String {
 }
 
 fn main() -> ExitCode {
+    let argv: Vec<String> = std::env::args().skip(1).collect();
+    if argv.first().map(String::as_str) == Some("--bench") {
+        return bench::main(&argv[1..]);
+    }
     let args = match parse_args() {
         Ok(a) => a,
         Err(e) => {

@@ -78,7 +78,7 @@ fn glyph(c: char) -> [u8; 5] {
     }
 }
 
-fn put(img: &mut RgbImage, x: i32, y: i32, c: Rgb<u8>) {
+pub fn put(img: &mut RgbImage, x: i32, y: i32, c: Rgb<u8>) {
     if x >= 0 && y >= 0 && (x as u32) < img.width() && (y as u32) < img.height() {
         img.put_pixel(x as u32, y as u32, c);
     }
@@ -108,7 +108,7 @@ pub fn text(img: &mut RgbImage, x: i32, y: i32, s: &str, scale: i32, c: Rgb<u8>)
     }
 }
 
-fn hline(img: &mut RgbImage, x0: i32, x1: i32, y: i32, c: Rgb<u8>, dash: bool) {
+pub fn hline(img: &mut RgbImage, x0: i32, x1: i32, y: i32, c: Rgb<u8>, dash: bool) {
     for x in x0.min(x1)..=x0.max(x1) {
         if !dash || (x / 4) % 2 == 0 {
             put(img, x, y, c);
@@ -116,7 +116,7 @@ fn hline(img: &mut RgbImage, x0: i32, x1: i32, y: i32, c: Rgb<u8>, dash: bool) {
     }
 }
 
-fn vline(img: &mut RgbImage, x: i32, y0: i32, y1: i32, c: Rgb<u8>, dash: bool) {
+pub fn vline(img: &mut RgbImage, x: i32, y0: i32, y1: i32, c: Rgb<u8>, dash: bool) {
     for y in y0.min(y1)..=y0.max(y1) {
         if !dash || (y / 4) % 2 == 0 {
             put(img, x, y, c);

@@ -118,6 +118,8 @@ pub struct RunResult {
     pub gl_error: String,
     pub image: Option<Img>,
     pub stderr_path: PathBuf,
+    /// Other `key value` lines of stdout.
+    pub extra: Vec<(String, String)>,
 }
 
 impl RunResult {
@@ -137,21 +139,46 @@ pub fn run_scene(
     log_base: &Path,
     timeout: Duration,
 ) -> RunResult {
+    let args = ["--frames".to_string(), frames.to_string()];
+    run_program(
+        exe,
+        &args,
+        Some(out_image),
+        env,
+        env_remove,
+        log_base,
+        timeout,
+    )
+}
+
+/// Runs `exe ARGS [--out OUT]` (a scene or a bench program speaking the scene protocol),
+/// reading back the stdout protocol and, with `out_image`, the image.
+pub fn run_program(
+    exe: &Path,
+    args: &[String],
+    out_image: Option<&Path>,
+    env: &[(&str, String)],
+    env_remove: &[&str],
+    log_base: &Path,
+    timeout: Duration,
+) -> RunResult {
     let stdout_path = PathBuf::from(format!("{}.stdout", log_base.display()));
     let stderr_path = PathBuf::from(format!("{}.stderr", log_base.display()));
     let mut res = RunResult {
         stderr_path: stderr_path.clone(),
         ..Default::default()
     };
-    let _ = fs::remove_file(out_image);
+    if let Some(out) = out_image {
+        let _ = fs::remove_file(out);
+    }
     let spawned = (|| {
         let so = File::create(&stdout_path).map_err(|e| format!("log_error:{e}"))?;
         let se = File::create(&stderr_path).map_err(|e| format!("log_error:{e}"))?;
         let mut cmd = Command::new(exe);
-        cmd.arg("--frames")
-            .arg(frames.to_string())
-            .arg("--out")
-            .arg(out_image);
+        cmd.args(args);
+        if let Some(out) = out_image {
+            cmd.arg("--out").arg(out);
+        }
         for k in env_remove {
             cmd.env_remove(k);
         }
@@ -187,7 +214,7 @@ pub fn run_scene(
             "ms_per_frame" => res.ms_per_frame = v.trim().parse::<f64>().ok(),
             "renderer" => res.renderer = v.trim().to_string(),
             "gl_error" => res.gl_error = v.trim().to_string(),
-            _ => {}
+            _ => res.extra.push((k.to_string(), v.trim().to_string())),
         }
     }
     if res.error.is_some() {
@@ -197,9 +224,11 @@ pub fn run_scene(
         res.error = Some("no_ms_per_frame".to_string());
         return res;
     }
-    match crate::metrics::read_pam(out_image) {
-        Ok(img) => res.image = Some(img),
-        Err(e) => res.error = Some(format!("bad_image:{e}")),
+    if let Some(out) = out_image {
+        match crate::metrics::read_pam(out) {
+            Ok(img) => res.image = Some(img),
+            Err(e) => res.error = Some(format!("bad_image:{e}")),
+        }
     }
     res
 }

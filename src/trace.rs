@@ -70,7 +70,6 @@ pub fn draw_plan(state: &State, raster: &RasterPlan, material_changes: &[Materia
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::enums::*;
     use crate::raster::Framebuffer;
 
     fn plan_of(state: &State) -> String {

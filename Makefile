@@ -2,6 +2,7 @@
 #   make                    release build: target/release/libfixedgl.so
 #   make test               every test (installs OSMesa for the comparisons when missing)
 #   make report             renders the scene corpus on fixedgl and OSMesa: report/
+#   make bench              times fixedgl against llvmpipe (about 10 minutes): docs/bench.md
 #   make headers            regenerates include/GL/*.h from the Rust sources
 #   make install PREFIX=DIR library (also as libOSMesa), headers and pkg-config files under DIR
 #   make sanitize           C API tests and a few scenes under valgrind memcheck and ASan+UBSan
@@ -12,7 +13,7 @@ LIBNAME = libfixedgl.so
 SONAME = $(LIBNAME).0
 VERSION = 0.1.0
 
-.PHONY: all test report headers install deps clean sanitize
+.PHONY: all test report bench headers install deps clean sanitize
 
 all:
 	$(CARGO) build --release
@@ -41,6 +42,16 @@ test: deps
 # Also refreshes docs/ (summary and plot) and the summary block of README.md.
 report: deps all
 	$(CARGO) run --release --bin fixedgl-report -- --out report --publish docs --readme README.md
+
+# Timing, not a test (make test only smoke-tests it): every corpus scene plus the programs of
+# c_tests/bench/bench.c on fixedgl, llvmpipe with its default threads and with
+# LP_NUM_THREADS=0, interleaved over rounds. Writes target/bench/ and publishes docs/bench.md,
+# docs/bench*.tsv and docs/bench_scaling.png. Options go in BENCH_ARGS, e.g.
+#   make bench BENCH_ARGS="--parts corpus --scenes light_sphere_64x32_512 --rounds 3"
+# (fixedgl-report --bench --help lists them).
+BENCH_ARGS ?=
+bench: deps all
+	$(CARGO) run --release --bin fixedgl-report -- --bench --out target/bench --publish docs $(BENCH_ARGS)
 
 headers:
 	FIXEDGL_UPDATE_HEADERS=1 $(CARGO) build --release

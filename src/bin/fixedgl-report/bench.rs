@@ -1226,3 +1226,95 @@ pub fn main(argv: &[String]) -> ExitCode {
         ExitCode::SUCCESS
     }
 }
+
+/// The performance section the published differential report carries when `make bench`
+/// has published into the same directory: the corpus summary, a link to bench.md, the
+/// scaling plot and the leave-out table.
+pub fn report_section(dir: &Path) -> Option<String> {
+    let md = fs::read_to_string(dir.join("bench.md")).ok()?;
+    let mut s = String::from(
+        "\n## Performance (from `make bench`)\n\nFull tables: [bench.md](bench.md) (corpus ratios against llvmpipe, fixed cost, call cost, scaling, leave-out).\n\n",
+    );
+    for l in md.lines().filter(|l| l.starts_with("* Scenes:")) {
+        let _ = writeln!(s, "{l}");
+    }
+    if dir.join("bench_scaling.png").exists() {
+        s.push_str("\n![ms per frame against triangles and resolution](bench_scaling.png)\n");
+    }
+    let heading = format!("## {LEAVEOUT_HEADING}");
+    if let Some(start) = md.find(&heading) {
+        let rest = &md[start + heading.len()..];
+        let end = rest.find("\n## ").unwrap_or(rest.len());
+        let _ = write!(s, "\n### {LEAVEOUT_HEADING}\n{}", &rest[..end]);
+    }
+    Some(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn job(impls: &[Impl]) -> Job {
+        Job {
+            name: "j".to_string(),
+            fixedgl_exe: PathBuf::new(),
+            mesa_exe: PathBuf::new(),
+            args: vec![],
+            image: false,
+            impls: impls.to_vec(),
+            frames: 1,
+        }
+    }
+
+    #[test]
+    fn the_ratio_is_the_median_of_per_round_ratios_against_the_faster_llvmpipe() {
+        let j = job(&ALL_IMPLS);
+        let t = Timing {
+            ms: vec![
+                vec![Some(1.0), Some(2.0), Some(9.0)],
+                vec![Some(4.0), Some(2.0), Some(3.0)],
+                vec![Some(2.0), Some(8.0), Some(30.0)],
+            ],
+            ..Default::default()
+        };
+        // rounds: 1/min(4,2) = 0.5, 2/min(2,8) = 1, 9/min(3,30) = 3
+        assert_eq!(t.ratio(&j), Some(1.0));
+        assert_eq!(t.llvm_best(&j), Some(2.0));
+        assert_eq!(t.median(&j, Impl::Fixedgl), Some(2.0));
+        assert_eq!(geomean([0.5, 2.0, 1.0].into_iter()), Some(1.0));
+    }
+
+    #[test]
+    fn the_report_section_carries_summary_plot_and_leaveout() {
+        let dir = std::env::temp_dir().join(format!("fixedgl-bench-sec-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        assert!(report_section(&dir).is_none());
+        let md = markdown(
+            &Sections {
+                corpus: Some("* Scenes: 2 timed.\n".to_string()),
+                leaveout: Some("| fog | x |\n".to_string()),
+                ..Default::default()
+            },
+            "header",
+        );
+        fs::write(dir.join("bench.md"), md).unwrap();
+        fs::write(dir.join("bench_scaling.png"), b"").unwrap();
+        let s = report_section(&dir).unwrap();
+        let _ = fs::remove_dir_all(&dir);
+        assert!(s.contains("* Scenes: 2 timed."), "{s}");
+        assert!(s.contains("(bench_scaling.png)"), "{s}");
+        assert!(s.contains("| fog | x |"), "{s}");
+    }
+
+    #[test]
+    fn arguments_are_checked() {
+        let a = |v: &[&str]| parse_args(&v.iter().map(|s| s.to_string()).collect::<Vec<_>>());
+        assert!(a(&["--out", "x"]).is_ok());
+        assert!(a(&[]).is_err());
+        assert!(a(&["--out", "x", "--parts", "corpus,nope"]).is_err());
+        assert!(a(&["--out", "x", "--features", "fog,zzz"]).is_err());
+        assert!(a(&["--out", "x", "--rounds", "0"]).is_err());
+        let ok = a(&["--out", "x", "--triangles", "10,20", "--sizes", "64"]).unwrap();
+        assert_eq!((ok.triangles, ok.sizes), (vec![10, 20], vec![64]));
+    }
+}

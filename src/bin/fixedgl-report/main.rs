@@ -833,9 +833,10 @@ fn main() -> ExitCode {
             eprintln!("fixedgl-report: cannot publish to {}: {e}", dir.display());
             write_failed = true;
         }
+        let perf = bench::report_section(dir).unwrap_or_default();
         write_failed |= write(
             dir.join("report.md"),
-            format!("# fixedgl differential report (summary)\n\n{block}"),
+            format!("# fixedgl differential report (summary)\n\n{block}{perf}"),
         );
         if let Some(readme) = &args.readme {
             let plot_link = format!("{}/error_vs_time.png", dir.display());

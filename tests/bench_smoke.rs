@@ -58,7 +58,7 @@ fn every_bench_part_runs_on_tiny_inputs() {
     for c in &cells[5..9] {
         assert!(c.parse::<f64>().is_ok_and(|v| v > 0.0), "{row}");
     }
-    assert_eq!(cells[9], "yes", "{row}");
+    assert_eq!(cells[10], "yes", "{row}");
     assert!(md.contains("Geometric mean of the ratios: **"), "{md}");
     assert!(md.contains("| us per frame |"), "{md}");
     assert!(md.contains("| glNormal3f (normal+vertex loop"), "{md}");

@@ -291,16 +291,30 @@ impl Timing {
             .collect()
     }
 
-    /// Median of the per-round ratios fixedgl / faster llvmpipe.
-    fn ratio(&self, job: &Job) -> Option<f64> {
+    /// The per-round ratios fixedgl / faster llvmpipe.
+    fn ratios(&self, job: &Job) -> Vec<f64> {
         let fx = self.rounds(job, Impl::Fixedgl);
         let lp = self.llvm_best_rounds(job);
-        median(
-            fx.iter()
-                .zip(&lp)
-                .filter_map(|(f, l)| Some(f.as_ref()? / l.filter(|l| *l > 0.0)?))
-                .collect(),
-        )
+        fx.iter()
+            .zip(&lp)
+            .filter_map(|(f, l)| Some(f.as_ref()? / l.filter(|l| *l > 0.0)?))
+            .collect()
+    }
+
+    /// Median of the per-round ratios.
+    fn ratio(&self, job: &Job) -> Option<f64> {
+        median(self.ratios(job))
+    }
+
+    /// "min-max" of the per-round ratios.
+    fn ratio_range(&self, job: &Job) -> String {
+        let r = self.ratios(job);
+        if r.is_empty() {
+            return "NA".to_string();
+        }
+        let lo = r.iter().cloned().fold(f64::INFINITY, f64::min);
+        let hi = r.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        format!("{lo:.3}-{hi:.3}")
     }
 
     /// A numeric `key value` stdout line of `which` in round `round`.
@@ -604,11 +618,11 @@ fn corpus_part(
     let timings = measure(ctx, "corpus", &mut jobs);
     let mut md = String::new();
     let mut tsv = String::from(
-        "scene\twidth\theight\tframes\tfixedgl_ms\tllvmpipe_ms\tllvmpipe_t0_ms\tratio\tsame_bytes\n",
+        "scene\twidth\theight\tframes\tfixedgl_ms\tllvmpipe_ms\tllvmpipe_t0_ms\tratio\tratio_range\tsame_bytes\n",
     );
     let _ = writeln!(
         md,
-        "| # | scene | size | frames | fixedgl ms | llvmpipe ms (default threads) | llvmpipe ms (LP_NUM_THREADS=0) | ratio | same bytes |\n|---|---|---|---|---|---|---|---|---|"
+        "| # | scene | size | frames | fixedgl ms | llvmpipe ms (default threads) | llvmpipe ms (LP_NUM_THREADS=0) | ratio | ratio range | same bytes |\n|---|---|---|---|---|---|---|---|---|---|"
     );
     let mut ratios = Vec::new();
     for (i, (job, t)) in jobs.iter().zip(&timings).enumerate() {
@@ -628,22 +642,24 @@ fn corpus_part(
             fmt_ms(t.median(job, Impl::LlvmDefault)),
             fmt_ms(t.median(job, Impl::LlvmSingle)),
             fmt_ratio(ratio),
+            t.ratio_range(job),
         ];
         let _ = writeln!(
             md,
-            "| {} | {} | {w}x{h} | {} | {} | {} | {} | {} | {same} |",
+            "| {} | {} | {w}x{h} | {} | {} | {} | {} | {} | {} | {same} |",
             i + 1,
             job.name,
             job.frames,
             cells[0],
             cells[1],
             cells[2],
-            cells[3]
+            cells[3],
+            cells[4]
         );
         let _ = writeln!(
             tsv,
-            "{}\t{w}\t{h}\t{}\t{}\t{}\t{}\t{}\t{same}",
-            job.name, job.frames, cells[0], cells[1], cells[2], cells[3]
+            "{}\t{w}\t{h}\t{}\t{}\t{}\t{}\t{}\t{}\t{same}",
+            job.name, job.frames, cells[0], cells[1], cells[2], cells[3], cells[4]
         );
     }
     write(&out.join("bench.tsv"), &tsv)?;
@@ -818,6 +834,31 @@ fn scaling_part(
                 job.frames, cells[0], cells[1], cells[2], cells[3]
             );
         }
+        // Growth exponents: d log(ms) / d log(x), over the whole curve and its last step.
+        let slope = |pts: &[(f64, f64)], from: usize| -> String {
+            match (pts.get(from), pts.last()) {
+                (Some(a), Some(b)) if b.0 > a.0 && a.1 > 0.0 && b.1 > 0.0 => {
+                    format!("{:.2}", (b.1 / a.1).ln() / (b.0 / a.0).ln())
+                }
+                _ => "NA".to_string(),
+            }
+        };
+        let _ = writeln!(
+            md,
+            "\nlog-log slope (1 = linear growth), whole curve / last step: {}",
+            series
+                .iter()
+                .map(|s| format!(
+                    "{} {} / {}",
+                    s.label
+                        .to_lowercase()
+                        .replace("lp_num_threads", "LP_NUM_THREADS"),
+                    slope(&s.points, 0),
+                    slope(&s.points, s.points.len().saturating_sub(2))
+                ))
+                .collect::<Vec<_>>()
+                .join("; ")
+        );
         panels.push(Panel {
             title,
             xlabel: xlabel.to_string(),

@@ -109,6 +109,21 @@ fn draw_panel(img: &mut RgbImage, ox: i32, p: &Panel) {
         black,
     );
     text(img, ox + 4, py0 - 14, "MS/FRAME", 1, black);
+    // A slope-1 guide (cost proportional to x) through the first series' last point.
+    if let Some(&(x, y)) = p.series.first().and_then(|s| s.points.last()) {
+        let gray = Rgb([150, 150, 150]);
+        let x0 = 10f64.powi(xe0);
+        let (a, b) = ((xmap(x0), ymap(y * x0 / x)), (xmap(x), ymap(y)));
+        let steps = (b.0 - a.0).max(1);
+        for i in (0..=steps).filter(|i| (i / 4) % 2 == 0) {
+            let yy = a.1 + (b.1 - a.1) * i / steps;
+            if (py0..=py1).contains(&yy) {
+                put(img, a.0 + i, yy, gray);
+            }
+        }
+        let l = "DASHED: SLOPE 1 (LINEAR)";
+        text(img, px1 - text_width(l, 1) - 4, py1 - 12, l, 1, gray);
+    }
     for (k, s) in p.series.iter().enumerate() {
         let c = Rgb(s.color);
         let mapped: Vec<(i32, i32)> = s

@@ -38,6 +38,7 @@ fn every_bench_part_runs_on_tiny_inputs() {
             "1",
             "--rounds",
             "2",
+            "--no-callgrind",
         ])
         .output()
         .expect("run fixedgl-report --bench");
@@ -60,7 +61,7 @@ fn every_bench_part_runs_on_tiny_inputs() {
     }
     assert_eq!(cells[10], "yes", "{row}");
     assert!(md.contains("Geometric mean of the ratios: **"), "{md}");
-    assert!(md.contains("| us per frame |"), "{md}");
+    assert!(md.contains("| fastest frame |"), "{md}");
     assert!(md.contains("| glNormal3f (normal+vertex loop"), "{md}");
     assert!(md.contains("| 64x64 |"), "resolution curve row:\n{md}");
     let fog = md

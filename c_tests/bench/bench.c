@@ -20,7 +20,9 @@
  *             optional feature F never touched (never), set up then switched off (off), or
  *             on (on)
  *
- * ms_per_frame covers the frame loop only, after one untimed warm-up frame. The call-cost
+ * ms_per_frame covers the frame loop only, after one untimed warm-up frame; min_frame_ms is
+ * the fastest single frame of the loop (robust against preemption on a shared machine). Each
+ * frame (draw + glFinish) runs in bench_frame(), which callgrind can count alone. The call-cost
  * modes also print calls_ms_per_frame: the part spent between glBegin and glEnd (Mesa
  * draws full vertex buffers there too; fixedgl draws at glEnd/glFinish).
  */
@@ -278,8 +280,11 @@ static void feature_off(void)
         glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, GL_FALSE);
     else if (is("two_side"))
         glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_FALSE);
-    else if (is("color_material"))
+    else if (is("color_material")) {
+        /* While enabled, the material diffuse tracked the current colour; put it back. */
         glDisable(GL_COLOR_MATERIAL);
+        matv(GL_FRONT_AND_BACK, GL_DIFFUSE, 0.3f, 0.5f, 0.7f, 0.8f);
+    }
     else if (is("normalize"))
         glDisable(GL_NORMALIZE);
     else if (is("depth_test"))
@@ -359,6 +364,15 @@ static void leaveout_draw(void)
     }
 }
 
+/* One frame: the unit that callgrind counts (--toggle-collect=bench_frame). */
+static void (*frame_draw)(void);
+__attribute__((noinline)) void bench_frame(void);
+__attribute__((noinline)) void bench_frame(void)
+{
+    frame_draw();
+    glFinish();
+}
+
 static int write_pam(const char *path, const unsigned char *buf, int w, int h)
 {
     FILE *f = fopen(path, "wb");
@@ -393,7 +407,7 @@ int main(int argc, char **argv)
     OSMesaContext ctx;
     unsigned char *buf;
     const GLubyte *renderer;
-    double t0, t1;
+    double t0, t1, min_frame = 0.0;
     GLenum err;
 
     if (argc < 2) {
@@ -456,13 +470,16 @@ int main(int argc, char **argv)
     }
     renderer = glGetString(GL_RENDERER);
     setup();
-    draw(); /* warm-up frame (llvmpipe compiles its shaders on first use) */
-    glFinish();
+    frame_draw = draw;
+    bench_frame(); /* warm-up frame (llvmpipe compiles its shaders on first use) */
     calls_ms = 0.0;
     t0 = now_ms();
     for (f = 0; f < frames; f++) {
-        draw();
-        glFinish();
+        double s = now_ms();
+        bench_frame();
+        s = now_ms() - s;
+        if (f == 0 || s < min_frame)
+            min_frame = s;
     }
     t1 = now_ms();
     err = glGetError();
@@ -470,6 +487,7 @@ int main(int argc, char **argv)
     printf("gl_error 0x%04x\n", (unsigned int)err);
     printf("frames %d\n", frames);
     printf("ms_per_frame %.6f\n", (t1 - t0) / (double)frames);
+    printf("min_frame_ms %.6f\n", min_frame);
     if (draw == calls_draw)
         printf("calls_ms_per_frame %.6f\n", calls_ms / (double)frames);
     fflush(stdout);

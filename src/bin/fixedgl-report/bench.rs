@@ -39,6 +39,7 @@ pub const USAGE: &str = "usage: fixedgl-report --bench --out DIR [--parts LIST] 
                    (default 128,256,512,1024,2048)
   --count N        calls per frame of the call-cost programs (default 200000)
   --features LIST  leave-out features (default: all)
+  --no-callgrind   leave-out without the instruction counts (valgrind; skipped when missing)
   --timeout SECS   kill a build or run after SECS seconds (default 120)
   --publish DIR    also copy bench.md, the TSVs and bench_scaling.png to DIR
   --lib PATH       directory holding libfixedgl.so (default: this executable's directory)";
@@ -121,6 +122,7 @@ struct Args {
     sizes: Vec<u32>,
     count: u64,
     features: Vec<String>,
+    callgrind: bool,
     timeout: u64,
     publish: Option<PathBuf>,
     lib: Option<PathBuf>,
@@ -152,6 +154,7 @@ fn parse_args(argv: &[String]) -> Result<Args, String> {
         sizes: DEFAULT_SIZES.to_vec(),
         count: 200_000,
         features: FEATURES.iter().map(|f| f.0.to_string()).collect(),
+        callgrind: true,
         timeout: 120,
         publish: None,
         lib: None,
@@ -195,6 +198,7 @@ fn parse_args(argv: &[String]) -> Result<Args, String> {
                 }
             }
             "--timeout" => a.timeout = num("--timeout", it.next())?,
+            "--no-callgrind" => a.callgrind = false,
             "--publish" => a.publish = Some(PathBuf::from(value(&mut it, "--publish")?)),
             "--lib" => a.lib = Some(PathBuf::from(value(&mut it, "--lib")?)),
             "-h" | "--help" => return Err(String::new()),
@@ -246,6 +250,8 @@ struct Job {
     args: Vec<String>,
     /// Also write and hash the final image (for the byte checks).
     image: bool,
+    /// A GL error after the frames fails the run.
+    clean_gl: bool,
     impls: Vec<Impl>,
     frames: u32,
 }
@@ -435,7 +441,8 @@ fn run(ctx: &Ctx, job: &Job, which: Impl, frames: u32, tag: &str) -> RunResult {
         &base,
         ctx.timeout,
     );
-    if r.error.is_none() && r.gl_error != "0x0000" {
+    // Corpus scenes may raise GL errors on purpose; the bench programs must not.
+    if job.clean_gl && r.error.is_none() && r.gl_error != "0x0000" {
         r.error = Some(format!("gl_error_{}", r.gl_error));
     }
     let _ = fs::remove_file(&image);
@@ -609,6 +616,7 @@ fn corpus_part(
                 mesa_exe: mesa,
                 args: vec![],
                 image: true,
+                clean_gl: false,
                 impls: ALL_IMPLS.to_vec(),
                 frames: 1,
             }),
@@ -719,6 +727,7 @@ fn bench_job(
         mesa_exe: exes.1.clone(),
         args: args.iter().map(|s| s.to_string()).collect(),
         image,
+        clean_gl: true,
         impls: impls.to_vec(),
         frames: 1,
     }
@@ -886,15 +895,32 @@ fn fixed_part(ctx: &Ctx, exes: &(PathBuf, PathBuf)) -> Result<String, String> {
     )];
     let t = measure(ctx, "fixed", &mut jobs);
     let (job, t) = (&jobs[0], &t[0]);
-    let us = |i| t.median(job, i).map(|ms| format!("{:.1}", ms * 1000.0));
-    let na = || "NA".to_string();
-    let fx = us(Impl::Fixedgl).unwrap_or_else(na);
-    println!("bench: fixed cost at {FIXED_SIZE}x{FIXED_SIZE}: fixedgl {fx} us");
+    let us = |v: Option<f64>| {
+        v.map(|ms| format!("{:.1}", ms * 1000.0))
+            .unwrap_or_else(|| "NA".to_string())
+    };
+    let mean = |i| us(t.median(job, i));
+    let fastest = |i| {
+        us(median(
+            (0..ctx.rounds as usize)
+                .filter_map(|r| t.extra_value(job, i, r, "min_frame_ms"))
+                .collect(),
+        ))
+    };
+    println!(
+        "bench: fixed cost at {FIXED_SIZE}x{FIXED_SIZE}: fixedgl {} us (fastest frame {} us)",
+        mean(Impl::Fixedgl),
+        fastest(Impl::Fixedgl)
+    );
     Ok(format!(
-        "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT) + glFinish per frame, no geometry, at {FIXED_SIZE}x{FIXED_SIZE} RGBA with 24-bit depth and 8-bit stencil (`bench.c clear`; {} frames per run; target: fixedgl under 50 us).\n\n| | fixedgl | llvmpipe | llvmpipe (LP_NUM_THREADS=0) |\n|---|---|---|---|\n| us per frame | {fx} | {} | {} |\n",
+        "glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT) + glFinish per frame, no geometry, at {FIXED_SIZE}x{FIXED_SIZE} RGBA with 24-bit depth and 8-bit stencil (`bench.c clear`; {} frames per run; target: fixedgl under 50 us). Medians over rounds of each run's mean frame and of its fastest frame.\n\n| us per frame | fixedgl | llvmpipe | llvmpipe (LP_NUM_THREADS=0) |\n|---|---|---|---|\n| mean | {} | {} | {} |\n| fastest frame | {} | {} | {} |\n",
         job.frames,
-        us(Impl::LlvmDefault).unwrap_or_else(na),
-        us(Impl::LlvmSingle).unwrap_or_else(na)
+        mean(Impl::Fixedgl),
+        mean(Impl::LlvmDefault),
+        mean(Impl::LlvmSingle),
+        fastest(Impl::Fixedgl),
+        fastest(Impl::LlvmDefault),
+        fastest(Impl::LlvmSingle),
     ))
 }
 
@@ -987,10 +1013,60 @@ fn calls_part(ctx: &Ctx, exes: &(PathBuf, PathBuf), count: u64) -> Result<String
     Ok(md)
 }
 
+/// Instructions per frame of `job` under callgrind (`FIXEDGL_THREADS=1`, counting only
+/// `bench_frame`, i.e. draw + glFinish, over the warm-up frame and one timed frame).
+fn callgrind_ir_per_frame(ctx: &Ctx, job: &Job) -> Result<f64, String> {
+    let base = ctx.build.join(format!("{}.callgrind", job.name));
+    let cg_out = PathBuf::from(format!("{}.out", base.display()));
+    let _ = fs::remove_file(&cg_out);
+    let log = |ext: &str| PathBuf::from(format!("{}.{ext}", base.display()));
+    let so = fs::File::create(log("stdout")).map_err(|e| e.to_string())?;
+    let se = fs::File::create(log("stderr")).map_err(|e| e.to_string())?;
+    let mut child = std::process::Command::new("valgrind")
+        .arg("--tool=callgrind")
+        .arg(format!("--callgrind-out-file={}", cg_out.display()))
+        .args(["--collect-atstart=no", "--toggle-collect=bench_frame"])
+        .arg(&job.fixedgl_exe)
+        .args(&job.args)
+        .args(["--frames", "1"])
+        .env("FIXEDGL_THREADS", "1")
+        .env_remove("LD_PRELOAD")
+        .stdin(std::process::Stdio::null())
+        .stdout(so)
+        .stderr(se)
+        .spawn()
+        .map_err(|e| format!("cannot run valgrind: {e}"))?;
+    match runner::wait_timeout(&mut child, ctx.timeout) {
+        Ok(st) if st.success() => {}
+        Ok(st) => return Err(format!("valgrind {}", runner::describe_status(&st))),
+        Err(e) => return Err(e),
+    }
+    let text = fs::read_to_string(&cg_out).map_err(|e| format!("{}: {e}", cg_out.display()))?;
+    let total: f64 = text
+        .lines()
+        .find_map(|l| {
+            l.strip_prefix("totals:")
+                .or_else(|| l.strip_prefix("summary:"))
+        })
+        .and_then(|v| v.split_whitespace().next()?.parse().ok())
+        .ok_or_else(|| format!("no totals in {}", cg_out.display()))?;
+    Ok(total / 2.0)
+}
+
+fn valgrind_available() -> bool {
+    std::process::Command::new("valgrind")
+        .arg("--version")
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .status()
+        .is_ok_and(|s| s.success())
+}
+
 fn leaveout_part(
     ctx: &Ctx,
     exes: &(PathBuf, PathBuf),
     features: &[String],
+    callgrind: bool,
     out: &Path,
 ) -> Result<String, String> {
     let ss = LEAVEOUT_SIZE.to_string();
@@ -1007,23 +1083,60 @@ fn leaveout_part(
         }
     }
     let t = measure(ctx, "leaveout", &mut jobs);
+    let callgrind = callgrind && valgrind_available();
+    let mut ir: Vec<Option<f64>> = vec![None; jobs.len()];
+    if callgrind {
+        let start = Instant::now();
+        for (k, job) in jobs.iter().enumerate() {
+            if k % 3 == 2 {
+                continue; // "on" is only for scale
+            }
+            match callgrind_ir_per_frame(ctx, job) {
+                Ok(v) => ir[k] = Some(v),
+                Err(e) => eprintln!("bench: leaveout: {} under callgrind: {e}", job.name),
+            }
+        }
+        println!(
+            "bench: leaveout: callgrind counts done ({:.0} s)",
+            start.elapsed().as_secs_f64()
+        );
+    }
+    // The fastest frame of each run (preemption on the shared machine only ever adds time).
+    let min_frame = |k: usize| -> Vec<Option<f64>> {
+        (0..ctx.rounds as usize)
+            .map(|r| t[k].extra_value(&jobs[k], Impl::Fixedgl, r, "min_frame_ms"))
+            .collect()
+    };
     let mut md = format!(
-        "fixedgl only. A lit scene at {LEAVEOUT_SIZE}x{LEAVEOUT_SIZE} (`bench.c leaveout`: 4 large quads and a 64x32 sphere, back faces culled, a directional and a positional light, glColor + glNormal per vertex, no depth test) in three variants per feature: **never** (the feature never touched), **off** (set up, then switched off as described), **on** (left on; for scale). diff = median over rounds of the per-round (off - never); noise = half the range of the per-round (off - never) differences; \"within noise\" when |diff| <= noise or |diff| < 1% of never. \"same image\": never and off give identical bytes.\n\n| feature | off means | never ms | off ms | diff ms | diff % | noise ms | verdict | same image | on ms |\n|---|---|---|---|---|---|---|---|---|---|\n"
+        "fixedgl only. A lit scene at {LEAVEOUT_SIZE}x{LEAVEOUT_SIZE} (`bench.c leaveout`: 4 large quads and a 64x32 sphere, back faces culled, a directional and a positional light, glColor + glNormal per vertex, no depth test) in three variants per feature: **never** (the feature never touched), **off** (set up, then switched off as described), **on** (left on; for scale). Times are each run's fastest frame (ms), medians over rounds; diff = median of the per-round (off - never); noise = half the range of the per-round differences; \"within noise\" when |diff| <= noise or |diff| < 1% of never; \"timing noise (Ir equal)\" when not, but the instruction counts agree to 0.1%. {}\"same image\": never and off give identical bytes.\n\n| feature | off means | never ms | off ms | diff ms | diff % | noise ms | verdict | {}same image | on ms |\n|---|---|---|---|---|---|---|---|{}---|---|\n",
+        if callgrind {
+            "Ir: instructions per frame (draw + glFinish) counted by callgrind with FIXEDGL_THREADS=1, never / off, and their difference: deterministic, so any difference is real work. "
+        } else {
+            "(valgrind not found: no instruction counts.) "
+        },
+        if callgrind {
+            "Ir never | Ir off | Ir diff | "
+        } else {
+            ""
+        },
+        if callgrind { "---|---|---|" } else { "" },
     );
     let mut tsv = String::from(
-        "feature\tnever_ms\toff_ms\ton_ms\tdiff_ms\tnoise_ms\twithin_noise\tsame_image\n",
+        "feature\tnever_ms\toff_ms\ton_ms\tdiff_ms\tnoise_ms\twithin_noise\tsame_image\tir_never\tir_off\n",
     );
+    let mut summary = (0, 0, 0);
     for (k, f) in features.iter().enumerate() {
         let (n, o, on) = (3 * k, 3 * k + 1, 3 * k + 2);
-        let never_r = t[n].rounds(&jobs[n], Impl::Fixedgl);
-        let off_r = t[o].rounds(&jobs[o], Impl::Fixedgl);
+        let never_r = min_frame(n);
+        let off_r = min_frame(o);
         let diffs: Vec<f64> = never_r
             .iter()
             .zip(&off_r)
             .filter_map(|(a, b)| Some((*b)? - (*a)?))
             .collect();
-        let never = t[n].median(&jobs[n], Impl::Fixedgl);
-        let off = t[o].median(&jobs[o], Impl::Fixedgl);
+        let never = median(never_r.iter().flatten().copied().collect());
+        let off = median(off_r.iter().flatten().copied().collect());
+        let on_ms = median(min_frame(on).into_iter().flatten().collect());
         let diff = median(diffs.clone());
         let noise = (diffs.len() >= 2).then(|| {
             let lo = diffs.iter().cloned().fold(f64::INFINITY, f64::min);
@@ -1040,11 +1153,20 @@ fn leaveout_part(
             (Some(_), Some(_)) => "NO",
             _ => "NA",
         };
-        let verdict = match within {
-            Some(true) => "within noise",
-            Some(false) => "ABOVE NOISE",
-            None => "NA",
+        // Equal instruction counts (to 0.1%) mean the same work: a time difference beyond
+        // the rounds' spread is then the machine's, not the code's.
+        let same_work = match (ir[n], ir[o]) {
+            (Some(a), Some(b)) => Some((b - a).abs() <= 0.001 * a),
+            _ => None,
         };
+        let verdict = match (within, same_work) {
+            (Some(true), _) => "within noise",
+            (Some(false), Some(true)) => "timing noise (Ir equal)",
+            (Some(false), _) => "ABOVE NOISE",
+            (None, _) => "NA",
+        };
+        summary.0 += 1;
+        summary.1 += usize::from(within == Some(true));
         let pct = match (diff, never) {
             (Some(d), Some(nv)) if nv > 0.0 => format!("{:+.1}%", 100.0 * d / nv),
             _ => "NA".to_string(),
@@ -1054,10 +1176,27 @@ fn leaveout_part(
             .find(|x| x.0 == f)
             .map(|x| x.1)
             .unwrap_or("");
-        let on_ms = t[on].median(&jobs[on], Impl::Fixedgl);
+        let fmt_ir = |v: Option<f64>| {
+            v.map(|v| format!("{:.0}", v))
+                .unwrap_or_else(|| "NA".to_string())
+        };
+        let ir_cells = if callgrind {
+            let d = match (ir[n], ir[o]) {
+                (Some(a), Some(b)) if a > 0.0 => {
+                    if b == a {
+                        summary.2 += 1;
+                    }
+                    format!("{:+.0} ({:+.3}%)", b - a, 100.0 * (b - a) / a)
+                }
+                _ => "NA".to_string(),
+            };
+            format!("{} | {} | {d} | ", fmt_ir(ir[n]), fmt_ir(ir[o]))
+        } else {
+            String::new()
+        };
         let _ = writeln!(
             md,
-            "| {f} | {what} | {} | {} | {} | {pct} | {} | {verdict} | {same} | {} |",
+            "| {f} | {what} | {} | {} | {} | {pct} | {} | {verdict} | {ir_cells}{same} | {} |",
             fmt_ms(never),
             fmt_ms(off),
             diff.map(|d| format!("{d:+.3}"))
@@ -1067,7 +1206,7 @@ fn leaveout_part(
         );
         let _ = writeln!(
             tsv,
-            "{f}\t{}\t{}\t{}\t{}\t{}\t{}\t{same}",
+            "{f}\t{}\t{}\t{}\t{}\t{}\t{}\t{same}\t{}\t{}",
             fmt_ms(never),
             fmt_ms(off),
             fmt_ms(on_ms),
@@ -1076,10 +1215,22 @@ fn leaveout_part(
             fmt_ms(noise),
             within
                 .map(|w| w.to_string())
-                .unwrap_or_else(|| "NA".to_string())
+                .unwrap_or_else(|| "NA".to_string()),
+            fmt_ir(ir[n]),
+            fmt_ir(ir[o]),
         );
     }
     write(&out.join("bench_leaveout.tsv"), &tsv)?;
+    println!(
+        "bench: leaveout: {} of {} features within noise{}",
+        summary.1,
+        summary.0,
+        if callgrind {
+            format!("; {} with identical instruction counts", summary.2)
+        } else {
+            String::new()
+        }
+    );
     Ok(md)
 }
 
@@ -1217,7 +1368,7 @@ pub fn main(argv: &[String]) -> ExitCode {
                     s.scaling = note(scaling_part(&ctx, &exes, &a, &out));
                 }
                 if has("leaveout") {
-                    s.leaveout = note(leaveout_part(&ctx, &exes, &a.features, &out));
+                    s.leaveout = note(leaveout_part(&ctx, &exes, &a.features, a.callgrind, &out));
                 }
             }
             Err(e) => {
@@ -1302,6 +1453,7 @@ mod tests {
             mesa_exe: PathBuf::new(),
             args: vec![],
             image: false,
+            clean_gl: true,
             impls: impls.to_vec(),
             frames: 1,
         }

@@ -1332,7 +1332,13 @@ pub fn main(argv: &[String]) -> ExitCode {
                 a.target_ms
             ),
         },
-        libdir.join("libfixedgl.so").display(),
+        {
+            let lib = libdir.join("libfixedgl.so");
+            lib.strip_prefix(&root)
+                .unwrap_or(&lib)
+                .display()
+                .to_string()
+        },
         env_of("FIXEDGL_THREADS"),
         env_of("FIXEDGL_SIMD"),
     );

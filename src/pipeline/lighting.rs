@@ -9,6 +9,9 @@
 //! the common "directional lights, infinite viewer" case and runs only over the lights that
 //! can contribute; [`light_vertices_general`] evaluates everything and serves as the check.
 
+#[cfg(target_arch = "x86_64")]
+mod simd;
+
 use super::{ClipVertex, ObjVertex};
 use crate::state::State;
 use crate::state::lighting::{
@@ -241,6 +244,15 @@ fn polynomial(x: f32, coeffs: &[f32]) -> f32 {
     }
 }
 
+/// `x.floor()` for |x| < 2^31 without the libm call the x86_64 baseline (no SSE4.1) makes:
+/// truncate, step down for negative fractions, and keep the sign of x (floor(-0) = -0).
+#[inline(always)]
+fn floor_small(x: f32) -> f32 {
+    let t = x as i32 as f32;
+    let f = if t > x { t - 1.0 } else { t };
+    f32::from_bits(f.to_bits() | (x.to_bits() & 0x8000_0000))
+}
+
 /// llvmpipe's exp2: clamp to [-126.99999, 128], 2^floor via the exponent bits, times the
 /// polynomial of the fraction.
 pub fn exp2_llvmpipe(x: f32) -> f32 {
@@ -248,7 +260,7 @@ pub fn exp2_llvmpipe(x: f32) -> f32 {
         return x;
     }
     let x = x.clamp(-126.99999, 128.0);
-    let ipart = x.floor();
+    let ipart = floor_small(x);
     let fpart = x - ipart;
     let scale = f32::from_bits(((ipart as i32 + 127) as u32) << 23);
     scale * polynomial(fpart, &EXP2_COEFFS)
@@ -654,7 +666,39 @@ pub fn light_vertices(
     material_changes: &[MaterialChange],
     out: &mut [ClipVertex],
 ) {
+    light_vertices_with(state, vertices, material_changes, out, simd_available());
+}
+
+/// Whether [`light_vertices`] uses the vector loop (AVX2 host, not `FIXEDGL_SIMD=0`).
+pub fn simd_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        simd::available()
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// [`light_vertices`] with the vector loop allowed or not (the bits are the same either way;
+/// `simd` is ignored when the host cannot run it). For tests and measurements.
+#[doc(hidden)]
+pub fn light_vertices_with(
+    state: &State,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+    out: &mut [ClipVertex],
+    simd: bool,
+) {
     let p = prepare(state, material_changes);
+    #[cfg(target_arch = "x86_64")]
+    if simd && simd::available() {
+        // SAFETY: `available` checked AVX2.
+        unsafe { simd::light(&p, vertices, material_changes, out) };
+        return;
+    }
+    let _ = simd;
     match (p.plan.directional_infinite, p.plan.two_side) {
         (true, false) => shade::<true, false, true>(&p, vertices, material_changes, out),
         (true, true) => shade::<true, true, true>(&p, vertices, material_changes, out),
@@ -896,4 +940,52 @@ const ALL_SLOTS: [u8; MAX_LIGHTS] = [0, 1, 2, 3, 4, 5, 6, 7];
 #[inline(always)]
 fn lit_diffuse(x: f32) -> f32 {
     if x > 0.0 { x } else { 0.0 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floor_small_is_floor() {
+        let mut values = vec![
+            0.0f32,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            -126.99999,
+            -127.0,
+            128.0,
+            1e-40,
+            -1e-40,
+            8388607.5,
+            -8388607.5,
+            8388608.0,
+            -8388609.0,
+            2.1e9,
+            -2.1e9,
+            0.99999994,
+            -0.99999994,
+        ];
+        let mut x = 0x2545_f491u32;
+        for _ in 0..100_000 {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            values.push((x as f32 / u32::MAX as f32) * 600.0 - 300.0);
+            let v = f32::from_bits(x);
+            if v.abs() < 2.0e9 {
+                values.push(v);
+            }
+        }
+        for v in values {
+            assert_eq!(
+                floor_small(v).to_bits(),
+                v.floor().to_bits(),
+                "floor({v:e})"
+            );
+        }
+    }
 }

@@ -6,6 +6,7 @@
 mod assemble;
 mod clip;
 pub mod lighting;
+mod simd;
 mod stage;
 mod transform;
 mod viewport;

@@ -23,7 +23,7 @@ pub struct Scratch {
 /// The position transform of the fixed-function vertex program: clip = x·C0 + y·C1 + z·C2 +
 /// w·C3 with C the columns of P·MV, accumulated left to right with separate multiplies and
 /// adds (llvmpipe lowers ffma, so nothing is fused).
-#[inline]
+#[inline(always)]
 pub(crate) fn clip_position(columns: &[[f32; 4]; 4], position: [f32; 4]) -> [f32; 4] {
     let [x, y, z, w] = position;
     let mut clip = [0.0f32; 4];
@@ -62,13 +62,14 @@ pub(crate) fn run(
     let columns = model_view_projection(state).to_cols_array_2d();
 
     scratch.vertices.clear();
-    scratch
-        .vertices
-        .extend(vertices.iter().map(|vertex| ClipVertex {
+    scratch.vertices.reserve(vertices.len());
+    for vertex in vertices {
+        scratch.vertices.push(ClipVertex {
             clip: clip_position(&columns, vertex.position),
             color: [[0.0; 4]; 2],
             specular: [[0.0; 4]; 2],
-        }));
+        });
+    }
 
     if state.lighting.enabled {
         lighting::light_vertices(state, vertices, material_changes, &mut scratch.vertices);
@@ -79,25 +80,58 @@ pub(crate) fn run(
         }
     }
 
-    scratch.outcodes.clear();
-    let (planes, enabled) = user_planes;
-    if *enabled == 0 {
-        scratch
-            .outcodes
-            .extend(scratch.vertices.iter().map(|vertex| outcode(vertex.clip)));
+    #[cfg(target_arch = "x86_64")]
+    let any = if super::simd::avx2_fma() {
+        // SAFETY: the host has AVX2 and FMA.
+        unsafe { window_fma(scratch, viewport, user_planes) }
     } else {
-        scratch.outcodes.extend(
-            scratch
-                .vertices
-                .iter()
-                .map(|vertex| outcode(vertex.clip) | user_outcode(vertex.clip, planes, *enabled)),
-        );
-    }
+        window_body(scratch, viewport, user_planes)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let any = window_body(scratch, viewport, user_planes);
 
+    if state.caps.fog {
+        fog_coordinates(state, vertices, &mut scratch.window);
+    }
+    any
+}
+
+/// [`window_body`] compiled for an FMA host: the viewport's fused multiply-add becomes one
+/// instruction instead of a libm `fmaf` call (both round once: the same bits). Nothing else
+/// fuses, as Rust never contracts a separate multiply and add.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn window_fma(
+    scratch: &mut Scratch,
+    viewport: &ViewportTransform,
+    user_planes: &(UserPlanes, u8),
+) -> u16 {
+    window_body(scratch, viewport, user_planes)
+}
+
+/// Outcodes and window positions of the batch's clip vertices; returns the OR of the outcodes.
+/// Plain loops (no closures) so that all of it is compiled with the caller's features.
+#[inline(always)]
+fn window_body(
+    scratch: &mut Scratch,
+    viewport: &ViewportTransform,
+    user_planes: &(UserPlanes, u8),
+) -> u16 {
+    let (planes, enabled) = user_planes;
+    let mut any = 0u16;
+    scratch.outcodes.clear();
+    scratch.outcodes.reserve(scratch.vertices.len());
     scratch.window.clear();
-    scratch.window.extend(scratch.vertices.iter().map(|vertex| {
+    scratch.window.reserve(scratch.vertices.len());
+    for vertex in &scratch.vertices {
+        let mut code = outcode(vertex.clip);
+        if *enabled != 0 {
+            code |= user_outcode(vertex.clip, planes, *enabled);
+        }
+        any |= code;
+        scratch.outcodes.push(code);
         let [x, y, z, inv_w] = viewport.window_fused(vertex.clip);
-        WindowVertex {
+        scratch.window.push(WindowVertex {
             x,
             y,
             z,
@@ -105,13 +139,9 @@ pub(crate) fn run(
             color: vertex.color,
             specular: vertex.specular,
             fog: 0.0,
-        }
-    }));
-    if state.caps.fog {
-        fog_coordinates(state, vertices, &mut scratch.window);
+        });
     }
-
-    scratch.outcodes.iter().fold(0, |any, &code| any | code)
+    any
 }
 
 /// The fixed-function vertex program's fog coordinate: |z_eye|, z_eye being the dot product
@@ -156,6 +186,69 @@ mod tests {
         let clip = clip_position(&columns, [e, 1.0 + 2.0 * f32::EPSILON * 2048.0, 0.0, 0.0]);
         let separate = (e * e) - (1.0 + 2.0 * f32::EPSILON * 2048.0);
         assert_eq!(clip[0], separate);
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn fma_window_loop_gives_the_plain_loop_bits() {
+        if !(std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("avx2"))
+        {
+            return;
+        }
+        let special = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e-40,
+            1e30,
+            f32::INFINITY,
+            f32::NAN,
+            -3.5,
+        ];
+        let mut x = 0x9e37_79b9u32;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            x
+        };
+        let mut scratch = Scratch::default();
+        for i in 0..4000 {
+            let v = next();
+            let c = if v % 8 == 0 {
+                special[(v >> 8) as usize % special.len()]
+            } else {
+                (v >> 8) as f32 / (1u32 << 24) as f32 * 6.0 - 3.0
+            };
+            let mut clip = [c; 4];
+            for value in &mut clip {
+                if next() % 5 != 0 {
+                    *value = (next() >> 8) as f32 / (1u32 << 24) as f32 * 4.0 - 2.0;
+                }
+            }
+            if i % 3 == 0 {
+                clip[3] = clip[3].abs() + 0.1;
+            }
+            scratch.vertices.push(ClipVertex {
+                clip,
+                ..ClipVertex::default()
+            });
+        }
+        let state = State::new(333, 77);
+        let viewport = ViewportTransform::new(&state.viewport, [0.0, 1.0], 77);
+        let planes = (super::super::clip::NO_PLANES, 0);
+        let any_plain = window_body(&mut scratch, &viewport, &planes);
+        let plain = (scratch.outcodes.clone(), scratch.window.clone());
+        // SAFETY: AVX2 and FMA checked above.
+        let any_fused = unsafe { window_fma(&mut scratch, &viewport, &planes) };
+        assert_eq!(any_plain, any_fused);
+        assert_eq!(plain.0, scratch.outcodes);
+        for (a, b) in plain.1.iter().zip(&scratch.window) {
+            let bits = |w: &WindowVertex| [w.x, w.y, w.z, w.inv_w].map(f32::to_bits);
+            assert_eq!(bits(a), bits(b));
+        }
     }
 
     #[test]

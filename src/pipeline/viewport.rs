@@ -50,7 +50,7 @@ impl ViewportTransform {
     /// The draw module's JIT path for vertices straight out of the vertex stage: reciprocal by
     /// IEEE division, a multiply for the divide, then a fused multiply-add (llvm.fmuladd on an
     /// FMA CPU).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn window_fused(&self, clip: [f32; 4]) -> WindowPosition {
         let inv_w = 1.0 / clip[3];
         [

@@ -17,14 +17,9 @@ use crate::state::lighting::{
 /// Vertices per vector step.
 const LANES: usize = 8;
 
-/// Whether the vector code may be used: the host has AVX2 and `FIXEDGL_SIMD=0` does not turn
-/// it off (the scalar code gives the same bits; the switch exists to show that).
+/// Whether the vector loop may be used (AVX2 host, not `FIXEDGL_SIMD=0`).
 pub(crate) fn available() -> bool {
-    static AVAILABLE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *AVAILABLE.get_or_init(|| {
-        let off = std::env::var_os("FIXEDGL_SIMD").is_some_and(|v| v == "0");
-        !off && std::arch::is_x86_feature_detected!("avx2")
-    })
+    crate::pipeline::simd::avx2()
 }
 
 type V = __m256;
@@ -286,9 +281,14 @@ pub(super) fn pow(x: V, y: V) -> V {
 #[inline]
 fn lit(x: V, y: V, w: V) -> (V, V) {
     let diffuse = lit_diffuse(x);
+    let dark = ge(zero(), x);
+    // All lanes facing away: every specular coefficient is the select's +0, skip the pow.
+    if _mm256_movemask_ps(dark) == 0xff {
+        return (diffuse, zero());
+    }
     let base = and_mask(gt(y, zero()), y);
     let specular = pow(base, clamp(w, -128.0, 128.0));
-    (diffuse, _mm256_andnot_ps(ge(zero(), x), specular))
+    (diffuse, _mm256_andnot_ps(dark, specular))
 }
 
 #[target_feature(enable = "avx2")]
@@ -670,7 +670,12 @@ fn shade_lanes<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool>(
                 splat3(light.spot_direction),
             );
             let inside = lt(splat(light.cos_cutoff), s);
-            let spot = and_mask(inside, pow(abs(s), splat(light.spot_exponent)));
+            // All lanes outside the cone: the select gives +0 everywhere, skip the pow.
+            let spot = if _mm256_movemask_ps(inside) == 0 {
+                zero()
+            } else {
+                and_mask(inside, pow(abs(s), splat(light.spot_exponent)))
+            };
             att = Some(match att {
                 Some(distance) => mul(distance, spot),
                 None => spot,

@@ -4,6 +4,9 @@
 
 use glam::Mat4;
 
+#[cfg(target_arch = "x86_64")]
+mod simd;
+
 use super::clip::{ClippedPolygon, UserPlanes, outcode, user_outcode};
 use super::viewport::ViewportTransform;
 use super::{ClipVertex, ObjVertex, lighting};
@@ -60,15 +63,27 @@ pub(crate) fn run(
     scratch: &mut Scratch,
 ) -> u16 {
     let columns = model_view_projection(state).to_cols_array_2d();
+    #[cfg(target_arch = "x86_64")]
+    let vector = super::simd::avx2_fma();
+    #[cfg(not(target_arch = "x86_64"))]
+    let vector = false;
 
-    scratch.vertices.clear();
-    scratch.vertices.reserve(vertices.len());
-    for vertex in vertices {
-        scratch.vertices.push(ClipVertex {
-            clip: clip_position(&columns, vertex.position),
-            color: [[0.0; 4]; 2],
-            specular: [[0.0; 4]; 2],
-        });
+    if vector {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: the host has AVX2 and FMA.
+        unsafe {
+            simd::clip_positions(&columns, vertices, &mut scratch.vertices)
+        };
+    } else {
+        scratch.vertices.clear();
+        scratch.vertices.reserve(vertices.len());
+        for vertex in vertices {
+            scratch.vertices.push(ClipVertex {
+                clip: clip_position(&columns, vertex.position),
+                color: [[0.0; 4]; 2],
+                specular: [[0.0; 4]; 2],
+            });
+        }
     }
 
     if state.lighting.enabled {
@@ -81,7 +96,16 @@ pub(crate) fn run(
     }
 
     #[cfg(target_arch = "x86_64")]
-    let any = if super::simd::avx2_fma() {
+    let any = if vector && user_planes.1 == 0 {
+        let Scratch {
+            vertices: clip,
+            window,
+            outcodes,
+            ..
+        } = scratch;
+        // SAFETY: the host has AVX2 and FMA.
+        unsafe { simd::window(clip, viewport, outcodes, window) }
+    } else if vector {
         // SAFETY: the host has AVX2 and FMA.
         unsafe { window_fma(scratch, viewport, user_planes) }
     } else {
@@ -248,6 +272,99 @@ mod tests {
         for (a, b) in plain.1.iter().zip(&scratch.window) {
             let bits = |w: &WindowVertex| [w.x, w.y, w.z, w.inv_w].map(f32::to_bits);
             assert_eq!(bits(a), bits(b));
+        }
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn vector_positions_outcodes_and_window_give_the_scalar_bits() {
+        if !(std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("avx2"))
+        {
+            return;
+        }
+        let special = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e-40,
+            1e30,
+            f32::INFINITY,
+            f32::NAN,
+            -3.5,
+        ];
+        let mut x = 0x1357_9bdfu32;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            x
+        };
+        let value = |next: &mut dyn FnMut() -> u32| {
+            let v = next();
+            if v.is_multiple_of(9) {
+                special[(v >> 8) as usize % special.len()]
+            } else {
+                (v >> 8) as f32 / (1u32 << 24) as f32 * 6.0 - 3.0
+            }
+        };
+        let state = State::new(333, 77);
+        let viewport = ViewportTransform::new(&state.viewport, [0.0, 1.0], 77);
+        let planes = (super::super::clip::NO_PLANES, 0);
+        for round in 0..200 {
+            let columns: [[f32; 4]; 4] =
+                core::array::from_fn(|_| core::array::from_fn(|_| value(&mut next)));
+            let n = 1 + round % 41;
+            let vertices: Vec<ObjVertex> = (0..n)
+                .map(|_| ObjVertex {
+                    position: core::array::from_fn(|_| value(&mut next)),
+                    color: [0.0; 4],
+                    normal: [0.0; 3],
+                })
+                .collect();
+            let mut scalar = Scratch::default();
+            for v in &vertices {
+                scalar.vertices.push(ClipVertex {
+                    clip: clip_position(&columns, v.position),
+                    color: [[0.5; 4]; 2],
+                    specular: [[0.25; 4]; 2],
+                });
+            }
+            let mut vector = Scratch::default();
+            // SAFETY: AVX2 and FMA checked above.
+            unsafe { simd::clip_positions(&columns, &vertices, &mut vector.vertices) };
+            let clip_bits = |s: &Scratch| -> Vec<[u32; 4]> {
+                s.vertices
+                    .iter()
+                    .map(|v| v.clip.map(f32::to_bits))
+                    .collect()
+            };
+            assert_eq!(clip_bits(&scalar), clip_bits(&vector), "round {round}");
+
+            vector.vertices = scalar.vertices.clone();
+            let any_scalar = window_body(&mut scalar, &viewport, &planes);
+            let Scratch {
+                vertices: clip,
+                window,
+                outcodes,
+                ..
+            } = &mut vector;
+            // SAFETY: AVX2 and FMA checked above.
+            let any_vector = unsafe { simd::window(clip, &viewport, outcodes, window) };
+            assert_eq!(any_scalar, any_vector, "round {round}");
+            assert_eq!(scalar.outcodes, vector.outcodes, "round {round}");
+            let bits = |w: &WindowVertex| {
+                (
+                    [w.x, w.y, w.z, w.inv_w, w.fog].map(f32::to_bits),
+                    w.color,
+                    w.specular,
+                )
+            };
+            for (a, b) in scalar.window.iter().zip(&vector.window) {
+                assert_eq!(bits(a), bits(b), "round {round}");
+            }
+            assert_eq!(scalar.window.len(), vector.window.len());
         }
     }
 

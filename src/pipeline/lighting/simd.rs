@@ -189,21 +189,31 @@ fn ftz3(v: V3) -> V3 {
     [ftz(v[0]), ftz(v[1]), ftz(v[2])]
 }
 
+/// `ftz` of a square (never negative, as (-0)² = +0): a denormal becomes +0.
 #[target_feature(enable = "avx2")]
 #[inline]
-fn dot_self_ftz(v: V3) -> V {
-    let [x, y, z] = ftz3(v);
-    ftz(add(
-        ftz(add(ftz(mul(x, x)), ftz(mul(y, y)))),
-        ftz(mul(z, z)),
-    ))
+fn ftz_square(x: V) -> V {
+    _mm256_andnot_ps(lt(x, splat(f32::MIN_POSITIVE)), x)
+}
+
+/// The scalar `dot_self_ftz` of an already flushed `v`. Flushing `v` again changes nothing,
+/// and the flushes of the partial sums are left out: a sum of two flushed squares is zero,
+/// at least `MIN_POSITIVE`, inf or NaN, never denormal.
+#[target_feature(enable = "avx2")]
+#[inline]
+fn dot_self_flushed(v: V3) -> V {
+    let [x, y, z] = v;
+    add(
+        add(ftz_square(mul(x, x)), ftz_square(mul(y, y))),
+        ftz_square(mul(z, z)),
+    )
 }
 
 #[target_feature(enable = "avx2")]
 #[inline]
 fn normalize_gpu(v: V3) -> V3 {
     let v = ftz3(v);
-    scale3(v, rsq(dot_self_ftz(v)))
+    scale3(v, rsq(dot_self_flushed(v)))
 }
 
 /// The scalar `polynomial`: even and odd coefficients in two Horner chains in x².
@@ -652,7 +662,7 @@ fn shade_lanes<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool>(
             splat3(light.vp_or_position)
         } else {
             let v = ftz3(sub3(splat3(light.vp_or_position), eye));
-            let r = rsq(dot_self_ftz(v));
+            let r = rsq(dot_self_flushed(v));
             if light.distance_attenuation {
                 let d = div(one, r);
                 let k = light.attenuation;

@@ -1,0 +1,178 @@
+//! The vertex stage's position work for eight vertices at a time with AVX2 and FMA: the clip
+//! position (separate multiplies and adds, accumulated left to right as `clip_position`), the
+//! view-volume outcode (unordered compares, as `outcode`) and the viewport's fused transform
+//! (IEEE division, then one FMA per coordinate, as `window_fused`), so every lane gives the
+//! scalar loop's bits. The last partial chunk runs the scalar code.
+
+use std::arch::x86_64::*;
+
+use super::super::clip::outcode;
+use super::super::viewport::ViewportTransform;
+use super::{ClipVertex, ObjVertex, WindowVertex, clip_position};
+
+const LANES: usize = 8;
+
+type V = __m256;
+
+/// Four rows of eight lanes to eight quads and back (quads `j` and `j + 4` share a register).
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn transpose(a: [V; 4]) -> [V; 4] {
+    let t0 = _mm256_unpacklo_ps(a[0], a[1]);
+    let t1 = _mm256_unpackhi_ps(a[0], a[1]);
+    let t2 = _mm256_unpacklo_ps(a[2], a[3]);
+    let t3 = _mm256_unpackhi_ps(a[2], a[3]);
+    [
+        _mm256_shuffle_ps::<0x44>(t0, t2),
+        _mm256_shuffle_ps::<0xee>(t0, t2),
+        _mm256_shuffle_ps::<0x44>(t1, t3),
+        _mm256_shuffle_ps::<0xee>(t1, t3),
+    ]
+}
+
+/// Quad `lane` (0..8) of transposed rows.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn quad(rows: &[V; 4], lane: usize) -> [f32; 4] {
+    let v = rows[lane % 4];
+    let q = if lane < 4 {
+        _mm256_castps256_ps128(v)
+    } else {
+        _mm256_extractf128_ps::<1>(v)
+    };
+    let mut out = [0.0f32; 4];
+    // SAFETY: `out` holds four floats.
+    unsafe { _mm_storeu_ps(out.as_mut_ptr(), q) };
+    out
+}
+
+/// Eight quads (`get(j)` reads quad `j`) as four rows of eight lanes.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn rows(get: impl Fn(usize) -> [f32; 4]) -> [V; 4] {
+    // SAFETY: each quad is four floats.
+    let load = |j: usize| unsafe { _mm_loadu_ps(get(j).as_ptr()) };
+    transpose(core::array::from_fn(|j| {
+        _mm256_set_m128(load(j + 4), load(j))
+    }))
+}
+
+/// `clip_position` of every vertex into `out` (colours zero).
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn clip_positions(
+    columns: &[[f32; 4]; 4],
+    vertices: &[ObjVertex],
+    out: &mut Vec<ClipVertex>,
+) {
+    out.clear();
+    out.reserve(vertices.len());
+    let mut chunks = vertices.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        let [x, y, z, w] = rows(|j| chunk[j].position);
+        let row = |r: usize| {
+            let mut sum = _mm256_mul_ps(x, _mm256_set1_ps(columns[0][r]));
+            sum = _mm256_add_ps(sum, _mm256_mul_ps(y, _mm256_set1_ps(columns[1][r])));
+            sum = _mm256_add_ps(sum, _mm256_mul_ps(z, _mm256_set1_ps(columns[2][r])));
+            _mm256_add_ps(sum, _mm256_mul_ps(w, _mm256_set1_ps(columns[3][r])))
+        };
+        let clip = transpose([row(0), row(1), row(2), row(3)]);
+        for lane in 0..LANES {
+            out.push(ClipVertex {
+                clip: quad(&clip, lane),
+                color: [[0.0; 4]; 2],
+                specular: [[0.0; 4]; 2],
+            });
+        }
+    }
+    for vertex in chunks.remainder() {
+        out.push(ClipVertex {
+            clip: clip_position(columns, vertex.position),
+            color: [[0.0; 4]; 2],
+            specular: [[0.0; 4]; 2],
+        });
+    }
+}
+
+/// `!(lhs <= rhs)`: true when either is NaN.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn outside(lhs: V, rhs: V, bit: i32) -> __m256i {
+    let m = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_NLE_UQ>(lhs, rhs));
+    _mm256_and_si256(m, _mm256_set1_epi32(bit))
+}
+
+/// Outcodes (view volume only: no user planes) and window positions of `vertices`; returns
+/// the OR of the outcodes.
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn window(
+    vertices: &[ClipVertex],
+    viewport: &ViewportTransform,
+    outcodes: &mut Vec<u16>,
+    window: &mut Vec<WindowVertex>,
+) -> u16 {
+    outcodes.clear();
+    outcodes.reserve(vertices.len());
+    window.clear();
+    window.reserve(vertices.len());
+    let zero = _mm256_setzero_ps();
+    let one = _mm256_set1_ps(1.0);
+    let mut any = _mm256_setzero_si256();
+    let mut chunks = vertices.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        let [x, y, z, w] = rows(|j| chunk[j].clip);
+        let code = _mm256_or_si256(
+            _mm256_or_si256(
+                _mm256_or_si256(outside(x, w, 1), outside(zero, _mm256_add_ps(x, w), 2)),
+                _mm256_or_si256(outside(y, w, 4), outside(zero, _mm256_add_ps(y, w), 8)),
+            ),
+            _mm256_or_si256(outside(zero, _mm256_add_ps(z, w), 16), outside(z, w, 32)),
+        );
+        any = _mm256_or_si256(any, code);
+        let mut codes = [0i32; LANES];
+        // SAFETY: `codes` holds eight i32.
+        unsafe { _mm256_storeu_si256(codes.as_mut_ptr() as *mut __m256i, code) };
+        outcodes.extend(codes.iter().map(|&c| c as u16));
+
+        let inv_w = _mm256_div_ps(one, w);
+        let coordinate = |c: V, k: usize| {
+            _mm256_fmadd_ps(
+                _mm256_mul_ps(c, inv_w),
+                _mm256_set1_ps(viewport.scale[k]),
+                _mm256_set1_ps(viewport.translate[k]),
+            )
+        };
+        let positions = transpose([coordinate(x, 0), coordinate(y, 1), coordinate(z, 2), inv_w]);
+        for (lane, vertex) in chunk.iter().enumerate() {
+            let [x, y, z, inv_w] = quad(&positions, lane);
+            window.push(WindowVertex {
+                x,
+                y,
+                z,
+                inv_w,
+                color: vertex.color,
+                specular: vertex.specular,
+                fog: 0.0,
+            });
+        }
+    }
+    let mut codes = [0i32; LANES];
+    // SAFETY: `codes` holds eight i32.
+    unsafe { _mm256_storeu_si256(codes.as_mut_ptr() as *mut __m256i, any) };
+    let mut any = codes.iter().fold(0u16, |a, &c| a | c as u16);
+    for vertex in chunks.remainder() {
+        let code = outcode(vertex.clip);
+        any |= code;
+        outcodes.push(code);
+        let [x, y, z, inv_w] = viewport.window_fused(vertex.clip);
+        window.push(WindowVertex {
+            x,
+            y,
+            z,
+            inv_w,
+            color: vertex.color,
+            specular: vertex.specular,
+            fog: 0.0,
+        });
+    }
+    any
+}

@@ -326,27 +326,33 @@ struct LaneFace {
 }
 
 impl LaneFace {
+    /// `terms` broadcast (every slot, so nothing needs clearing first).
     #[target_feature(enable = "avx2")]
     #[inline]
-    fn broadcast(terms: &FaceTerms, active: &[u8]) -> LaneFace {
-        let z = [zero(); 3];
-        let mut products = [[z; 3]; MAX_LIGHTS];
+    fn new(terms: &FaceTerms) -> LaneFace {
+        LaneFace {
+            products: core::array::from_fn(|i| {
+                core::array::from_fn(|k| splat3(terms.products[i][k]))
+            }),
+            scene: core::array::from_fn(|c| splat(terms.scene[c])),
+            shininess: splat(terms.shininess),
+        }
+    }
+
+    /// Broadcast `terms` in place (the active lights' products only).
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn set(&mut self, terms: &FaceTerms, active: &[u8]) {
         for &i in active {
             let i = i as usize;
-            for (lanes, product) in products[i].iter_mut().zip(&terms.products[i]) {
+            for (lanes, product) in self.products[i].iter_mut().zip(&terms.products[i]) {
                 *lanes = splat3(*product);
             }
         }
-        LaneFace {
-            products,
-            scene: [
-                splat(terms.scene[0]),
-                splat(terms.scene[1]),
-                splat(terms.scene[2]),
-                splat(terms.scene[3]),
-            ],
-            shininess: splat(terms.shininess),
+        for (lanes, &c) in self.scene.iter_mut().zip(&terms.scene) {
+            *lanes = splat(c);
         }
+        self.shininess = splat(terms.shininess);
     }
 }
 
@@ -401,11 +407,12 @@ fn run<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool>(
     let needs_eye = !DIRECTIONAL_INFINITE && plan.needs_eye_position;
     let any_color = color_mask != [0, 0];
     let mut materials = p.materials;
+    let sides = if TWO_SIDE { 2 } else { 1 };
+    let mut faces = [LaneFace::new(&p.faces[0]), LaneFace::new(&p.faces[1])];
     let mut next_change = 0usize;
     let mut start = 0usize;
     while start < n {
         // A run of vertices with the same glMaterial state (the whole batch without changes).
-        let mut terms = p.faces;
         let mut end = n;
         if varying {
             while next_change < changes.len() && changes[next_change].vertex as usize <= start {
@@ -418,15 +425,13 @@ fn run<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool>(
             if next_change < changes.len() {
                 end = (changes[next_change].vertex as usize).min(n);
             }
-            terms[0] = face_terms(&materials[0], p.model_ambient, &p.lights, enabled);
-            if TWO_SIDE {
-                terms[1] = face_terms(&materials[1], p.model_ambient, &p.lights, enabled);
+            for (face, material) in faces.iter_mut().zip(&materials).take(sides) {
+                face.set(
+                    &face_terms(material, p.model_ambient, &p.lights, enabled),
+                    active,
+                );
             }
         }
-        let mut faces = [
-            LaneFace::broadcast(&terms[0], active),
-            LaneFace::broadcast(&terms[1], active),
-        ];
         let mut chunk = start;
         while chunk < end {
             let count = (end - chunk).min(LANES);

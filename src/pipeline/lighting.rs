@@ -8,6 +8,8 @@
 //! Mesa precomputes its state parameters on the CPU. The per-vertex loop is monomorphised for
 //! the common "directional lights, infinite viewer" case and runs only over the lights that
 //! can contribute; [`light_vertices_general`] evaluates everything and serves as the check.
+//! On an AVX2 host `light_vertices` runs that specialised loop eight vertices at a time
+//! (`simd`, the same operations per lane); the scalar `shade` stays the reference for it.
 
 #[cfg(target_arch = "x86_64")]
 mod simd;

@@ -1,6 +1,7 @@
 //! The vertex stage, run once per batch over all vertices: object position to clip space with
 //! the premultiplied projection × modelview, colours lit or clamped, then each vertex's
-//! outcode and window position. Plain loops over flat arrays so they can be vectorised later.
+//! outcode and window position. Plain loops over flat arrays; on an AVX2+FMA host the position,
+//! outcode and window loops run eight vertices at a time (`simd`, the same bits).
 
 use glam::Mat4;
 

@@ -1,7 +1,7 @@
 # fixedgl for C users: build, test, report, install.
 #   make                    release build: target/release/libfixedgl.so
 #   make test               every test (installs OSMesa for the comparisons when missing)
-#   make report             renders the scene corpus on fixedgl and OSMesa: report/
+#   make report             renders the scene corpus on fixedgl and OSMesa, and the shading study: report/
 #   make headers            regenerates include/GL/*.h from the Rust sources
 #   make install PREFIX=DIR library (also as libOSMesa), headers and pkg-config files under DIR
 #   make sanitize           C API tests and a few scenes under valgrind memcheck and ASan+UBSan
@@ -41,6 +41,7 @@ test: deps
 # Also refreshes docs/ (summary and plot) and the summary block of README.md.
 report: deps all
 	$(CARGO) run --release --bin fixedgl-report -- --out report --publish docs --readme README.md
+	$(CARGO) run --release --bin fixedgl-report -- shading --out report --publish docs --readme README.md
 
 headers:
 	FIXEDGL_UPDATE_HEADERS=1 $(CARGO) build --release

@@ -7,12 +7,15 @@
 //! `-lOSMesa`, and against `include/` with `-lfixedgl`), run under Mesa llvmpipe (the
 //! reference), Mesa softpipe (the yardstick), fixedgl linked and fixedgl through
 //! `LD_PRELOAD`, and compared. See `c_tests/scene.h` for the scene protocol.
+//!
+//! `fixedgl-report shading ...` runs the shading study instead (see `study.rs`).
 
 mod metrics;
 mod plot;
 mod report;
 mod runner;
 mod scenes;
+mod study;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -624,6 +627,9 @@ fn fmt_pct(m: &Option<metrics::Metrics>) -> String {
 }
 
 fn main() -> ExitCode {
+    if std::env::args().nth(1).as_deref() == Some("shading") {
+        return study::main(std::env::args().skip(2));
+    }
     let args = match parse_args() {
         Ok(a) => a,
         Err(e) => {

@@ -26,21 +26,6 @@ use crate::reference::lighting::{
 };
 use crate::reference::raycast::{Camera, Caster, Object, Scene, Shape};
 use crate::state::display_list::Command;
-
-/// glShadeModel mode of per-pixel shading (GL_WIN_phong_shading).
-pub const PHONG_WIN: GLenum = 0x80EA;
-/// glLightModeli pname selecting the specular model (GL_FIXEDGL_torrance_sparrow).
-pub const SPECULAR_MODEL: GLenum = 0xF1D0;
-pub const BLINN_PHONG: GLenum = 0xF1D1;
-pub const TORRANCE_SPARROW: GLenum = 0xF1D2;
-/// glMaterialf pnames of the Torrance-Sparrow material.
-pub const ROUGHNESS: GLenum = 0xF1D3;
-pub const FRESNEL_F0: GLenum = 0xF1D4;
-/// glLightModeli pname selecting the Fresnel factor.
-pub const FRESNEL_MODEL: GLenum = 0xF1D5;
-pub const FRESNEL_SCHLICK: GLenum = 0xF1D6;
-pub const FRESNEL_EXACT: GLenum = 0xF1D7;
-
 use crate::types::GLenum;
 
 /// The three shading models of the paper's section 6.
@@ -59,7 +44,7 @@ impl Shading {
         match self {
             Shading::Flat => GL_FLAT,
             Shading::Gouraud => GL_SMOOTH,
-            Shading::Phong => PHONG_WIN,
+            Shading::Phong => GL_PHONG_WIN,
         }
     }
 
@@ -335,15 +320,15 @@ impl StudyScene {
         ));
         if let SpecularModel::TorranceSparrow { fresnel } = model.specular_model {
             let fresnel = match fresnel {
-                Fresnel::Schlick => FRESNEL_SCHLICK,
-                Fresnel::Exact => FRESNEL_EXACT,
+                Fresnel::Schlick => GL_FIXEDGL_FRESNEL_SCHLICK,
+                Fresnel::Exact => GL_FIXEDGL_FRESNEL_EXACT,
             };
             gl.call(Command::LightModelInt(
-                SPECULAR_MODEL,
-                [TORRANCE_SPARROW as i32, 0, 0, 0],
+                GL_FIXEDGL_SPECULAR_MODEL,
+                [GL_FIXEDGL_TORRANCE_SPARROW as i32, 0, 0, 0],
             ));
             gl.call(Command::LightModelInt(
-                FRESNEL_MODEL,
+                GL_FIXEDGL_FRESNEL_MODEL,
                 [fresnel as i32, 0, 0, 0],
             ));
         }
@@ -382,8 +367,16 @@ impl StudyScene {
         let scalar = |x: f64| [x as f32, 0.0, 0.0, 0.0];
         gl.call(Command::Material(face, GL_SHININESS, scalar(m.shininess)));
         if matches!(model.specular_model, SpecularModel::TorranceSparrow { .. }) {
-            gl.call(Command::Material(face, ROUGHNESS, scalar(m.roughness)));
-            gl.call(Command::Material(face, FRESNEL_F0, scalar(m.fresnel_f0)));
+            gl.call(Command::Material(
+                face,
+                GL_FIXEDGL_ROUGHNESS,
+                scalar(m.roughness),
+            ));
+            gl.call(Command::Material(
+                face,
+                GL_FIXEDGL_FRESNEL_F0,
+                scalar(m.fresnel_f0),
+            ));
         }
         gl.ctx
     }

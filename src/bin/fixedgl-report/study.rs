@@ -5,7 +5,7 @@
 //! and side-by-side figures (like the paper's figures 4 to 11).
 //!
 //! Usage: `fixedgl-report shading --out DIR [--publish DIR] [--readme FILE] [--size N]
-//! [--frames N]`. Writes DIR/shading/{shading.md, shading.tsv, *.png}; with --publish, also
+//! [--frames N] [--rounds N]`. Writes DIR/shading/{shading.md, shading.tsv, *.png}; with --publish, also
 //! DIR/shading.md and the PNGs; with --readme, the block between `<!-- shading:begin -->` and
 //! `<!-- shading:end -->`.
 
@@ -23,13 +23,17 @@ use image::{Rgb, RgbImage};
 use crate::plot;
 
 const USAGE: &str = "usage: fixedgl-report shading --out DIR [--publish DIR] [--readme FILE] [--size N] [--frames N]
+                               [--rounds N]
   --out DIR       output directory (writes DIR/shading/)
   --publish DIR   also write DIR/shading.md and its PNGs
   --readme FILE   replace the block between <!-- shading:begin --> and <!-- shading:end --> in FILE
   --size N        image size in pixels (default 192)
-  --frames N      frames per measurement, the first one untimed (default 4)";
+  --frames N      frames per measurement, the first one untimed (default 6)
+  --rounds N      measurements per image, alternating the shading models; the fastest counts
+                  (default 3)";
 
 struct Args {
+    rounds: usize,
     out: PathBuf,
     publish: Option<PathBuf>,
     readme: Option<PathBuf>,
@@ -40,7 +44,7 @@ struct Args {
 fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
     let mut it = args;
     let (mut out, mut publish, mut readme) = (None, None, None);
-    let (mut size, mut frames) = (192, 4);
+    let (mut size, mut frames, mut rounds) = (192, 6, 3);
     while let Some(arg) = it.next() {
         let mut value = || it.next().ok_or(format!("{arg} needs a value"));
         match arg.as_str() {
@@ -49,6 +53,7 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
             "--readme" => readme = Some(PathBuf::from(value()?)),
             "--size" => size = value()?.parse().map_err(|_| "bad --size".to_string())?,
             "--frames" => frames = value()?.parse().map_err(|_| "bad --frames".to_string())?,
+            "--rounds" => rounds = value()?.parse().map_err(|_| "bad --rounds".to_string())?,
             "-h" | "--help" => return Err(String::new()),
             other => return Err(format!("unknown argument '{other}'")),
         }
@@ -56,10 +61,11 @@ fn parse_args(args: impl Iterator<Item = String>) -> Result<Args, String> {
     if readme.is_some() && publish.is_none() {
         return Err("--readme needs --publish DIR".to_string());
     }
-    if !(16..=1024).contains(&size) || frames == 0 {
-        return Err("--size must be 16..1024 and --frames at least 1".to_string());
+    if !(16..=1024).contains(&size) || frames == 0 || rounds == 0 {
+        return Err("--size must be 16..1024, --frames and --rounds at least 1".to_string());
     }
     Ok(Args {
+        rounds,
         out: out.ok_or("--out DIR is required")?,
         publish,
         readme,
@@ -115,10 +121,21 @@ pub fn main(args: impl Iterator<Item = String>) -> ExitCode {
             let mut panels: Vec<(usize, Vec<Rendered>)> = Vec::new();
             for segments in SEGMENTS {
                 let mesh = scene.surface.tessellate(segments);
-                let mut images = Vec::new();
-                for shading in Shading::ALL {
-                    let rendered = scene.render(&mesh, shading, args.frames);
-                    let errors = study::compare(&reference, &rendered, 0);
+                // Rounds alternate the shading models so that a slow spell of the shared
+                // machine does not land on one of them; the fastest round's median counts.
+                let mut images: Vec<Rendered> = Vec::new();
+                for round in 0..args.rounds {
+                    for (k, shading) in Shading::ALL.into_iter().enumerate() {
+                        let rendered = scene.render(&mesh, shading, args.frames);
+                        if round == 0 {
+                            images.push(rendered);
+                        } else if rendered.ms_per_frame < images[k].ms_per_frame {
+                            images[k].ms_per_frame = rendered.ms_per_frame;
+                        }
+                    }
+                }
+                for (shading, rendered) in Shading::ALL.into_iter().zip(&images) {
+                    let errors = study::compare(&reference, rendered, 0);
                     let row = Row {
                         scene: scene.name.clone(),
                         specular: study::specular_name(model),
@@ -144,7 +161,6 @@ pub fn main(args: impl Iterator<Item = String>) -> ExitCode {
                         if row.gl_error { "  GL ERROR" } else { "" }
                     );
                     rows.push(row);
-                    images.push(rendered);
                 }
                 if FIGURE_SEGMENTS.contains(&segments) {
                     panels.push((segments, images));
@@ -286,16 +302,21 @@ fn document(
 4 to 11) at {0}x{0} pixels, each surface tessellated with its vertices on the true surface and exact \
 normals, drawn by fixedgl with glShadeModel GL_FLAT, GL_SMOOTH and GL_PHONG_WIN, with the GL \
 Blinn-Phong specular term and with Torrance-Sparrow (GL_FIXEDGL_torrance_sparrow; roughness 0.25, F0 \
-0.25, Schlick's Fresnel). {1} frames per measurement, the first untimed.\n\n{DEFINITIONS}\n",
-        args.size, args.frames
+0.25, Schlick's Fresnel). Times: the median of {1} frames after an untimed one, the fastest of {2} \
+rounds that alternate the shading models.\n\n{DEFINITIONS}\n",
+        args.size,
+        if args.frames > 1 { args.frames - 1 } else { 1 },
+        args.rounds
     );
     let _ = writeln!(s, "![highlight error against time per frame]({plot_png})\n");
     let _ = writeln!(
         s,
         "The plot: one panel per scene and specular model; x is the time per frame (ms, log), y the \
-mean error in the highlight region (LSB, log; 0 is drawn in the bottom band); one curve per shading \
+mean error in the highlight region (LSB, log from 0.001; 0 is drawn in the bottom band); one curve per shading \
 model, its points the tessellations 8 to 256 segments (labelled at the ends).\n"
     );
+    s.push_str(&needed_segments(rows));
+    s.push('\n');
     s.push_str("## Figures\n\n");
     let _ = writeln!(
         s,
@@ -337,10 +358,10 @@ reference (x{DIFF_GAIN}), at {} and {} segments (one row each).\n",
 /// The README block: the highlight error of each shading model at a few tessellations, the time at
 /// 64 segments, and the plot.
 fn readme_block(rows: &[Row], publish: &Path, plot_png: &str) -> String {
-    let mut s = String::from(
+    let doc = format!("{}/shading.md", publish.display());
+    let mut s = format!(
         "Highlight-region mean error (LSB) against the exact ray-cast reference, by segments, and \
-the time per frame at 64 segments (full table, definitions and figures: \
-[docs/shading.md](docs/shading.md)):\n\n",
+the time per frame at 64 segments (full table, definitions and figures: [{doc}]({doc})):\n\n"
     );
     s.push_str("| scene | specular | shading | 8 | 16 | 32 | 64 | 128 | 256 | ms @64 |\n");
     s.push_str("|---|---|---|---|---|---|---|---|---|---|\n");
@@ -379,11 +400,48 @@ the time per frame at 64 segments (full table, definitions and figures: \
         );
         s.push_str(&line);
     }
+    s.push_str(&needed_segments(rows));
     let _ = writeln!(
         s,
         "\n![shading error against time]({}/{plot_png})",
         publish.display()
     );
+    s
+}
+
+/// The fewest segments at which each shading model brings the highlight mean error below 1 LSB,
+/// and the time per frame it takes there, per scene and specular model.
+fn needed_segments(rows: &[Row]) -> String {
+    let mut s = String::from(
+        "\nSegments (and ms per frame) each model needs for a highlight mean error below 1 LSB:\n\n",
+    );
+    let mut keys: Vec<(&str, &str)> = Vec::new();
+    for r in rows {
+        if !keys.contains(&(r.scene.as_str(), r.specular)) {
+            keys.push((r.scene.as_str(), r.specular));
+        }
+    }
+    for (scene, specular) in keys {
+        let mut parts = Vec::new();
+        for shading in Shading::ALL {
+            let first = rows.iter().find(|r| {
+                r.scene == scene
+                    && r.specular == specular
+                    && r.shading == shading
+                    && r.errors.highlight_pixels > 0
+                    && r.errors.highlight_mean < 1.0
+            });
+            parts.push(match first {
+                Some(r) => format!("{} {} ({:.2} ms)", shading.name(), r.segments, r.ms),
+                None => format!(
+                    "{} more than {}",
+                    shading.name(),
+                    SEGMENTS[SEGMENTS.len() - 1]
+                ),
+            });
+        }
+        let _ = writeln!(s, "* {scene} ({specular}): {}.", parts.join(", "));
+    }
     s
 }
 
@@ -509,7 +567,7 @@ fn error_plot(rows: &[Row]) -> RgbImage {
         .max(1e-3);
     let hi = times.iter().copied().fold(0.0, f64::max).max(lo * 10.0);
     let (xe0, xe1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
-    let (ye0, ye1) = (-2i32, 3i32);
+    let (ye0, ye1) = (-3i32, 3i32);
     for (index, (scene, specular)) in panels.iter().enumerate() {
         let ox = (index as i32 % columns) * pw;
         let oy = legend + (index as i32 / columns) * ph;

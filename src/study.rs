@@ -439,7 +439,8 @@ impl StudyScene {
             width: fb.width,
             height: fb.height,
             pixels,
-            ms_per_frame: times[times.len() / 2],
+            ms_per_frame: times[0],
+            ms_median: times[times.len() / 2],
             error: gl.ctx.take_error(),
         }
     }
@@ -469,8 +470,11 @@ pub struct Rendered {
     pub height: usize,
     /// RGBA8, rows bottom-first.
     pub pixels: Vec<[u8; 4]>,
-    /// The median time of one frame (clear, draw, finish), in milliseconds.
+    /// The fastest timed frame (clear, draw, finish), in milliseconds: on a shared machine the
+    /// least disturbed measurement of a deterministic workload.
     pub ms_per_frame: f64,
+    /// The median timed frame, in milliseconds.
+    pub ms_median: f64,
     /// The first GL error the drawing raised.
     pub error: Option<GlError>,
 }

@@ -29,7 +29,7 @@ const USAGE: &str = "usage: fixedgl-report shading --out DIR [--publish DIR] [--
   --readme FILE   replace the block between <!-- shading:begin --> and <!-- shading:end --> in FILE
   --size N        image size in pixels (default 192)
   --frames N      frames per measurement, the first one untimed (default 6)
-  --rounds N      measurements per image, alternating the shading models; the fastest counts
+  --rounds N      measurements per image, alternating the shading models; the fastest frame counts
                   (default 3)";
 
 struct Args {
@@ -81,7 +81,9 @@ struct Row {
     shading: Shading,
     segments: usize,
     vertices: usize,
+    /// The fastest frame, and the median frame of its round.
     ms: f64,
+    ms_median: f64,
     errors: Errors,
     gl_error: bool,
 }
@@ -122,7 +124,7 @@ pub fn main(args: impl Iterator<Item = String>) -> ExitCode {
             for segments in SEGMENTS {
                 let mesh = scene.surface.tessellate(segments);
                 // Rounds alternate the shading models so that a slow spell of the shared
-                // machine does not land on one of them; the fastest round's median counts.
+                // machine does not land on one of them; the fastest frame of all rounds counts.
                 let mut images: Vec<Rendered> = Vec::new();
                 for round in 0..args.rounds {
                     for (k, shading) in Shading::ALL.into_iter().enumerate() {
@@ -131,6 +133,7 @@ pub fn main(args: impl Iterator<Item = String>) -> ExitCode {
                             images.push(rendered);
                         } else if rendered.ms_per_frame < images[k].ms_per_frame {
                             images[k].ms_per_frame = rendered.ms_per_frame;
+                            images[k].ms_median = rendered.ms_median;
                         }
                     }
                 }
@@ -143,6 +146,7 @@ pub fn main(args: impl Iterator<Item = String>) -> ExitCode {
                         segments,
                         vertices: mesh.vertex_count(),
                         ms: rendered.ms_per_frame,
+                        ms_median: rendered.ms_median,
                         errors,
                         gl_error: rendered.error.is_some(),
                     };
@@ -175,12 +179,23 @@ pub fn main(args: impl Iterator<Item = String>) -> ExitCode {
             figures.push((scene.name.clone(), study::specular_name(model), png));
         }
     }
+    let shininess_png = "shading_shininess.png";
+    let (image, shininess) = shininess_figure(args.size);
+    if let Err(e) = image.save(dir.join(shininess_png)) {
+        eprintln!("fixedgl-report shading: cannot write {shininess_png}: {e}");
+        return ExitCode::from(2);
+    }
+    figures.push((
+        "shininess".to_string(),
+        "Blinn-Phong",
+        shininess_png.to_string(),
+    ));
     let plot_png = "shading_error_vs_time.png";
     if let Err(e) = error_plot(&rows).save(dir.join(plot_png)) {
         eprintln!("fixedgl-report shading: cannot write {plot_png}: {e}");
         return ExitCode::from(2);
     }
-    let markdown = document(&rows, &figures, plot_png, &args);
+    let markdown = document(&rows, &figures, &shininess, plot_png, &args);
     let mut failed = write(&dir.join("shading.md"), &markdown);
     failed |= write(&dir.join("shading.tsv"), &tsv(&rows));
     if let Some(publish) = &args.publish {
@@ -256,19 +271,20 @@ fn splice(readme: &str, block: &str) -> Option<String> {
 
 fn tsv(rows: &[Row]) -> String {
     let mut s = String::from(
-        "scene\tspecular\tshading\tsegments\tvertices\tms_per_frame\tmean_lsb\tmax_lsb\tgt1_pct\thighlight_pixels\thighlight_mean_lsb\thighlight_max_lsb\tcoverage_mismatch\n",
+        "scene\tspecular\tshading\tsegments\tvertices\tms_fastest\tms_median\tmean_lsb\tmax_lsb\tgt1_pct\thighlight_pixels\thighlight_mean_lsb\thighlight_max_lsb\tcoverage_mismatch\n",
     );
     for r in rows {
         let e = &r.errors;
         let _ = writeln!(
             s,
-            "{}\t{}\t{}\t{}\t{}\t{:.4}\t{:.4}\t{}\t{:.4}\t{}\t{:.4}\t{}\t{}",
+            "{}\t{}\t{}\t{}\t{}\t{:.4}\t{:.4}\t{:.4}\t{}\t{:.4}\t{}\t{:.4}\t{}\t{}",
             r.scene,
             r.specular,
             r.shading.name(),
             r.segments,
             r.vertices,
             r.ms,
+            r.ms_median,
             e.mean,
             e.max,
             100.0 * e.off_by_more_than_1,
@@ -285,12 +301,14 @@ const DEFINITIONS: &str = "Errors are in 8-bit steps (LSB): per pixel, the large
 reference (the surface ray-cast and lit in f64 at every pixel centre), over the pixels both images cover \
 (\"edge px\" counts the pixels only one covers: the polygonal silhouette against the true one). \
 \">1 LSB\" is the share of covered pixels more than 1 LSB off. The highlight region is where the \
-reference's specular contribution exceeds 0.1 (about 26 LSB). Times are the median of the timed \
-frames (clear, draw, glFinish) on one core of a shared machine: compare them within a run.";
+reference's specular contribution exceeds 0.1 (about 26 LSB). Times are the fastest timed frame \
+(clear, draw, glFinish; the least disturbed measurement on a machine shared with other jobs): \
+compare them within a run.";
 
 fn document(
     rows: &[Row],
     figures: &[(String, &'static str, String)],
+    shininess: &[(f64, Errors)],
     plot_png: &str,
     args: &Args,
 ) -> String {
@@ -302,7 +320,7 @@ fn document(
 4 to 11) at {0}x{0} pixels, each surface tessellated with its vertices on the true surface and exact \
 normals, drawn by fixedgl with glShadeModel GL_FLAT, GL_SMOOTH and GL_PHONG_WIN, with the GL \
 Blinn-Phong specular term and with Torrance-Sparrow (GL_FIXEDGL_torrance_sparrow; roughness 0.25, F0 \
-0.25, Schlick's Fresnel). Times: the median of {1} frames after an untimed one, the fastest of {2} \
+0.25, Schlick's Fresnel). Times: the fastest of {1} frames after an untimed one, in each of {2} \
 rounds that alternate the shading models.\n\n{DEFINITIONS}\n",
         args.size,
         if args.frames > 1 { args.frames - 1 } else { 1 },
@@ -316,7 +334,6 @@ mean error in the highlight region (LSB, log from 0.001; 0 is drawn in the botto
 model, its points the tessellations 8 to 256 segments (labelled at the ends).\n"
     );
     s.push_str(&needed_segments(rows));
-    s.push('\n');
     s.push_str("## Figures\n\n");
     let _ = writeln!(
         s,
@@ -325,6 +342,23 @@ reference (x{DIFF_GAIN}), at {} and {} segments (one row each).\n",
         FIGURE_SEGMENTS[0], FIGURE_SEGMENTS[1]
     );
     for (scene, specular, png) in figures {
+        if scene == "shininess" {
+            let _ = writeln!(
+                s,
+                "### Low and high shininess (the paper's figures 4 and 5)\n\nThe sphere with \
+Phong shading at {SHININESS_SEGMENTS} segments, reference and fixedgl side by side for shininess \
+{}:\n\n![shininess]({png})\n",
+                shininess
+                    .iter()
+                    .map(|(e, errors)| format!(
+                        "{e} (highlight mean error {:.2} LSB, max {})",
+                        errors.highlight_mean, errors.highlight_max
+                    ))
+                    .collect::<Vec<_>>()
+                    .join(" and ")
+            );
+            continue;
+        }
         let _ = writeln!(s, "### {scene} ({specular})\n\n![{scene}]({png})\n");
     }
     s.push_str("## All measurements\n\n");
@@ -517,6 +551,57 @@ fn figure(
         }
     }
     canvas
+}
+
+/// The tessellation of the shininess figure.
+const SHININESS_SEGMENTS: usize = 64;
+
+/// The paper's figures 4 and 5: the sphere at a low and a high shininess, reference and Phong.
+fn shininess_figure(size: usize) -> (RgbImage, Vec<(f64, Errors)>) {
+    let base = study::paper_scenes(
+        size,
+        fixedgl::reference::lighting::SpecularModel::BlinnPhong,
+    )
+    .into_iter()
+    .next()
+    .expect("the sphere scene");
+    let exponents = [5.0, 100.0];
+    let gap = 4u32;
+    let label = 16u32;
+    let w = size as u32;
+    let mut canvas = RgbImage::from_pixel(
+        4 * (w + gap) + gap,
+        w + label + 2 * gap,
+        Rgb([255, 255, 255]),
+    );
+    let mut errors = Vec::new();
+    for (k, &exponent) in exponents.iter().enumerate() {
+        let mut scene = base.clone();
+        scene.material.shininess = exponent;
+        let reference = scene.reference();
+        let mesh = scene.surface.tessellate(SHININESS_SEGMENTS);
+        let phong = scene.render(&mesh, Shading::Phong, 1);
+        errors.push((exponent, study::compare(&reference, &phong, 0)));
+        for (c, (title, pixels)) in [
+            (format!("REFERENCE S={exponent}"), &reference.pixels),
+            (format!("PHONG S={exponent}"), &phong.pixels),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let x = gap + (2 * k as u32 + c as u32) * (w + gap);
+            plot::text(
+                &mut canvas,
+                x as i32,
+                gap as i32 + 2,
+                &title,
+                2,
+                Rgb([0, 0, 0]),
+            );
+            blit(&mut canvas, x, gap + label, size, size, |i| rgb(pixels[i]));
+        }
+    }
+    (canvas, errors)
 }
 
 const PLOT_COLORS: [Rgb<u8>; 3] = [Rgb([200, 40, 40]), Rgb([40, 90, 210]), Rgb([20, 150, 60])];

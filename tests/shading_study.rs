@@ -114,12 +114,20 @@ fn coarse_sphere_phong_highlight_converges() {
     let reference = scene.reference();
     let mut curve = Vec::new();
     for segments in [8, 16, 32, 64, 128] {
-        let rendered = scene.render(&scene.surface.tessellate(segments), Shading::Phong, 1);
+        let mesh = scene.surface.tessellate(segments);
+        let rendered = scene.render(&mesh, Shading::Phong, 1);
         assert_eq!(rendered.error, None);
         let e = study::compare(&reference, &rendered, 0);
         println!("sphere Phong {segments:>3} segments: {}", describe(&e));
         assert!(e.highlight_pixels > 50);
         curve.push((segments, e.highlight_mean, e.highlight_max));
+        // The paper's point: on the same tessellation Gouraud's highlight is further off.
+        let gouraud = study::compare(&reference, &scene.render(&mesh, Shading::Gouraud, 1), 0);
+        println!(
+            "       Gouraud {segments:>3} segments: {}",
+            describe(&gouraud)
+        );
+        assert!(gouraud.highlight_mean > 2.0 * e.highlight_mean);
     }
     println!("highlight mean/max error (LSB) by segments: {curve:?}");
     for pair in curve.windows(2) {

@@ -42,7 +42,8 @@ const USAGE: &str =
   --timeout SECS   kill a build or run after SECS seconds (default 60)
   --publish DIR    also write DIR/report.md (summary and compact table) and DIR/error_vs_time.png
   --readme FILE    replace the block between <!-- report:begin --> and <!-- report:end --> in FILE
-                   with the summary, the table and the plot (from --publish DIR)";
+                   with the summary, the table and the plot (from --publish DIR)
+       fixedgl-report shading --help   the shading study (flat, Gouraud, Phong against the exact reference)";
 
 struct Args {
     out: PathBuf,

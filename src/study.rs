@@ -22,7 +22,7 @@ use crate::Context;
 use crate::context::GlError;
 use crate::enums::*;
 use crate::reference::lighting::{
-    Face, Fresnel, Lighting, Material, Rgba, SpecularModel, SurfacePoint, clamp_unit, unorm8x4,
+    Fresnel, Lighting, Material, Rgba, SpecularModel, SurfacePoint, clamp_unit, unorm8x4,
 };
 use crate::reference::raycast::{Camera, Caster, Object, Scene, Shape};
 use crate::state::display_list::Command;
@@ -539,15 +539,6 @@ pub fn compare(reference: &ReferenceImage, rendered: &Rendered, background_alpha
         e.highlight_mean = highlight_sum as f64 / e.highlight_pixels as f64;
     }
     e
-}
-
-/// A front-facing surface point (for evaluating the reference at chosen points).
-pub fn front_point(position: DVec3, normal: DVec3) -> SurfacePoint {
-    SurfacePoint {
-        position,
-        normal,
-        face: Face::Front,
-    }
 }
 
 /// The segment counts of the study.

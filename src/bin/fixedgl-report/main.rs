@@ -8,6 +8,8 @@
 //! `-lOSMesa`, and against `include/` with `-lfixedgl`), run under Mesa llvmpipe (the
 //! reference), Mesa softpipe (the yardstick), fixedgl linked and fixedgl through
 //! `LD_PRELOAD`, and compared. See `c_tests/scene.h` for the scene protocol.
+//!
+//! `fixedgl-report shading ...` runs the shading study instead (see `study.rs`).
 
 mod bench;
 mod curves;
@@ -16,6 +18,7 @@ mod plot;
 mod report;
 mod runner;
 mod scenes;
+mod study;
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -42,7 +45,8 @@ const USAGE: &str =
   --timeout SECS   kill a build or run after SECS seconds (default 60)
   --publish DIR    also write DIR/report.md (summary and compact table) and DIR/error_vs_time.png
   --readme FILE    replace the block between <!-- report:begin --> and <!-- report:end --> in FILE
-                   with the summary, the table and the plot (from --publish DIR)";
+                   with the summary, the table and the plot (from --publish DIR)
+       fixedgl-report shading --help   the shading study (flat, Gouraud, Phong against the exact reference)";
 
 struct Args {
     out: PathBuf,
@@ -630,6 +634,9 @@ fn main() -> ExitCode {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     if argv.first().map(String::as_str) == Some("--bench") {
         return bench::main(&argv[1..]);
+    }
+    if std::env::args().nth(1).as_deref() == Some("shading") {
+        return study::main(std::env::args().skip(2));
     }
     let args = match parse_args() {
         Ok(a) => a,

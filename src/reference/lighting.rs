@@ -303,8 +303,8 @@ impl Lighting {
         }
     }
 
-    /// The lighting of a GL state, widened to f64: the enabled lights and the light model, with
-    /// Blinn-Phong specular (GL state has no specular-model choice).
+    /// The lighting of a GL state, widened to f64: the enabled lights and the light model,
+    /// including the GL_FIXEDGL_SPECULAR_MODEL and GL_FIXEDGL_FRESNEL_MODEL choices.
     pub fn from_gl_state(state: &crate::state::LightingState) -> Lighting {
         let widen4 = |v: [f32; 4]| v.map(f64::from);
         let lights = state
@@ -329,7 +329,17 @@ impl Lighting {
                 local_viewer: m.local_viewer,
                 two_side: m.two_side,
                 separate_specular: m.separate_specular,
-                specular_model: SpecularModel::BlinnPhong,
+                specular_model: match m.specular_model {
+                    crate::state::lighting::SpecularModel::BlinnPhong => SpecularModel::BlinnPhong,
+                    crate::state::lighting::SpecularModel::TorranceSparrow => {
+                        SpecularModel::TorranceSparrow {
+                            fresnel: match m.fresnel {
+                                crate::state::lighting::FresnelModel::Schlick => Fresnel::Schlick,
+                                crate::state::lighting::FresnelModel::Exact => Fresnel::Exact,
+                            },
+                        }
+                    }
+                },
             },
             lights,
         }
@@ -337,7 +347,7 @@ impl Lighting {
 }
 
 impl Material {
-    /// A GL material widened to f64, with the default roughness and F0.
+    /// A GL material widened to f64, with its GL_FIXEDGL_ROUGHNESS and GL_FIXEDGL_FRESNEL_F0.
     pub fn from_gl(m: &crate::state::lighting::Material) -> Material {
         let widen4 = |v: [f32; 4]| v.map(f64::from);
         Material {
@@ -346,7 +356,8 @@ impl Material {
             specular: widen4(m.specular),
             emission: widen4(m.emission),
             shininess: f64::from(m.shininess),
-            ..Material::default()
+            roughness: f64::from(m.roughness),
+            fresnel_f0: f64::from(m.fresnel_f0),
         }
     }
 

@@ -42,7 +42,7 @@ const FLOATS: [f32; 20] = [
 
 const INTS: [i32; 10] = [0, 1, -1, 2, 4, 8, 16, i32::MAX, i32::MIN, 100_000];
 
-const ENUMS: [GLenum; 48] = [
+const ENUMS: [GLenum; 55] = [
     GL_POINTS,
     GL_LINES,
     GL_LINE_LOOP,
@@ -91,6 +91,13 @@ const ENUMS: [GLenum; 48] = [
     GL_FILL,
     GL_LEQUAL,
     GL_ALWAYS,
+    GL_PHONG_WIN,
+    GL_FIXEDGL_SPECULAR_MODEL,
+    GL_FIXEDGL_TORRANCE_SPARROW,
+    GL_FIXEDGL_FRESNEL_MODEL,
+    GL_FIXEDGL_FRESNEL_EXACT,
+    GL_FIXEDGL_ROUGHNESS,
+    GL_FIXEDGL_FRESNEL_F0,
 ];
 
 /// Reads arguments from the input; past its end every read gives zeros.
@@ -196,7 +203,7 @@ pub fn run(data: &[u8]) {
 }
 
 fn call(b: &mut Bytes, readback: &mut [u8; 256]) {
-    match b.u8() % 40 {
+    match b.u8() % 41 {
         0 => gl::glBegin(b.enum_()),
         1 => gl::glEnd(),
         2 => vertex::glVertex4f(b.f32(), b.f32(), b.f32(), b.f32()),
@@ -282,6 +289,8 @@ fn call(b: &mut Bytes, readback: &mut [u8; 256]) {
                 )
             }
         }
+        // Integer light-model values: the specular and Fresnel model choices.
+        39 => lighting::glLightModeli(b.enum_(), b.enum_() as GLint),
         _ => {
             gl::glFinish();
             let _ = gl::glGetError();

@@ -9,6 +9,8 @@ use super::plan::PixelRect;
 /// Snapped coordinates beyond this magnitude (in 1/256 pixel) make the row arithmetic use
 /// 128-bit integers; below it every intermediate fits comfortably in i64.
 const NARROW_COORD_LIMIT: i64 = 1 << 28;
+/// Rectangles with fewer rows than this take the per-row division instead of the walk.
+const WALK_MIN_ROWS: i32 = 8;
 /// Pixel coordinates of the clip rectangle allowed on the i64 path.
 const NARROW_PIXEL_LIMIT: i32 = 1 << 24;
 
@@ -138,6 +140,139 @@ impl Coverage {
     }
 }
 
+/// The sloped edges of a polygon stepped row by row (struct of arrays so that a fixed
+/// count stays in registers): each edge's floor division of [`narrow_limits`] is kept as a
+/// quotient and remainder that a row advances by additions only.
+#[derive(Clone, Copy)]
+struct EdgeWalks<const N: usize> {
+    /// `numerator = quotient * divisor + remainder`, `0 <= remainder < divisor`.
+    quotient: [i64; N],
+    remainder: [i64; N],
+    divisor: [i64; N],
+    /// The numerator's change per row, split the same way.
+    step_quotient: [i64; N],
+    step_remainder: [i64; N],
+    /// The edge starts the span (`step_x < 0`); otherwise it ends it.
+    left: [bool; N],
+}
+
+impl<const N: usize> EdgeWalks<N> {
+    /// The walks of `edges` (none horizontal) from row `py`.
+    #[inline(always)]
+    fn new(edges: &[Edge], py: i32) -> EdgeWalks<N> {
+        let mut walks = EdgeWalks {
+            quotient: [0; N],
+            remainder: [0; N],
+            divisor: [1; N],
+            step_quotient: [0; N],
+            step_remainder: [0; N],
+            left: [false; N],
+        };
+        for (i, edge) in edges.iter().enumerate().take(N) {
+            let row_value = edge.c as i64 + edge.step_y * i64::from(py);
+            // value(px) = row_value - step_x * px > 0, as in `narrow_limits`.
+            let (numerator, per_row, divisor) = if edge.step_x > 0 {
+                (row_value - 1, edge.step_y, edge.step_x)
+            } else {
+                (-row_value, -edge.step_y, -edge.step_x)
+            };
+            walks.quotient[i] = numerator.div_euclid(divisor);
+            walks.remainder[i] = numerator.rem_euclid(divisor);
+            walks.divisor[i] = divisor;
+            walks.step_quotient[i] = per_row.div_euclid(divisor);
+            walks.step_remainder[i] = per_row.rem_euclid(divisor);
+            walks.left[i] = edge.step_x < 0;
+        }
+        walks
+    }
+
+    #[inline(always)]
+    fn run(mut self, y0: i32, y1: i32, x0: i64, x1: i64, visit: &mut impl FnMut(i32, i32, i32)) {
+        for y in y0..y1 {
+            let (mut start, mut end) = (x0, x1);
+            for i in 0..N {
+                let limit = self.quotient[i] + 1;
+                if self.left[i] {
+                    start = start.max(limit);
+                } else {
+                    end = end.min(limit);
+                }
+                self.quotient[i] += self.step_quotient[i];
+                self.remainder[i] += self.step_remainder[i];
+                if self.remainder[i] >= self.divisor[i] {
+                    self.remainder[i] -= self.divisor[i];
+                    self.quotient[i] += 1;
+                }
+            }
+            if start < end {
+                visit(y, start as i32, end as i32);
+            }
+        }
+    }
+}
+
+/// The rows `y0..y1` narrowed to where a horizontal edge (`step_x == 0`) is positive:
+/// value(py) = c + step_y * py > 0 (narrow coverage only).
+fn horizontal_rows(edge: &Edge, y0: i32, y1: i32) -> (i32, i32) {
+    let c = edge.c as i64;
+    let (lo, hi) = match edge.step_y {
+        0 if c > 0 => return (y0, y1),
+        0 => return (y0, y0),
+        s if s > 0 => ((-c).div_euclid(s) + 1, i64::MAX),
+        s => (i64::MIN, (c - 1).div_euclid(-s) + 1),
+    };
+    let y0 = i64::from(y0).max(lo);
+    let y1 = i64::from(y1).min(hi).max(y0);
+    (y0 as i32, y1 as i32)
+}
+
+impl Coverage {
+    /// Call `visit(y, x0, x1)` for the covered span of every row of `rect` that has one, top
+    /// to bottom: the spans of [`Coverage::row_span`], stepped from row to row instead of
+    /// divided out per row. Inlined so that the walk stays in registers inside each span
+    /// loop.
+    #[inline(always)]
+    pub fn for_each_span(&self, rect: PixelRect, mut visit: impl FnMut(i32, i32, i32)) {
+        let Some(area) = intersect(rect, self.bounds) else {
+            return;
+        };
+        // A few rows are cheaper divided out directly than stepped (the walk costs two
+        // divisions per edge to start).
+        if !self.narrow || area.y1 - area.y0 < WALK_MIN_ROWS {
+            for y in area.y0..area.y1 {
+                let (x0, x1) = self.row_span(y, area.x0, area.x1);
+                if x0 < x1 {
+                    visit(y, x0, x1);
+                }
+            }
+            return;
+        }
+        let (mut y0, mut y1) = (area.y0, area.y1);
+        let mut sloped = [Edge::default(); 4];
+        let mut count = 0;
+        for edge in &self.edges[..self.edge_count] {
+            if edge.step_x == 0 {
+                (y0, y1) = horizontal_rows(edge, y0, y1);
+            } else {
+                sloped[count] = *edge;
+                count += 1;
+            }
+        }
+        if y0 >= y1 {
+            return;
+        }
+        let (x0, x1) = (i64::from(area.x0), i64::from(area.x1));
+        let edges = &sloped[..count];
+        match count {
+            0 => EdgeWalks::<0>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
+            1 => EdgeWalks::<1>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
+            2 => EdgeWalks::<2>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
+            3 => EdgeWalks::<3>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
+            _ => EdgeWalks::<4>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
+        }
+    }
+}
+
 /// The range `lo <= px < hi` where the edge is positive on row `py`, in i64 (operands are
 /// bounded by the narrow limits, so nothing overflows). `None` when the row is all outside.
 #[inline]
@@ -240,5 +375,68 @@ mod tests {
             }
         }
         assert!(checked > 10_000);
+    }
+
+    /// The incremental spans equal the per-row division spans on every row of random
+    /// rectangles, for small, large and enormous (128-bit) polygons.
+    #[test]
+    fn row_walk_equals_row_division() {
+        let mut state = 5_u64;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 20) as i64
+        };
+        let clip = PixelRect {
+            x0: -300,
+            y0: -300,
+            x1: 300,
+            y1: 300,
+        };
+        let mut rows = 0;
+        for k in 0..4000 {
+            let n = 3 + k % 2;
+            let limit = [
+                40 * SUBPIXEL_ONE,
+                3000,
+                200 * SUBPIXEL_ONE,
+                NARROW_COORD_LIMIT * 8,
+            ][k % 4];
+            let coord = |v: i64| v.rem_euclid(2 * limit + 1) - limit;
+            let xs: Vec<i64> = (0..n).map(|_| coord(next())).collect();
+            let mut ys: Vec<i64> = (0..n).map(|_| coord(next())).collect();
+            if k % 7 == 0 {
+                ys[1] = ys[0];
+            }
+            let area = (xs[0] - xs[1]) as i128 * (ys[2] - ys[0]) as i128
+                - (xs[2] - xs[0]) as i128 * (ys[0] - ys[1]) as i128;
+            if area <= 0 {
+                continue;
+            }
+            let Some(cov) = Coverage::polygon(&xs, &ys, clip) else {
+                continue;
+            };
+            let pick = |v: i64| (v.rem_euclid(700) - 350) as i32;
+            let (ax, bx, ay, by) = (pick(next()), pick(next()), pick(next()), pick(next()));
+            let rect = PixelRect {
+                x0: ax.min(bx),
+                x1: ax.max(bx) + 1,
+                y0: ay.min(by),
+                y1: ay.max(by) + 1,
+            };
+            let mut walked = Vec::new();
+            cov.for_each_span(rect, |y, a, b| walked.push((y, a, b)));
+            let divided: Vec<(i32, i32, i32)> = (rect.y0..rect.y1)
+                .map(|y| {
+                    let (a, b) = cov.row_span(y, rect.x0, rect.x1);
+                    (y, a, b)
+                })
+                .filter(|&(_, a, b)| a < b)
+                .collect();
+            assert_eq!(walked, divided, "k {k}");
+            rows += walked.len();
+        }
+        assert!(rows > 10_000, "{rows}");
     }
 }

@@ -533,12 +533,9 @@ fn rasterize_with(
     match spans {
         Spans::Rows(rows) => rows(fb, &inputs, &setup.coverage, area),
         Spans::Span(span) => {
-            for y in area.y0..area.y1 {
-                let (x0, x1) = setup.coverage.row_span(y, area.x0, area.x1);
-                if x0 < x1 {
-                    span(fb, &inputs, y as usize, x0, x1);
-                }
-            }
+            setup
+                .coverage
+                .for_each_span(area, |y, x0, x1| span(fb, &inputs, y as usize, x0, x1));
         }
     }
 }
@@ -546,15 +543,11 @@ fn rasterize_with(
 /// Call `visit(x, y)` for every pixel of `rect` that `setup` covers, in row order; for tests
 /// and tools that need coverage without shading.
 pub fn for_each_covered(setup: &SetupTriangle, rect: PixelRect, mut visit: impl FnMut(i32, i32)) {
-    let Some(area) = intersect(rect, setup.coverage.bounds) else {
-        return;
-    };
-    for y in area.y0..area.y1 {
-        let (x0, x1) = setup.coverage.row_span(y, area.x0, area.x1);
+    setup.coverage.for_each_span(rect, |y, x0, x1| {
         for x in x0..x1 {
             visit(x, y);
         }
-    }
+    });
 }
 
 #[cfg(test)]

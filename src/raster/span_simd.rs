@@ -131,11 +131,7 @@ pub(super) fn rows_avx2<
         let m = inputs.color_mask.map(|on| if on { 0 } else { 0xff_u8 });
         _mm256_set1_epi32(u32::from_le_bytes(m) as i32)
     };
-    for y in area.y0..area.y1 {
-        let (x0, x1) = coverage.row_span(y, area.x0, area.x1);
-        if x0 >= x1 {
-            continue;
-        }
+    coverage.for_each_span(area, |y, x0, x1| {
         let y = y as usize;
         let row = y * fb.width;
         let in_bounds = x0 >= 0
@@ -143,7 +139,7 @@ pub(super) fn rows_avx2<
             && (!DEPTH || row + x1 as usize <= fb.depth.len());
         if !in_bounds {
             span_body::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>(fb, inputs, y, x0, x1);
-            continue;
+            return;
         }
         let yv = _mm256_set1_ps(y as f32);
         let color_ptr = fb.color.as_mut_ptr().cast::<u32>();
@@ -234,7 +230,7 @@ pub(super) fn rows_avx2<
             unsafe { store(dst_ptr, tail, live, out) };
             x += LANES;
         }
-    }
+    });
 }
 
 /// Eight u32 from `ptr`, or (when `tail`) only the lanes of `live`, the others zero.

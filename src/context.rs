@@ -3,7 +3,7 @@
 //! the error. Commands are grouped by topic in `impl Context` blocks across `state/` and here.
 
 use crate::pipeline::{self, ObjVertex, Primitive};
-use crate::raster::Framebuffer;
+use crate::raster::{Framebuffer, RenderTarget};
 use crate::state::State;
 use crate::state::arrays::{ClientArrays, ClientAttribEntry};
 use crate::state::attrib_stack::AttribEntry;
@@ -47,7 +47,9 @@ pub type GlResult<T = ()> = Result<T, GlError>;
 #[derive(Debug)]
 pub struct Context {
     pub state: State,
-    pub framebuffer: Framebuffer,
+    /// The drawing buffer and the rasterization recorded for it: read its pixels through
+    /// [`RenderTarget::pixels`], which runs what is recorded first.
+    pub framebuffer: RenderTarget,
     /// The first error since the last glGetError (GL_NO_ERROR = none).
     error: Option<GlError>,
     /// The mode of the open glBegin as Mesa records it, if any.
@@ -81,7 +83,12 @@ impl Context {
     pub fn new(width: usize, height: usize, depth_bits: u32, stencil_bits: u32) -> Context {
         Context {
             state: State::new(width as i32, height as i32),
-            framebuffer: Framebuffer::new(width, height, depth_bits, stencil_bits),
+            framebuffer: RenderTarget::new(Framebuffer::new(
+                width,
+                height,
+                depth_bits,
+                stencil_bits,
+            )),
             error: None,
             begin: None,
             batch: Vec::with_capacity(1024),
@@ -296,8 +303,9 @@ mod tests {
         ctx.end().unwrap();
     }
 
-    fn lit_pixels(ctx: &Context) -> usize {
-        ctx.framebuffer.color.iter().filter(|p| p[0] != 0).count()
+    fn lit_pixels(ctx: &mut Context) -> usize {
+        let fb = ctx.framebuffer.pixels();
+        fb.color.iter().filter(|p| p[0] != 0).count()
     }
 
     #[test]
@@ -337,13 +345,13 @@ mod tests {
         );
         assert_eq!(ctx.pending.materials, [Material::default(); 2]);
         assert!(ctx.rendered);
-        assert_eq!(lit_pixels(&ctx), 0, "nothing drawn yet");
+        assert_eq!(lit_pixels(&mut ctx), 0, "nothing drawn yet");
         // A redundant state call does not flush; a real one draws first.
         ctx.shade_model(GL_SMOOTH).unwrap();
         assert_eq!(ctx.pending.vertices.len(), 8);
         ctx.shade_model(GL_FLAT).unwrap();
         assert_eq!(ctx.pending.primitive, None);
-        assert_eq!(lit_pixels(&ctx), 64);
+        assert_eq!(lit_pixels(&mut ctx), 64);
     }
 
     #[test]
@@ -355,10 +363,10 @@ mod tests {
             ctx.vertex(x, y, 0.0, 1.0);
         }
         ctx.end().unwrap();
-        assert_eq!(lit_pixels(&ctx), 32, "the quad");
+        assert_eq!(lit_pixels(&mut ctx), 32, "the quad");
         assert_eq!(ctx.pending.primitive, Some(Primitive::Triangles));
         ctx.finish().unwrap();
-        assert!(lit_pixels(&ctx) > 32);
+        assert!(lit_pixels(&mut ctx) > 32);
         assert_eq!(ctx.pending.primitive, None);
     }
 
@@ -368,6 +376,6 @@ mod tests {
         quad(&mut ctx, -1.0);
         ctx.rect(0.0, -1.0, 1.0, 1.0).unwrap();
         assert_eq!(ctx.pending.vertices.len(), 8);
-        assert_eq!(lit_pixels(&ctx), 0);
+        assert_eq!(lit_pixels(&mut ctx), 0);
     }
 }

@@ -108,7 +108,7 @@ fn a_drawn_triangle_reaches_the_framebuffer_with_the_rounding_rule() {
     ctx.clear_color(0.5 / 255.0, 2.5 / 255.0, 1.0, 0.0).unwrap();
     ctx.clear(GL_COLOR_BUFFER_BIT).unwrap();
     // Round half to even of the float product: 0.5 -> 0, 2.5 -> 2.
-    assert_eq!(ctx.framebuffer.color[0], [0, 2, 255, 0]);
+    assert_eq!(ctx.framebuffer.pixels().color[0], [0, 2, 255, 0]);
     ctx.begin(GL_TRIANGLES).unwrap();
     ctx.color([1.0, 0.0, 0.0, 1.0]);
     ctx.vertex(-1.0, -1.0, 0.0, 1.0);
@@ -118,7 +118,11 @@ fn a_drawn_triangle_reaches_the_framebuffer_with_the_rounding_rule() {
     ctx.finish().unwrap();
     ctx.flush_vertices();
     assert!(
-        ctx.framebuffer.color.iter().all(|&p| p == [255, 0, 0, 255]),
+        ctx.framebuffer
+            .pixels()
+            .color
+            .iter()
+            .all(|&p| p == [255, 0, 0, 255]),
         "the triangle covers the buffer"
     );
 }

@@ -240,12 +240,15 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
             release_current();
         }
         if context.width != width || context.height != height {
+            // What was drawn for the old buffer is done first, as if drawn immediately.
+            context.gl.framebuffer.flush();
             context.gl.framebuffer = crate::raster::Framebuffer::new(
                 width as usize,
                 height as usize,
                 context.depth_bits,
                 context.stencil_bits,
-            );
+            )
+            .into();
         }
         context.buffer = buffer.cast();
         context.width = width;
@@ -270,7 +273,10 @@ fn release_current() {
     let previous = current_ptr();
     if !previous.is_null() {
         // SAFETY: CURRENT holds a live context.
-        unsafe { (*previous).current_on = None };
+        let context = unsafe { &mut *previous };
+        // Its recorded rasterization is done while its buffer is still bound.
+        context.gl.framebuffer.flush();
+        context.current_on = None;
     }
     set_current_ptr(core::ptr::null_mut());
 }
@@ -357,7 +363,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
             (0, 0, core::ptr::null_mut())
         } else {
             let copy = context.depth_copy.insert(Vec::new());
-            fill_depth_copy(&context.gl, copy);
+            fill_depth_copy(&mut context.gl, copy);
             (
                 context.width,
                 context.height,
@@ -387,8 +393,8 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
     })
 }
 
-fn fill_depth_copy(gl: &Context, copy: &mut Vec<u8>) {
-    let fb = &gl.framebuffer;
+fn fill_depth_copy(gl: &mut Context, copy: &mut Vec<u8>) {
+    let fb = gl.framebuffer.pixels();
     copy.clear();
     for row in (0..fb.height).rev() {
         for &value in &fb.depth[row * fb.width..(row + 1) * fb.width] {
@@ -513,18 +519,22 @@ pub fn flush_current() {
     }
     // SAFETY: CURRENT holds a live context.
     let context = unsafe { &mut *ctx };
-    if !context.gl.rendered || context.buffer.is_null() || context.gl.in_begin_end() {
+    if context.gl.in_begin_end() {
+        return;
+    }
+    context.gl.framebuffer.flush();
+    if !context.gl.rendered || context.buffer.is_null() {
         return;
     }
     context.gl.rendered = false;
     copy_to_user(context);
     if let Some(copy) = context.depth_copy.as_mut() {
-        fill_depth_copy(&context.gl, copy);
+        fill_depth_copy(&mut context.gl, copy);
     }
 }
 
 fn copy_to_user(context: &mut OsMesaContext) {
-    let fb = &context.gl.framebuffer;
+    let fb = context.gl.framebuffer.pixels();
     let (width, height) = (fb.width, fb.height);
     let pixel_bytes = if context.format == OSMESA_RGB { 3 } else { 4 };
     let row_pixels = if context.row_length > 0 {

@@ -12,10 +12,10 @@ mod viewport;
 
 use std::cell::RefCell;
 
-use crate::raster::Framebuffer;
+use crate::raster::RenderTarget;
 use crate::state::State;
 use crate::state::lighting::MaterialChange;
-use stage::{FramebufferSink, PrimitiveStage, RasterSink, StageConfig};
+use stage::{PrimitiveStage, RasterSink, StageConfig};
 use viewport::ViewportTransform;
 
 pub use transform::Scratch;
@@ -78,10 +78,11 @@ thread_local! {
     static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
 }
 
-/// Draw one glBegin/glEnd batch (or an equivalent vertex list) under `state`.
+/// Draw one glBegin/glEnd batch (or an equivalent vertex list) under `state`: its primitives
+/// are set up and recorded in `fb`, which rasterizes them when flushed.
 pub fn draw(
     state: &State,
-    fb: &mut Framebuffer,
+    fb: &mut RenderTarget,
     primitive: Primitive,
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
@@ -111,7 +112,7 @@ pub fn draw(
 pub fn draw_with_scratch(
     scratch: &mut Scratch,
     state: &State,
-    fb: &mut Framebuffer,
+    fb: &mut RenderTarget,
     primitive: Primitive,
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
@@ -121,7 +122,7 @@ pub fn draw_with_scratch(
     }
     let plan = state.raster_plan(fb);
     let height = fb.height;
-    let mut sink = FramebufferSink { fb, plan: &plan };
+    let mut sink = fb.draw(&plan);
     run(
         scratch,
         state,
@@ -192,7 +193,7 @@ mod tests {
     }
 
     fn render(state: &State, primitive: Primitive, vertices: &[ObjVertex]) -> RasterRecorder {
-        let plan = state.raster_plan(&Framebuffer::new(SIZE, SIZE, 0, 0));
+        let plan = state.raster_plan(&crate::raster::Framebuffer::new(SIZE, SIZE, 0, 0));
         let mut recorder = RasterRecorder::default();
         run(
             &mut Scratch::default(),
@@ -521,7 +522,7 @@ mod tests {
     #[test]
     fn scratch_is_reused_without_growing() {
         let state = State::new(SIZE as i32, SIZE as i32);
-        let plan = state.raster_plan(&Framebuffer::new(SIZE, SIZE, 0, 0));
+        let plan = state.raster_plan(&crate::raster::Framebuffer::new(SIZE, SIZE, 0, 0));
         let mut scratch = Scratch::default();
         let vertices = ring(64);
         let mut recorder = RasterRecorder::default();
@@ -553,7 +554,7 @@ mod tests {
     #[test]
     fn draw_runs_on_a_framebuffer() {
         let state = State::new(8, 8);
-        let mut fb = Framebuffer::new(8, 8, 0, 0);
+        let mut fb = RenderTarget::new(crate::raster::Framebuffer::new(8, 8, 0, 0));
         draw(&state, &mut fb, Primitive::Triangles, &ring(3), &[]);
         draw(&state, &mut fb, Primitive::Quads, &[], &[]);
     }

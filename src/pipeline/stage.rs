@@ -8,7 +8,7 @@ use super::clip::{ClippedPolygon, MAX_USER_PLANES, PolyVertex, UserPlanes, clip_
 use super::viewport::ViewportTransform;
 use super::{ClipVertex, Primitive};
 use crate::enums::*;
-use crate::raster::{CullMode, Framebuffer, RasterPlan, WindowVertex};
+use crate::raster::{CullMode, RasterPlan, TargetDraw, WindowVertex};
 use crate::state::State;
 use crate::types::GLenum;
 
@@ -19,24 +19,19 @@ pub(crate) trait RasterSink {
     fn point(&mut self, v: &WindowVertex);
 }
 
-/// The real sink: [`crate::raster`] on a framebuffer with this draw's plan.
-pub(crate) struct FramebufferSink<'a> {
-    pub fb: &'a mut Framebuffer,
-    pub plan: &'a RasterPlan,
-}
-
-impl RasterSink for FramebufferSink<'_> {
+/// The real sink: set-up primitives recorded into a render target's tile bins.
+impl RasterSink for TargetDraw<'_> {
     #[inline]
     fn triangle(&mut self, v: &[WindowVertex; 3]) {
-        crate::raster::draw_triangle(self.fb, self.plan, v);
+        TargetDraw::triangle(self, v);
     }
     #[inline]
     fn line(&mut self, v: &[WindowVertex; 2]) {
-        crate::raster::draw_line(self.fb, self.plan, v);
+        TargetDraw::line(self, v);
     }
     #[inline]
     fn point(&mut self, v: &WindowVertex) {
-        crate::raster::draw_point(self.fb, self.plan, v);
+        TargetDraw::point(self, v);
     }
 }
 
@@ -510,7 +505,7 @@ pub(crate) mod tests {
     }
 
     fn config(state: &State, primitive: Primitive) -> StageConfig {
-        let fb = Framebuffer::new(100, 100, 0, 0);
+        let fb = crate::raster::Framebuffer::new(100, 100, 0, 0);
         let plan = state.raster_plan(&fb);
         let viewport = ViewportTransform::new(&state.viewport, state.depth_range, 100);
         StageConfig::new(state, &plan, primitive, viewport, false)
@@ -546,7 +541,7 @@ pub(crate) mod tests {
         let state = State::new(100, 100);
         let config = config(&state, Primitive::Triangles);
         assert!(!config.draw_pipeline && !config.float_cull && !config.unfilled);
-        let fb = Framebuffer::new(100, 100, 0, 0);
+        let fb = crate::raster::Framebuffer::new(100, 100, 0, 0);
         let plan = state.raster_plan(&fb);
         let clipped = StageConfig::new(&state, &plan, Primitive::Quads, config.viewport, true);
         assert!(clipped.draw_pipeline && !clipped.float_cull);

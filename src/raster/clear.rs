@@ -5,7 +5,7 @@
 use super::ClearParams;
 use super::convert::{clear_depth_direct, clear_depth_quad, unorm8x4};
 use super::coverage::intersect;
-use super::framebuffer::Framebuffer;
+use super::framebuffer::{Framebuffer, FramebufferRows};
 use super::plan::PixelRect;
 
 /// Clear the requested planes of `fb` inside `params.clip_rect`.
@@ -16,12 +16,38 @@ pub fn clear(fb: &mut Framebuffer, params: &ClearParams) {
         x1: i32::try_from(fb.width).unwrap_or(i32::MAX),
         y1: i32::try_from(fb.height).unwrap_or(i32::MAX),
     };
-    let Some(rect) = intersect(params.clip_rect, full) else {
+    clear_rows(&mut fb.all_rows(), params, full);
+}
+
+/// [`clear`] limited to `limit` (a tile) and the rows `fb` holds: the conversions are
+/// those of the whole clear, whatever part of it this is.
+pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRect) {
+    let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
+    let full = PixelRect {
+        x0: 0,
+        y0: 0,
+        x1: to_i32(fb.width),
+        y1: to_i32(fb.height),
+    };
+    let Some(whole) = intersect(params.clip_rect, full) else {
         return;
     };
-    let whole_buffer = rect == full;
-    let pixels = fb.width * fb.height;
-    let span = |y: usize| y * fb.width + rect.x0 as usize..y * fb.width + rect.x1 as usize;
+    let whole_buffer = whole == full;
+    let held = PixelRect {
+        x0: 0,
+        y0: to_i32(fb.y0),
+        x1: to_i32(fb.width),
+        y1: to_i32(fb.y0 + fb.rows),
+    };
+    let Some(rect) = intersect(whole, limit).and_then(|r| intersect(r, held)) else {
+        return;
+    };
+    let pixels = fb.pixels();
+    let (width, y0) = (fb.width, fb.y0);
+    let span = |y: usize| {
+        let row = (y - y0) * width;
+        row + rect.x0 as usize..row + rect.x1 as usize
+    };
 
     if let Some(color) = params.color
         && params.color_mask.iter().any(|&m| m)

@@ -100,6 +100,32 @@ impl Coverage {
         })
     }
 
+    /// Whether any pixel of `rect` may be covered: false only when the rectangle lies in
+    /// the bounds' complement or wholly outside one edge (each edge tested at the corner
+    /// where its value is largest). Used to leave tiles out of a primitive's bins.
+    pub fn may_cover(&self, rect: PixelRect) -> bool {
+        let Some(area) = intersect(rect, self.bounds) else {
+            return false;
+        };
+        if !self.narrow {
+            return true;
+        }
+        self.edges[..self.edge_count].iter().all(|edge| {
+            // value(px, py) = c - step_x * px + step_y * py
+            let px = if edge.step_x > 0 {
+                area.x0
+            } else {
+                area.x1 - 1
+            };
+            let py = if edge.step_y > 0 {
+                area.y1 - 1
+            } else {
+                area.y0
+            };
+            edge.c as i64 - edge.step_x * i64::from(px) + edge.step_y * i64::from(py) > 0
+        })
+    }
+
     /// Every pixel of `rect` (clipped to `clip`): points.
     pub fn rect(rect: PixelRect, clip: PixelRect) -> Option<Coverage> {
         Some(Coverage {
@@ -270,6 +296,48 @@ impl Coverage {
             3 => EdgeWalks::<3>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
             _ => EdgeWalks::<4>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
         }
+    }
+}
+
+/// Rows per [`SpanBatch`] (half a tile: big enough to amortise starting the walk, small
+/// enough to be cheap to initialise per primitive).
+pub const SPAN_BATCH: usize = 32;
+
+/// The covered spans of up to [`SPAN_BATCH`] rows, `(y, x0, x1)`, for span loops that are
+/// better off not taking a closure (vector loops compiled for other target features).
+pub struct SpanBatch {
+    spans: [(i32, i32, i32); SPAN_BATCH],
+    len: usize,
+}
+
+impl Default for SpanBatch {
+    fn default() -> SpanBatch {
+        SpanBatch {
+            spans: [(0, 0, 0); SPAN_BATCH],
+            len: 0,
+        }
+    }
+}
+
+impl SpanBatch {
+    pub fn spans(&self) -> &[(i32, i32, i32)] {
+        &self.spans[..self.len]
+    }
+}
+
+impl Coverage {
+    /// The spans of [`Coverage::for_each_span`] for `rect`, which must have at most
+    /// [`SPAN_BATCH`] rows (rows beyond are left out).
+    pub fn collect_spans(&self, rect: PixelRect, out: &mut SpanBatch) {
+        let rect = PixelRect {
+            y1: rect.y1.min(rect.y0.saturating_add(SPAN_BATCH as i32)),
+            ..rect
+        };
+        out.len = 0;
+        self.for_each_span(rect, |y, x0, x1| {
+            out.spans[out.len] = (y, x0, x1);
+            out.len += 1;
+        });
     }
 }
 

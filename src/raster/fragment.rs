@@ -5,7 +5,7 @@
 
 use super::convert::{depth16, depth24, fmuladd, unorm8};
 use super::coverage::{Coverage, intersect};
-use super::framebuffer::Framebuffer;
+use super::framebuffer::{Framebuffer, FramebufferRows};
 use super::ops;
 use super::plan::{DepthFunc, FragmentPlan, PixelRect, RasterPlan};
 use super::setup::{Plane, SetupTriangle, Shading};
@@ -24,10 +24,10 @@ pub(super) struct SpanInputs<'a> {
     pub(super) stipple: bool,
 }
 
-type SpanFn = fn(&mut Framebuffer, &SpanInputs, usize, i32, i32);
+type SpanFn = fn(&mut FramebufferRows, &SpanInputs, usize, i32, i32);
 
 /// A loop over all covered rows of a rectangle (the vector loop sets up once per primitive).
-type RowsFn = fn(&mut Framebuffer, &SpanInputs, &Coverage, PixelRect);
+type RowsFn = fn(&mut FramebufferRows, &SpanInputs, &Coverage, PixelRect);
 
 /// The loop chosen for a primitive: per span, or over all its rows.
 #[derive(Clone, Copy)]
@@ -69,14 +69,14 @@ pub(super) fn span_body<
     const MASKED: bool,
     const FUSED: bool,
 >(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     y: usize,
     x0: i32,
     x1: i32,
 ) {
     let s = inputs.shading;
-    let row = y * fb.width;
+    let row = (y - fb.y0) * fb.width;
     let yf = y as f32;
     for x in x0..x1 {
         let index = row + x as usize;
@@ -125,7 +125,7 @@ pub(super) fn span_body<
 /// the shading are compile-time; the rest is decided per primitive.
 #[inline(always)]
 fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FUSED: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     y: usize,
     x0: i32,
@@ -133,7 +133,7 @@ fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FU
 ) {
     let s = inputs.shading;
     let ops = inputs.fragment;
-    let row = y * fb.width;
+    let row = (y - fb.y0) * fb.width;
     let yf = y as f32;
     let gl_row = fb.height - 1 - y;
     let z16 = fb.depth_bits == 16;
@@ -223,7 +223,7 @@ fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FU
 }
 
 fn span_ops_plain<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     y: usize,
     x0: i32,
@@ -235,7 +235,7 @@ fn span_ops_plain<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma")]
 fn span_ops_fma_inner<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     y: usize,
     x0: i32,
@@ -246,7 +246,7 @@ fn span_ops_fma_inner<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
 
 #[cfg(target_arch = "x86_64")]
 fn span_ops_fma<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     y: usize,
     x0: i32,
@@ -283,7 +283,7 @@ fn span_plain<
     const SPEC: bool,
     const MASKED: bool,
 >(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     y: usize,
     x0: i32,
@@ -303,7 +303,7 @@ fn span_fma_inner<
     const SPEC: bool,
     const MASKED: bool,
 >(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     y: usize,
     x0: i32,
@@ -320,7 +320,7 @@ fn span_fma<
     const SPEC: bool,
     const MASKED: bool,
 >(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     y: usize,
     x0: i32,
@@ -339,7 +339,7 @@ fn rows_fma_simd<
     const SPEC: bool,
     const MASKED: bool,
 >(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     coverage: &Coverage,
     area: PixelRect,
@@ -422,19 +422,19 @@ fn pick_colour<const DEPTH: bool, const Z16: bool>(
     }
 }
 
-fn depth_usable(fb: &Framebuffer, plan: &RasterPlan) -> bool {
-    plan.depth_test && fb.depth_bits > 0 && fb.depth.len() >= fb.width * fb.height
+fn depth_usable(fb: &FramebufferRows, plan: &RasterPlan) -> bool {
+    plan.depth_test && fb.depth_bits > 0 && fb.depth.len() >= fb.pixels()
 }
 
 /// The span loop for this plan, buffer and primitive, or `None` when fragments can change
 /// nothing (all colour channels masked and no depth write).
-fn choose_span(fb: &Framebuffer, plan: &RasterPlan, shading: &Shading) -> Option<Spans> {
+fn choose_span(fb: &FramebufferRows, plan: &RasterPlan, shading: &Shading) -> Option<Spans> {
     choose_span_with(fb, plan, shading, simd_available())
 }
 
 /// [`choose_span`] with the vector loop allowed or not (the bytes are the same either way).
 fn choose_span_with(
-    fb: &Framebuffer,
+    fb: &FramebufferRows,
     plan: &RasterPlan,
     shading: &Shading,
     simd: bool,
@@ -460,18 +460,19 @@ fn choose_span_with(
     })
 }
 
-/// The part of `rect` that is safe to write in `fb` (inside the buffer and its planes).
-fn writable(fb: &Framebuffer, rect: PixelRect) -> Option<PixelRect> {
+/// The part of `rect` that is safe to write in `fb` (inside the rows held and their planes).
+fn writable(fb: &FramebufferRows, rect: PixelRect) -> Option<PixelRect> {
     let rows = fb
         .color
         .len()
         .checked_div(fb.width)
-        .map_or(0, |rows| rows.min(fb.height));
+        .map_or(0, |rows| rows.min(fb.rows));
+    let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
     let buffer = PixelRect {
         x0: 0,
-        y0: 0,
-        x1: i32::try_from(fb.width).unwrap_or(i32::MAX),
-        y1: i32::try_from(rows).unwrap_or(i32::MAX),
+        y0: to_i32(fb.y0),
+        x1: to_i32(fb.width),
+        y1: to_i32(fb.y0 + rows),
     };
     intersect(rect, buffer)
 }
@@ -479,10 +480,21 @@ fn writable(fb: &Framebuffer, rect: PixelRect) -> Option<PixelRect> {
 /// Rasterize `setup` within `rect` (for example one tile). The pixels produced do not depend
 /// on how the buffer is partitioned into rectangles.
 pub fn rasterize(fb: &mut Framebuffer, plan: &RasterPlan, setup: &SetupTriangle, rect: PixelRect) {
+    rasterize_rows(&mut fb.all_rows(), plan, setup, rect);
+}
+
+/// [`rasterize`] into some rows of a buffer (a band of tiles); pixels outside them are
+/// left alone.
+pub fn rasterize_rows(
+    fb: &mut FramebufferRows,
+    plan: &RasterPlan,
+    setup: &SetupTriangle,
+    rect: PixelRect,
+) {
     let Some(span) = choose_span(fb, plan, &setup.shading) else {
         return;
     };
-    rasterize_with(fb, plan, setup, rect, span);
+    rasterize_with(fb, plan, setup, &setup.coverage, rect, span);
 }
 
 /// [`rasterize`] with the vector span loop allowed or not, for tests that compare the two.
@@ -494,25 +506,27 @@ pub(super) fn rasterize_simd(
     rect: PixelRect,
     simd: bool,
 ) {
+    let fb = &mut fb.all_rows();
     if let Some(span) = choose_span_with(fb, plan, &setup.shading, simd) {
-        rasterize_with(fb, plan, setup, rect, span);
+        rasterize_with(fb, plan, setup, &setup.coverage, rect, span);
     }
 }
 
 fn rasterize_with(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     plan: &RasterPlan,
     setup: &SetupTriangle,
+    coverage: &Coverage,
     rect: PixelRect,
     spans: Spans,
 ) {
-    let Some(area) = writable(fb, rect).and_then(|r| intersect(r, setup.coverage.bounds)) else {
+    let Some(area) = writable(fb, rect).and_then(|r| intersect(r, coverage.bounds)) else {
         return;
     };
     // The fragment plan is large (it holds the stipple pattern): copy it only to drop a
     // stencil test the buffer cannot run.
     let without_stencil;
-    let fragment = if plan.fragment.stencil.is_some() && fb.stencil.len() < fb.width * fb.height {
+    let fragment = if plan.fragment.stencil.is_some() && fb.stencil.len() < fb.pixels() {
         without_stencil = FragmentPlan {
             stencil: None,
             ..plan.fragment
@@ -531,11 +545,9 @@ fn rasterize_with(
         stipple: setup.is_polygon,
     };
     match spans {
-        Spans::Rows(rows) => rows(fb, &inputs, &setup.coverage, area),
+        Spans::Rows(rows) => rows(fb, &inputs, coverage, area),
         Spans::Span(span) => {
-            setup
-                .coverage
-                .for_each_span(area, |y, x0, x1| span(fb, &inputs, y as usize, x0, x1));
+            coverage.for_each_span(area, |y, x0, x1| span(fb, &inputs, y as usize, x0, x1));
         }
     }
 }
@@ -613,7 +625,7 @@ mod tests {
         for y in 0..h as i32 {
             let (x0, x1) = setup.coverage.row_span(y, 0, w as i32);
             if x0 < x1 {
-                span(&mut fb, &inputs, y as usize, x0, x1);
+                span(&mut fb.all_rows(), &inputs, y as usize, x0, x1);
             }
         }
         fb

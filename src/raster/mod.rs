@@ -9,6 +9,7 @@
 pub mod clear;
 pub mod convert;
 pub mod coverage;
+pub mod deferred;
 pub mod fragment;
 pub mod framebuffer;
 pub mod ops;
@@ -19,8 +20,9 @@ mod span_simd;
 #[cfg(test)]
 mod tests;
 
+pub use deferred::{RenderTarget, TargetDraw};
 pub use fragment::{for_each_covered, rasterize};
-pub use framebuffer::Framebuffer;
+pub use framebuffer::{Framebuffer, FramebufferRows};
 pub use plan::{CullMode, DepthFunc, RasterPlan};
 pub use setup::{SetupTriangle, setup_line, setup_point, setup_triangle};
 
@@ -89,7 +91,8 @@ pub fn draw_point(fb: &mut Framebuffer, plan: &RasterPlan, v: &WindowVertex) {
 }
 
 /// glClear: colour, depth (if depth writes are on) and stencil (through its write mask) within
-/// `clip_rect`, converted as Mesa does on its full-buffer and scissored clear paths.
-pub fn clear(fb: &mut Framebuffer, params: &ClearParams) {
-    clear::clear(fb, params);
+/// `clip_rect`, converted as Mesa does on its full-buffer and scissored clear paths; recorded
+/// in order with the draws and done when the target is flushed.
+pub fn clear(target: &mut RenderTarget, params: &ClearParams) {
+    target.clear(params);
 }

@@ -7,8 +7,9 @@
 use std::arch::x86_64::*;
 
 use super::coverage::Coverage;
+use super::coverage::{SPAN_BATCH, SpanBatch};
 use super::fragment::{SpanInputs, span_body};
-use super::framebuffer::Framebuffer;
+use super::framebuffer::FramebufferRows;
 use super::plan::{DepthFunc, PixelRect};
 use super::setup::Plane;
 
@@ -104,7 +105,7 @@ pub(super) fn rows_avx2<
     const SPEC: bool,
     const MASKED: bool,
 >(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     coverage: &Coverage,
     area: PixelRect,
@@ -131,106 +132,114 @@ pub(super) fn rows_avx2<
         let m = inputs.color_mask.map(|on| if on { 0 } else { 0xff_u8 });
         _mm256_set1_epi32(u32::from_le_bytes(m) as i32)
     };
-    coverage.for_each_span(area, |y, x0, x1| {
-        let y = y as usize;
-        let row = y * fb.width;
-        let in_bounds = x0 >= 0
-            && row + x1 as usize <= fb.color.len()
-            && (!DEPTH || row + x1 as usize <= fb.depth.len());
-        if !in_bounds {
-            span_body::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>(fb, inputs, y, x0, x1);
-            return;
-        }
-        let yv = _mm256_set1_ps(y as f32);
-        let color_ptr = fb.color.as_mut_ptr().cast::<u32>();
-        let depth_ptr = fb.depth.as_mut_ptr();
-        let mut x = x0;
-        while x < x1 {
-            let index = row + x as usize;
-            // The last chunk of a span may be short: its lanes past `x1` are computed but
-            // neither loaded from nor stored to the buffer.
-            let tail = x1 - x < LANES;
-            let live = if tail {
-                _mm256_cmpgt_epi32(_mm256_set1_epi32(x1 - x), lane)
-            } else {
-                ones
-            };
-            let xv = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x), lane));
-            let mut pass = live;
-            if DEPTH {
-                let z = _mm256_add_ps(z_plane.at(xv, yv), z_offset);
-                let zc = clamp_unit(z);
-                let fragment = if Z16 {
-                    let biased = _mm256_add_ps(
-                        _mm256_mul_ps(zc, _mm256_set1_ps(65535.0 / 65536.0)),
-                        _mm256_set1_ps(128.0),
-                    );
-                    _mm256_and_si256(_mm256_castps_si256(biased), _mm256_set1_epi32(0xffff))
-                } else {
-                    _mm256_cvtps_epi32(_mm256_mul_ps(zc, _mm256_set1_ps(16_777_215.0)))
-                };
-                // SAFETY: the live lanes are pixels `index..row + x1`, inside `fb.depth`
-                // (checked above); the masked load touches only those.
-                let stored_ptr = unsafe { depth_ptr.add(index) };
-                // SAFETY: as above.
-                let stored = unsafe { load(stored_ptr, tail, live) };
-                pass = _mm256_and_si256(depth_mask(inputs.depth_func, fragment, stored), live);
-                if _mm256_testz_si256(pass, pass) != 0 {
-                    x += LANES;
-                    continue;
-                }
-                if inputs.depth_write {
-                    let merged = _mm256_blendv_epi8(stored, fragment, pass);
-                    // SAFETY: as above.
-                    unsafe { store(stored_ptr, tail, live, merged) };
-                }
+    let mut batch = SpanBatch::default();
+    let mut chunk = area;
+    while chunk.y0 < area.y1 {
+        chunk.y1 = (chunk.y0 + SPAN_BATCH as i32).min(area.y1);
+        coverage.collect_spans(chunk, &mut batch);
+        chunk.y0 = chunk.y1;
+        for &(y, x0, x1) in batch.spans() {
+            let y = y as usize;
+            let row = (y - fb.y0) * fb.width;
+            let in_bounds = x0 >= 0
+                && row + x1 as usize <= fb.color.len()
+                && (!DEPTH || row + x1 as usize <= fb.depth.len());
+            if !in_bounds {
+                span_body::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>(fb, inputs, y, x0, x1);
+                continue;
             }
-            let rgba = if SMOOTH {
-                let oow = _mm256_div_ps(_mm256_set1_ps(1.0), inv_w.at(xv, yv));
-                let mut c = [_mm256_setzero_ps(); 4];
-                for ch in 0..4 {
-                    c[ch] = _mm256_mul_ps(color[ch].at(xv, yv), oow);
-                }
-                if SPEC {
-                    for ch in 0..3 {
-                        c[ch] = _mm256_add_ps(c[ch], _mm256_mul_ps(specular[ch].at(xv, yv), oow));
+            let yv = _mm256_set1_ps(y as f32);
+            let color_ptr = fb.color.as_mut_ptr().cast::<u32>();
+            let depth_ptr = fb.depth.as_mut_ptr();
+            let mut x = x0;
+            while x < x1 {
+                let index = row + x as usize;
+                // The last chunk of a span may be short: its lanes past `x1` are computed but
+                // neither loaded from nor stored to the buffer.
+                let tail = x1 - x < LANES;
+                let live = if tail {
+                    _mm256_cmpgt_epi32(_mm256_set1_epi32(x1 - x), lane)
+                } else {
+                    ones
+                };
+                let xv = _mm256_cvtepi32_ps(_mm256_add_epi32(_mm256_set1_epi32(x), lane));
+                let mut pass = live;
+                if DEPTH {
+                    let z = _mm256_add_ps(z_plane.at(xv, yv), z_offset);
+                    let zc = clamp_unit(z);
+                    let fragment = if Z16 {
+                        let biased = _mm256_add_ps(
+                            _mm256_mul_ps(zc, _mm256_set1_ps(65535.0 / 65536.0)),
+                            _mm256_set1_ps(128.0),
+                        );
+                        _mm256_and_si256(_mm256_castps_si256(biased), _mm256_set1_epi32(0xffff))
+                    } else {
+                        _mm256_cvtps_epi32(_mm256_mul_ps(zc, _mm256_set1_ps(16_777_215.0)))
+                    };
+                    // SAFETY: the live lanes are pixels `index..row + x1`, inside `fb.depth`
+                    // (checked above); the masked load touches only those.
+                    let stored_ptr = unsafe { depth_ptr.add(index) };
+                    // SAFETY: as above.
+                    let stored = unsafe { load(stored_ptr, tail, live) };
+                    pass = _mm256_and_si256(depth_mask(inputs.depth_func, fragment, stored), live);
+                    if _mm256_testz_si256(pass, pass) != 0 {
+                        x += LANES;
+                        continue;
+                    }
+                    if inputs.depth_write {
+                        let merged = _mm256_blendv_epi8(stored, fragment, pass);
+                        // SAFETY: as above.
+                        unsafe { store(stored_ptr, tail, live, merged) };
                     }
                 }
-                let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];
-                _mm256_or_si256(
-                    _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
-                    _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
-                )
-            } else {
-                flat
-            };
-            // SAFETY: the live lanes are pixels `index..row + x1`, inside `fb.color` (checked
-            // above); each pixel is four bytes.
-            let dst_ptr = unsafe { color_ptr.add(index) };
-            let out = if MASKED || DEPTH {
-                // SAFETY: as above.
-                let dst = unsafe { load(dst_ptr, tail, live) };
-                let written = if MASKED {
+                let rgba = if SMOOTH {
+                    let oow = _mm256_div_ps(_mm256_set1_ps(1.0), inv_w.at(xv, yv));
+                    let mut c = [_mm256_setzero_ps(); 4];
+                    for ch in 0..4 {
+                        c[ch] = _mm256_mul_ps(color[ch].at(xv, yv), oow);
+                    }
+                    if SPEC {
+                        for ch in 0..3 {
+                            c[ch] =
+                                _mm256_add_ps(c[ch], _mm256_mul_ps(specular[ch].at(xv, yv), oow));
+                        }
+                    }
+                    let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];
                     _mm256_or_si256(
-                        _mm256_andnot_si256(keep_mask, rgba),
-                        _mm256_and_si256(keep_mask, dst),
+                        _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
+                        _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
                     )
+                } else {
+                    flat
+                };
+                // SAFETY: the live lanes are pixels `index..row + x1`, inside `fb.color` (checked
+                // above); each pixel is four bytes.
+                let dst_ptr = unsafe { color_ptr.add(index) };
+                let out = if MASKED || DEPTH {
+                    // SAFETY: as above.
+                    let dst = unsafe { load(dst_ptr, tail, live) };
+                    let written = if MASKED {
+                        _mm256_or_si256(
+                            _mm256_andnot_si256(keep_mask, rgba),
+                            _mm256_and_si256(keep_mask, dst),
+                        )
+                    } else {
+                        rgba
+                    };
+                    if DEPTH {
+                        _mm256_blendv_epi8(dst, written, pass)
+                    } else {
+                        written
+                    }
                 } else {
                     rgba
                 };
-                if DEPTH {
-                    _mm256_blendv_epi8(dst, written, pass)
-                } else {
-                    written
-                }
-            } else {
-                rgba
-            };
-            // SAFETY: as above.
-            unsafe { store(dst_ptr, tail, live, out) };
-            x += LANES;
+                // SAFETY: as above.
+                unsafe { store(dst_ptr, tail, live, out) };
+                x += LANES;
+            }
         }
-    });
+    }
 }
 
 /// Eight u32 from `ptr`, or (when `tail`) only the lanes of `live`, the others zero.

@@ -964,7 +964,7 @@ fn clear_colour_depth_and_stencil() {
         depth_write: true,
         clip_rect: full_rect(W, H),
     };
-    clear(&mut fb, &params);
+    clear::clear(&mut fb, &params);
     assert!(fb.color.iter().all(|&c| c == [0, 2, 128, 255]));
     assert!(fb.depth.iter().all(|&d| d == 8_388_608));
     assert!(fb.stencil.iter().all(|&s| s == 0xA5));
@@ -979,7 +979,7 @@ fn clear_colour_depth_and_stencil() {
     };
     params.stencil = Some((0x0F, 0x3C));
     params.depth_write = false;
-    clear(&mut fb, &params);
+    clear::clear(&mut fb, &params);
     for y in 0..H {
         for x in 0..W {
             let inside = (2..5).contains(&x) && y >= 3;
@@ -1012,10 +1012,10 @@ fn clear_colour_depth_and_stencil() {
     params.depth_write = true;
     params.color = None;
     params.stencil = None;
-    clear(&mut fb, &params);
+    clear::clear(&mut fb, &params);
     assert_eq!(fb.depth[3 * W + 2], quad);
     params.clip_rect = full_rect(W, H);
-    clear(&mut fb, &params);
+    clear::clear(&mut fb, &params);
     assert!(fb.depth.iter().all(|&d| d == direct));
     assert_eq!(direct, (0.1f64 * 16_777_215.0).round() as u32);
 }

@@ -557,11 +557,12 @@ impl Context {
         Ok(())
     }
 
-    /// glFlush / glFinish: rendering is synchronous for now, so there is nothing to wait for;
-    /// the OSMesa layer copies to the user's buffer.
+    /// glFlush / glFinish: draw what is buffered and run the recorded rasterization; the
+    /// OSMesa layer copies to the user's buffer.
     pub fn finish(&mut self) -> GlResult {
         self.outside_begin_end()?;
         self.flush_vertices();
+        self.framebuffer.flush();
         Ok(())
     }
 }

@@ -120,7 +120,7 @@ impl Context {
     ) -> GlResult {
         let source = source_of(format).ok_or(GlError::InvalidEnum)?;
         self.rendered = true;
-        let fb = &self.framebuffer;
+        let fb = self.framebuffer.pixels();
         let (fb_w, fb_h) = (fb.width as i64, fb.height as i64);
         let max_depth = ((1u64 << fb.depth_bits) - 1) as f64;
         for row in 0..height as i64 {

@@ -1,0 +1,693 @@
+//! Deferred, tiled rasterization. Draws set their primitives up at once and record them in
+//! the bins of the tiles they may touch (with an index into the frame's list of raster
+//! plans); clears are recorded in order among them. Everything runs when something needs the
+//! pixels ([`RenderTarget::flush`]): each tile replays its primitives and the clears in
+//! submission order, so the pixels are those of drawing immediately, and tiles are
+//! independent, so they run on several threads with the same bytes.
+//!
+//! A tile is a band of 64 rows across the whole buffer: the span loops work a row at a time,
+//! and cutting rows into 64-pixel pieces as well would repeat each row's edge arithmetic in
+//! every piece (measured: +18% instructions on fill_heavy_512) for no gain in locality (a
+//! 512-pixel band's colour and depth fit in L2).
+
+use std::sync::{Mutex, OnceLock};
+
+use super::clear::clear_rows;
+use super::coverage::intersect;
+use super::fragment::rasterize_rows;
+use super::framebuffer::{Framebuffer, FramebufferRows};
+use super::plan::{PixelRect, RasterPlan};
+use super::setup::{self, SetupTriangle};
+use super::{ClearParams, WindowVertex};
+
+/// Rows per tile (llvmpipe's tile height).
+pub const TILE_ROWS: usize = 64;
+
+/// Recorded primitives beyond which the queue is run before taking more (bounds memory:
+/// a set-up primitive is a few hundred bytes).
+const MAX_PRIMITIVES: usize = 1024;
+/// Bin entries (primitive x tile) beyond which the queue is run.
+const MAX_BIN_ENTRIES: usize = 256 * 1024;
+/// Recorded clears beyond which the queue is run.
+const MAX_CLEARS: usize = 1024;
+/// Estimated pixels of primitive work below which a flush stays on the calling thread (starting
+/// workers would cost more than it saves); `FIXEDGL_PARALLEL_MIN_WORK` overrides it (tests set
+/// 0 to run every flush on the workers).
+const PARALLEL_MIN_WORK: u64 = 256 * 1024;
+/// Estimated cost of one bin entry beyond its pixels (choosing the span loop, clipping).
+const ENTRY_COST: u64 = 64;
+/// Upper limit of `FIXEDGL_THREADS`.
+const MAX_THREADS: usize = 64;
+
+/// Threads that run tiles: `FIXEDGL_THREADS` (read once), else the available cores; 1 runs
+/// them on the calling thread.
+pub fn thread_count() -> usize {
+    static COUNT: OnceLock<usize> = OnceLock::new();
+    *COUNT.get_or_init(|| {
+        let cores = || std::thread::available_parallelism().map_or(1, |n| n.get());
+        let count = std::env::var("FIXEDGL_THREADS")
+            .ok()
+            .and_then(|v| v.trim().parse::<usize>().ok())
+            .filter(|&n| n > 0)
+            .unwrap_or_else(cores);
+        count.clamp(1, MAX_THREADS)
+    })
+}
+
+/// [`PARALLEL_MIN_WORK`] or its override (read once).
+fn parallel_min_work() -> u64 {
+    static MIN: OnceLock<u64> = OnceLock::new();
+    *MIN.get_or_init(|| {
+        std::env::var("FIXEDGL_PARALLEL_MIN_WORK")
+            .ok()
+            .and_then(|v| v.trim().parse::<u64>().ok())
+            .unwrap_or(PARALLEL_MIN_WORK)
+    })
+}
+
+/// A set-up primitive and the index of its raster plan.
+#[derive(Debug)]
+struct Binned {
+    setup: SetupTriangle,
+    plan: u32,
+}
+
+/// A glClear, placed among the primitives: it comes after the first `after` of them.
+#[derive(Debug)]
+struct QueuedClear {
+    after: u32,
+    params: ClearParams,
+}
+
+/// The recorded work of one frame (up to a flush). Buffers keep their capacity across
+/// flushes, so steady-state drawing does not allocate.
+#[derive(Debug, Default)]
+struct Queue {
+    plans: Vec<RasterPlan>,
+    primitives: Vec<Binned>,
+    clears: Vec<QueuedClear>,
+    /// Per tile (top to bottom), the indices of the primitives that may touch it, ascending.
+    bins: Vec<Vec<u32>>,
+    /// The buffer's size the bins are laid out for.
+    width: usize,
+    height: usize,
+    entries: usize,
+    /// Estimated pixels of primitive work (decides whether to use threads).
+    work: u64,
+}
+
+impl Queue {
+    fn is_empty(&self) -> bool {
+        self.primitives.is_empty() && self.clears.is_empty()
+    }
+
+    fn full(&self) -> bool {
+        self.primitives.len() >= MAX_PRIMITIVES
+            || self.entries >= MAX_BIN_ENTRIES
+            || self.clears.len() >= MAX_CLEARS
+    }
+
+    /// Size the bins for a `width` x `height` buffer (only when the queue is empty).
+    fn fit(&mut self, width: usize, height: usize) {
+        if (width, height) != (self.width, self.height) {
+            self.width = width;
+            self.height = height;
+            self.bins.clear();
+            self.bins.resize_with(height.div_ceil(TILE_ROWS), Vec::new);
+        }
+    }
+
+    fn reset(&mut self) {
+        self.plans.clear();
+        self.primitives.clear();
+        self.clears.clear();
+        for bin in &mut self.bins {
+            bin.clear();
+        }
+        self.entries = 0;
+        self.work = 0;
+    }
+
+    /// The pixels of tile `ty`.
+    fn tile(&self, ty: usize) -> PixelRect {
+        let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
+        PixelRect {
+            x0: 0,
+            y0: to_i32(ty * TILE_ROWS),
+            x1: to_i32(self.width),
+            y1: to_i32(((ty + 1) * TILE_ROWS).min(self.height)),
+        }
+    }
+
+    /// Record `setup` under plan `plan` in the bins of the tiles it may cover.
+    fn push(&mut self, setup: SetupTriangle, plan: u32) {
+        let bounds = setup.coverage.bounds;
+        if bounds.y0 < 0 || bounds.x0 >= bounds.x1 || bounds.y0 >= bounds.y1 {
+            return;
+        }
+        let index = self.primitives.len() as u32;
+        let first = bounds.y0 as usize / TILE_ROWS;
+        let last = ((bounds.y1 - 1) as usize / TILE_ROWS).min(self.bins.len().saturating_sub(1));
+        let mut binned = false;
+        for ty in first..=last {
+            let Some(rect) = intersect(self.tile(ty), bounds) else {
+                continue;
+            };
+            if first != last && !setup.coverage.may_cover(rect) {
+                continue;
+            }
+            self.bins[ty].push(index);
+            self.entries += 1;
+            let pixels = (rect.x1 - rect.x0) as u64 * (rect.y1 - rect.y0) as u64;
+            self.work += pixels + ENTRY_COST;
+            binned = true;
+        }
+        if binned {
+            self.primitives.push(Binned { setup, plan });
+        }
+    }
+
+    /// Replay tile `ty` (within the rows `fb` holds): its primitives and every clear, in
+    /// submission order.
+    fn run_tile(&self, fb: &mut FramebufferRows, ty: usize) {
+        let tile = self.tile(ty);
+        let mut clears = self.clears.iter().peekable();
+        for &index in &self.bins[ty] {
+            while let Some(clear) = clears.next_if(|c| c.after <= index) {
+                clear_rows(fb, &clear.params, tile);
+            }
+            let binned = &self.primitives[index as usize];
+            rasterize_rows(fb, &self.plans[binned.plan as usize], &binned.setup, tile);
+        }
+        for clear in clears {
+            clear_rows(fb, &clear.params, tile);
+        }
+    }
+}
+
+/// A context's drawing buffer and the work recorded for it. Reading the buffer's size and
+/// formats goes through `Deref`; reading or writing pixels must go through
+/// [`RenderTarget::pixels`] / [`RenderTarget::pixels_mut`], which run the recorded work first.
+#[derive(Debug, Default)]
+pub struct RenderTarget {
+    fb: Framebuffer,
+    queue: Queue,
+}
+
+impl core::ops::Deref for RenderTarget {
+    type Target = Framebuffer;
+    /// The buffer's layout; its pixels may be behind the recorded work.
+    fn deref(&self) -> &Framebuffer {
+        &self.fb
+    }
+}
+
+impl From<Framebuffer> for RenderTarget {
+    fn from(fb: Framebuffer) -> RenderTarget {
+        RenderTarget::new(fb)
+    }
+}
+
+impl RenderTarget {
+    pub fn new(fb: Framebuffer) -> RenderTarget {
+        let mut queue = Queue::default();
+        queue.fit(fb.width, fb.height);
+        RenderTarget { fb, queue }
+    }
+
+    /// The pixels, with all recorded work done.
+    pub fn pixels(&mut self) -> &Framebuffer {
+        self.flush();
+        &self.fb
+    }
+
+    /// The pixels for direct writing, with all recorded work done.
+    pub fn pixels_mut(&mut self) -> &mut Framebuffer {
+        self.flush();
+        &mut self.fb
+    }
+
+    /// Nothing recorded is waiting.
+    pub fn is_flushed(&self) -> bool {
+        self.queue.is_empty()
+    }
+
+    /// Record a glClear.
+    pub fn clear(&mut self, params: &ClearParams) {
+        if self.queue.full() {
+            self.flush();
+        }
+        if self.queue.is_empty() {
+            self.queue.fit(self.fb.width, self.fb.height);
+        }
+        let after = self.queue.primitives.len() as u32;
+        self.queue.clears.push(QueuedClear {
+            after,
+            params: *params,
+        });
+    }
+
+    /// Start recording the primitives of one draw under `plan`.
+    pub fn draw<'a>(&'a mut self, plan: &'a RasterPlan) -> TargetDraw<'a> {
+        if self.queue.is_empty() {
+            self.queue.fit(self.fb.width, self.fb.height);
+        }
+        let clip = setup::clip_rect(plan, self.fb.width, self.fb.height);
+        TargetDraw {
+            target: self,
+            plan,
+            plan_index: None,
+            clip,
+        }
+    }
+
+    /// Run all recorded work on the pixels, on [`thread_count`] threads when there is enough.
+    pub fn flush(&mut self) {
+        if self.queue.is_empty() {
+            return;
+        }
+        self.execute(thread_count(), parallel_min_work());
+        self.queue.reset();
+    }
+
+    /// [`RenderTarget::flush`] on `threads` threads however little the work (tests compare
+    /// thread counts).
+    #[cfg(test)]
+    pub(crate) fn flush_with(&mut self, threads: usize) {
+        if !self.queue.is_empty() {
+            self.execute(threads, 0);
+            self.queue.reset();
+        }
+    }
+
+    fn execute(&mut self, threads: usize, min_work: u64) {
+        let queue = &self.queue;
+        let tiles = queue.bins.len();
+        let workers = threads.min(tiles);
+        if workers <= 1 || queue.work < min_work {
+            let mut rows = self.fb.all_rows();
+            for ty in 0..tiles {
+                queue.run_tile(&mut rows, ty);
+            }
+            return;
+        }
+        let next = Mutex::new(self.fb.bands(TILE_ROWS).into_iter().enumerate());
+        let take = || match next.lock() {
+            Ok(mut tiles) => tiles.next(),
+            Err(_) => None,
+        };
+        let work = || {
+            while let Some((ty, mut rows)) = take() {
+                queue.run_tile(&mut rows, ty);
+            }
+        };
+        std::thread::scope(|scope| {
+            for _ in 1..workers {
+                scope.spawn(work);
+            }
+            work();
+        });
+    }
+}
+
+/// One draw being recorded: set up each primitive under the draw's plan and bin it.
+pub struct TargetDraw<'a> {
+    target: &'a mut RenderTarget,
+    plan: &'a RasterPlan,
+    /// The plan's index in the queue, once a primitive needed it.
+    plan_index: Option<u32>,
+    clip: PixelRect,
+}
+
+impl TargetDraw<'_> {
+    fn record(&mut self, setup: Option<SetupTriangle>) {
+        let Some(setup) = setup else {
+            return;
+        };
+        let queue = &mut self.target.queue;
+        let plan = match self.plan_index {
+            Some(index) => index,
+            None => {
+                if queue.plans.last() != Some(self.plan) {
+                    queue.plans.push(*self.plan);
+                }
+                let index = (queue.plans.len() - 1) as u32;
+                self.plan_index = Some(index);
+                index
+            }
+        };
+        queue.push(setup, plan);
+        if queue.full() {
+            self.target.flush();
+            self.plan_index = None;
+        }
+    }
+
+    pub fn triangle(&mut self, v: &[WindowVertex; 3]) {
+        let setup = setup::setup_triangle(self.plan, v, self.clip);
+        self.record(setup);
+    }
+
+    pub fn line(&mut self, v: &[WindowVertex; 2]) {
+        let setup = setup::setup_line(self.plan, v, self.clip);
+        self.record(setup);
+    }
+
+    pub fn point(&mut self, v: &WindowVertex) {
+        let setup = setup::setup_point(self.plan, v, self.clip);
+        self.record(setup);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::raster::clear::clear;
+    use crate::raster::plan::{BlendFactor, BlendPlan, CullMode, DepthFunc, FragmentPlan};
+    use crate::raster::{draw_line, draw_point, draw_triangle};
+
+    const W: usize = 200;
+    const H: usize = 150;
+
+    fn plan(clip: PixelRect, blend: bool, flat: bool) -> RasterPlan {
+        RasterPlan {
+            cull: CullMode::None,
+            front_ccw: true,
+            two_side: false,
+            flat,
+            color_sum: false,
+            depth_test: true,
+            depth_func: DepthFunc::LessEqual,
+            depth_write: true,
+            color_mask: [true; 4],
+            clip_rect: clip,
+            line_width: 3.0,
+            point_size: 5.0,
+            fragment: FragmentPlan {
+                // Blending makes the result depend on the order of overlapping primitives.
+                blend: blend.then_some(BlendPlan {
+                    src_rgb: BlendFactor::SrcAlpha,
+                    dst_rgb: BlendFactor::OneMinusSrcAlpha,
+                    src_alpha: BlendFactor::One,
+                    dst_alpha: BlendFactor::OneMinusSrcAlpha,
+                    equation_rgb: 0x8006,
+                    equation_alpha: 0x8006,
+                    color: [0; 4],
+                }),
+                ..FragmentPlan::default()
+            },
+            offset: Default::default(),
+        }
+    }
+
+    fn full() -> PixelRect {
+        PixelRect {
+            x0: 0,
+            y0: 0,
+            x1: W as i32,
+            y1: H as i32,
+        }
+    }
+
+    struct Rng(u64);
+    impl Rng {
+        fn unit(&mut self) -> f32 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (self.0 >> 40) as f32 / (1u64 << 24) as f32
+        }
+        fn vertex(&mut self, spread: f32) -> WindowVertex {
+            let c = [
+                self.unit(),
+                self.unit(),
+                self.unit(),
+                0.3 + 0.7 * self.unit(),
+            ];
+            WindowVertex {
+                x: (self.unit() - 0.5) * spread + W as f32 / 2.0,
+                y: (self.unit() - 0.5) * spread + H as f32 / 2.0,
+                z: self.unit(),
+                inv_w: 0.5 + self.unit(),
+                color: [c, c],
+                specular: [[0.0; 4]; 2],
+                fog: 0.0,
+            }
+        }
+    }
+
+    /// One recorded operation, replayed both immediately and deferred.
+    enum Op {
+        Triangle(usize, [WindowVertex; 3]),
+        Line(usize, [WindowVertex; 2]),
+        Point(usize, WindowVertex),
+        Clear(ClearParams),
+    }
+
+    /// Triangles crossing tile borders (small ones, huge ones far beyond the buffer), lines
+    /// and points on and near the tile edges (rows 63/64, 127/128), under a scissor and not,
+    /// flat and smooth, blended and not, with clears (full and scissored) in between.
+    fn workload(seed: u64, count: usize) -> (Vec<RasterPlan>, Vec<Op>) {
+        let scissor = PixelRect {
+            x0: 17,
+            y0: 40,
+            x1: 170,
+            y1: 131,
+        };
+        let plans = vec![
+            plan(full(), false, false),
+            plan(full(), true, false),
+            plan(scissor, true, true),
+            plan(scissor, false, false),
+        ];
+        let mut rng = Rng(seed);
+        let mut ops = Vec::new();
+        for i in 0..count {
+            let p = i % plans.len();
+            let op = match i % 11 {
+                0 => Op::Triangle(
+                    p,
+                    [rng.vertex(4000.0), rng.vertex(4000.0), rng.vertex(4000.0)],
+                ),
+                1..=4 => {
+                    let a = rng.vertex(300.0);
+                    let mut b = a;
+                    b.x += (rng.unit() - 0.5) * 40.0;
+                    b.y += (rng.unit() - 0.5) * 40.0;
+                    let mut c = a;
+                    c.x += (rng.unit() - 0.5) * 40.0;
+                    c.y += (rng.unit() - 0.5) * 40.0;
+                    Op::Triangle(p, [a, b, c])
+                }
+                5 | 6 => {
+                    let mut a = rng.vertex(260.0);
+                    let mut b = rng.vertex(260.0);
+                    // Along a tile border row, or crossing it.
+                    if i % 2 == 0 {
+                        a.y = 64.0 + (rng.unit() - 0.5) * 2.0;
+                        b.y = a.y + (rng.unit() - 0.5);
+                    }
+                    Op::Line(p, [a, b])
+                }
+                7 | 8 => {
+                    let mut a = rng.vertex(220.0);
+                    a.y = [63.5, 64.0, 64.5, 127.5, 128.2][i % 5];
+                    Op::Point(p, a)
+                }
+                9 => Op::Triangle(p, [rng.vertex(220.0), rng.vertex(220.0), rng.vertex(220.0)]),
+                _ => Op::Clear(ClearParams {
+                    color: Some([rng.unit(), rng.unit(), rng.unit(), 1.0]),
+                    depth: (i % 3 != 0).then_some(f64::from(rng.unit())),
+                    stencil: None,
+                    color_mask: [true, i % 4 != 1, true, true],
+                    depth_write: true,
+                    clip_rect: if i % 2 == 0 { full() } else { scissor },
+                }),
+            };
+            ops.push(op);
+        }
+        (plans, ops)
+    }
+
+    fn immediate(plans: &[RasterPlan], ops: &[Op]) -> Framebuffer {
+        let mut fb = Framebuffer::new(W, H, 24, 8);
+        for op in ops {
+            match op {
+                Op::Triangle(p, v) => draw_triangle(&mut fb, &plans[*p], v),
+                Op::Line(p, v) => draw_line(&mut fb, &plans[*p], v),
+                Op::Point(p, v) => draw_point(&mut fb, &plans[*p], v),
+                Op::Clear(params) => clear(&mut fb, params),
+            }
+        }
+        fb
+    }
+
+    /// Record `ops` (one draw per run of the same plan) and flush on `threads` threads
+    /// every `flush_every` operations (and at the end).
+    fn deferred(
+        plans: &[RasterPlan],
+        ops: &[Op],
+        threads: usize,
+        flush_every: usize,
+    ) -> Framebuffer {
+        let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 8));
+        for (i, op) in ops.iter().enumerate() {
+            match op {
+                Op::Triangle(p, v) => target.draw(&plans[*p]).triangle(v),
+                Op::Line(p, v) => target.draw(&plans[*p]).line(v),
+                Op::Point(p, v) => target.draw(&plans[*p]).point(v),
+                Op::Clear(params) => target.clear(params),
+            }
+            if (i + 1) % flush_every == 0 {
+                target.flush_with(threads);
+            }
+        }
+        target.flush_with(threads);
+        assert!(target.is_flushed());
+        target.fb
+    }
+
+    fn assert_same(a: &Framebuffer, b: &Framebuffer, what: &str) {
+        assert!(a.color == b.color, "{what}: colour differs");
+        assert!(a.depth == b.depth, "{what}: depth differs");
+        assert!(a.stencil == b.stencil, "{what}: stencil differs");
+    }
+
+    #[test]
+    fn deferred_tiles_give_the_immediate_pixels_on_any_thread_count() {
+        for seed in [1, 2, 3] {
+            let (plans, ops) = workload(seed, 400);
+            let reference = immediate(&plans, &ops);
+            let lit = reference.color.iter().filter(|&&c| c != [0; 4]).count();
+            assert!(lit > W * H / 2, "the workload draws most of the buffer");
+            for threads in [1, 2, 3, 4] {
+                for flush_every in [usize::MAX, 37] {
+                    let got = deferred(&plans, &ops, threads, flush_every);
+                    assert_same(&got, &reference, &format!("seed {seed} threads {threads}"));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn one_plan_per_draw_run_and_primitives_only_in_the_tiles_they_touch() {
+        let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 0));
+        let p = plan(full(), false, false);
+        let mut rng = Rng(9);
+        let v = |x: f32, y: f32, rng: &mut Rng| WindowVertex {
+            x,
+            y,
+            ..rng.vertex(1.0)
+        };
+        {
+            let mut draw = target.draw(&p);
+            // Inside tile 0, inside tile 1, and across the border between them.
+            draw.triangle(&[
+                v(10.0, 10.0, &mut rng),
+                v(30.0, 10.0, &mut rng),
+                v(10.0, 30.0, &mut rng),
+            ]);
+            draw.triangle(&[
+                v(10.0, 70.0, &mut rng),
+                v(30.0, 70.0, &mut rng),
+                v(10.0, 90.0, &mut rng),
+            ]);
+            draw.triangle(&[
+                v(10.0, 50.0, &mut rng),
+                v(30.0, 50.0, &mut rng),
+                v(10.0, 80.0, &mut rng),
+            ]);
+            // A diagonal line through all three tiles.
+            draw.line(&[v(0.5, 0.5, &mut rng), v(199.5, 149.5, &mut rng)]);
+        }
+        // The same plan in a second draw is not stored again.
+        target.draw(&p).point(&v(100.0, 140.0, &mut rng));
+        let q = &target.queue;
+        assert_eq!(q.plans.len(), 1);
+        assert_eq!(q.primitives.len(), 5);
+        assert_eq!(q.bins.len(), 3);
+        assert_eq!(q.bins[0], [0, 2, 3]);
+        assert_eq!(q.bins[1], [1, 2, 3]);
+        assert_eq!(q.bins[2], [3, 4]);
+        // Flushing empties the queue and keeps the bins' storage.
+        let capacity = target.queue.primitives.capacity();
+        target.flush();
+        assert!(target.is_flushed() && target.queue.plans.is_empty());
+        assert_eq!(target.queue.primitives.capacity(), capacity);
+    }
+
+    #[test]
+    fn tiles_outside_an_edge_are_left_out() {
+        use crate::raster::convert::SUBPIXEL_ONE;
+        use crate::raster::coverage::Coverage;
+        let px = |v: i64| v * SUBPIXEL_ONE;
+        // The triangle (0,0) (100,0) (0,100), wound as setup winds it.
+        let xs = [px(100), px(0), px(0)];
+        let ys = [px(0), px(0), px(100)];
+        let cov = Coverage::polygon(&xs, &ys, full()).unwrap();
+        let rect = |x0, y0, x1, y1| PixelRect { x0, y0, x1, y1 };
+        assert!(
+            !cov.may_cover(rect(80, 80, 100, 100)),
+            "beyond the hypotenuse"
+        );
+        assert!(cov.may_cover(rect(0, 0, 10, 10)));
+        assert!(
+            cov.may_cover(rect(40, 40, 60, 60)),
+            "the hypotenuse crosses it"
+        );
+        assert!(!cov.may_cover(rect(150, 0, 160, 10)), "outside the bounds");
+        // A triangle reaching into the last tile row only at its right end is binned there.
+        let p = plan(full(), false, false);
+        let mut rng = Rng(3);
+        let mut v = |x: f32, y: f32| WindowVertex {
+            x,
+            y,
+            ..rng.vertex(1.0)
+        };
+        let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 0));
+        let tri = [v(0.0, 0.0), v(199.0, 0.0), v(199.0, 130.0)];
+        target.draw(&p).triangle(&tri);
+        let binned: Vec<usize> = target.queue.bins.iter().map(Vec::len).collect();
+        assert_eq!(binned, [1, 1, 1]);
+    }
+
+    #[test]
+    fn reading_mid_frame_sees_everything_recorded_so_far() {
+        let (plans, ops) = workload(5, 120);
+        let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 8));
+        for (i, op) in ops.iter().enumerate() {
+            match op {
+                Op::Triangle(p, v) => target.draw(&plans[*p]).triangle(v),
+                Op::Line(p, v) => target.draw(&plans[*p]).line(v),
+                Op::Point(p, v) => target.draw(&plans[*p]).point(v),
+                Op::Clear(params) => target.clear(params),
+            }
+            if i % 29 == 7 {
+                let reference = immediate(&plans, &ops[..=i]);
+                assert_same(target.pixels(), &reference, &format!("after op {i}"));
+                assert!(target.is_flushed());
+            }
+        }
+    }
+
+    #[test]
+    fn the_queue_runs_itself_when_it_grows_too_long() {
+        let p = plan(full(), true, false);
+        let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 0));
+        let mut fb = Framebuffer::new(W, H, 24, 0);
+        let mut rng = Rng(11);
+        let mut longest = 0;
+        for _ in 0..(MAX_PRIMITIVES * 2 + 100) {
+            let a = rng.vertex(300.0);
+            let (mut b, mut c) = (a, a);
+            b.x += 3.0 * rng.unit();
+            c.y += 3.0 * rng.unit();
+            draw_triangle(&mut fb, &p, &[a, b, c]);
+            target.draw(&p).triangle(&[a, b, c]);
+            longest = longest.max(target.queue.primitives.len());
+        }
+        assert!(longest <= MAX_PRIMITIVES && longest > MAX_PRIMITIVES / 2);
+        assert_same(target.pixels(), &fb, "bounded queue");
+    }
+}

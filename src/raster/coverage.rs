@@ -216,19 +216,18 @@ impl<const N: usize> EdgeWalks<N> {
     fn run(mut self, y0: i32, y1: i32, x0: i64, x1: i64, visit: &mut impl FnMut(i32, i32, i32)) {
         for y in y0..y1 {
             let (mut start, mut end) = (x0, x1);
+            // Branch-free: which limit an edge sets and whether a row carries are not
+            // predictable, so both are done with masks.
             for i in 0..N {
                 let limit = self.quotient[i] + 1;
-                if self.left[i] {
-                    start = start.max(limit);
-                } else {
-                    end = end.min(limit);
-                }
+                let left = -i64::from(self.left[i]);
+                start = start.max((limit & left) | (i64::MIN & !left));
+                end = end.min((limit & !left) | (i64::MAX & left));
                 self.quotient[i] += self.step_quotient[i];
                 self.remainder[i] += self.step_remainder[i];
-                if self.remainder[i] >= self.divisor[i] {
-                    self.remainder[i] -= self.divisor[i];
-                    self.quotient[i] += 1;
-                }
+                let carry = i64::from(self.remainder[i] >= self.divisor[i]);
+                self.remainder[i] -= self.divisor[i] & -carry;
+                self.quotient[i] += carry;
             }
             if start < end {
                 visit(y, start as i32, end as i32);

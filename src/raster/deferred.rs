@@ -25,7 +25,10 @@ pub const TILE_ROWS: usize = 64;
 
 /// Recorded primitives beyond which the queue is run before taking more (bounds memory:
 /// a set-up primitive is a few hundred bytes).
-const MAX_PRIMITIVES: usize = 1024;
+const MAX_PRIMITIVES: usize = 4096;
+/// Recorded primitives beyond which the queue is run when its work is too little to be
+/// worth threads (16 KB of set-up data).
+const SMALL_BATCH: usize = 48;
 /// Bin entries (primitive x tile) beyond which the queue is run.
 const MAX_BIN_ENTRIES: usize = 256 * 1024;
 /// Recorded clears beyond which the queue is run.
@@ -33,7 +36,7 @@ const MAX_CLEARS: usize = 1024;
 /// Estimated pixels of primitive work below which a flush stays on the calling thread (starting
 /// workers would cost more than it saves); `FIXEDGL_PARALLEL_MIN_WORK` overrides it (tests set
 /// 0 to run every flush on the workers).
-const PARALLEL_MIN_WORK: u64 = 256 * 1024;
+const PARALLEL_MIN_WORK: u64 = 1024 * 1024;
 /// Estimated cost of one bin entry beyond its pixels (choosing the span loop, clipping).
 const ENTRY_COST: u64 = 64;
 /// Upper limit of `FIXEDGL_THREADS`.
@@ -102,9 +105,18 @@ impl Queue {
     }
 
     fn full(&self) -> bool {
-        self.primitives.len() >= MAX_PRIMITIVES
+        let count = self.primitives.len();
+        if count >= MAX_PRIMITIVES
             || self.entries >= MAX_BIN_ENTRIES
             || self.clears.len() >= MAX_CLEARS
+        {
+            return true;
+        }
+        // Work that would run on the calling thread anyway runs in batches small enough for
+        // the recorded set-up data to stay in L1.
+        count >= SMALL_BATCH
+            && (thread_count() == 1
+                || self.work * ((MAX_PRIMITIVES / SMALL_BATCH) as u64) < parallel_min_work())
     }
 
     /// Size the bins for a `width` x `height` buffer (only when the queue is empty).
@@ -687,7 +699,11 @@ mod tests {
             target.draw(&p).triangle(&[a, b, c]);
             longest = longest.max(target.queue.primitives.len());
         }
-        assert!(longest <= MAX_PRIMITIVES && longest > MAX_PRIMITIVES / 2);
+        // Tiny triangles are too little work for threads: they run in small batches.
+        assert!(longest < MAX_PRIMITIVES);
+        if parallel_min_work() >= PARALLEL_MIN_WORK {
+            assert_eq!(longest, SMALL_BATCH - 1, "run on reaching SMALL_BATCH");
+        }
         assert_same(target.pixels(), &fb, "bounded queue");
     }
 }

@@ -511,7 +511,7 @@ mod tests {
                 _ => Op::Clear(ClearParams {
                     color: Some([rng.unit(), rng.unit(), rng.unit(), 1.0]),
                     depth: (i % 3 != 0).then_some(f64::from(rng.unit())),
-                    stencil: None,
+                    stencil: (i % 4 == 2).then_some(((i % 7) as u8 * 37, 0x5a)),
                     color_mask: [true, i % 4 != 1, true, true],
                     depth_write: true,
                     clip_rect: if i % 2 == 0 { full() } else { scissor },

@@ -58,7 +58,7 @@ impl Coverage {
                 let dcdy = xs[i] - xs[j];
                 let c = dcdx * xs[i] - dcdy * ys[i];
                 Edge {
-                    c: i128::from(c) + bias(i128::from(dcdx), i128::from(dcdy)),
+                    c: i128::from(c + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0))),
                     step_x: dcdx * SUBPIXEL_ONE,
                     step_y: dcdy * SUBPIXEL_ONE,
                 }

@@ -9,7 +9,7 @@ use super::lighting::PixelLighting;
 use super::viewport::ViewportTransform;
 use super::{ClipVertex, Primitive};
 use crate::enums::*;
-use crate::raster::{CullMode, Framebuffer, RasterPlan, WindowVertex};
+use crate::raster::{CullMode, RasterPlan, TargetDraw, WindowVertex};
 use crate::state::State;
 use crate::types::GLenum;
 
@@ -24,29 +24,29 @@ pub(crate) trait RasterSink {
     }
 }
 
-/// The real sink: [`crate::raster`] on a framebuffer with this draw's plan.
-pub(crate) struct FramebufferSink<'a> {
-    pub fb: &'a mut Framebuffer,
-    pub plan: &'a RasterPlan,
+/// The real sink: set-up primitives recorded into a render target's tile bins. GL_PHONG_WIN
+/// triangles are lit per pixel and drawn at once, after the recorded work (so in order).
+pub(crate) struct TargetSink<'a> {
+    pub draw: TargetDraw<'a>,
     /// GL_PHONG_WIN with lighting: triangles are lit per pixel with this.
     pub phong: Option<&'a PixelLighting>,
 }
 
-impl RasterSink for FramebufferSink<'_> {
+impl RasterSink for TargetSink<'_> {
     #[inline]
     fn triangle(&mut self, v: &[WindowVertex; 3]) {
         match self.phong {
-            Some(lighting) => crate::raster::phong::draw_triangle(self.fb, self.plan, lighting, v),
-            None => crate::raster::draw_triangle(self.fb, self.plan, v),
+            Some(lighting) => self.draw.phong_triangle(lighting, v),
+            None => self.draw.triangle(v),
         }
     }
     #[inline]
     fn line(&mut self, v: &[WindowVertex; 2]) {
-        crate::raster::draw_line(self.fb, self.plan, v);
+        self.draw.line(v);
     }
     #[inline]
     fn point(&mut self, v: &WindowVertex) {
-        crate::raster::draw_point(self.fb, self.plan, v);
+        self.draw.point(v);
     }
     fn per_pixel_lighting(&self) -> Option<&PixelLighting> {
         self.phong
@@ -525,7 +525,7 @@ pub(crate) mod tests {
     }
 
     fn config(state: &State, primitive: Primitive) -> StageConfig {
-        let fb = Framebuffer::new(100, 100, 0, 0);
+        let fb = crate::raster::Framebuffer::new(100, 100, 0, 0);
         let plan = state.raster_plan(&fb);
         let viewport = ViewportTransform::new(&state.viewport, state.depth_range, 100);
         StageConfig::new(state, &plan, primitive, viewport, false)
@@ -561,7 +561,7 @@ pub(crate) mod tests {
         let state = State::new(100, 100);
         let config = config(&state, Primitive::Triangles);
         assert!(!config.draw_pipeline && !config.float_cull && !config.unfilled);
-        let fb = Framebuffer::new(100, 100, 0, 0);
+        let fb = crate::raster::Framebuffer::new(100, 100, 0, 0);
         let plan = state.raster_plan(&fb);
         let clipped = StageConfig::new(&state, &plan, Primitive::Quads, config.viewport, true);
         assert!(clipped.draw_pipeline && !clipped.float_cull);

@@ -17,6 +17,7 @@ pub mod pipeline;
 pub mod raster;
 pub mod reference;
 pub mod state;
+pub mod threads;
 pub mod trace;
 pub mod types;
 

@@ -92,6 +92,7 @@ struct NormalMatrix {
     length_preserving: bool,
 }
 
+#[derive(Clone)]
 struct Prepared {
     plan: LightingPlan,
     lights: [PreparedLight; MAX_LIGHTS],
@@ -719,12 +720,79 @@ pub fn light_vertices_with(
     out: &mut [ClipVertex],
     simd: bool,
 ) {
-    let p = prepare(state, material_changes);
+    light_prepared(
+        &prepare(state, material_changes),
+        vertices,
+        material_changes,
+        out,
+        simd,
+    );
+}
+
+/// A batch's lighting constants, prepared once and shared by the threads that light
+/// contiguous parts of the batch.
+pub(crate) struct BatchLighting {
+    prepared: Prepared,
+    simd: bool,
+}
+
+impl BatchLighting {
+    /// The constants of the batch (`changes` are all of its glMaterial calls); `simd` as in
+    /// [`light_vertices_with`].
+    pub(crate) fn new(state: &State, changes: &[MaterialChange], simd: bool) -> BatchLighting {
+        BatchLighting {
+            prepared: prepare(state, changes),
+            simd,
+        }
+    }
+
+    /// Light the batch's vertices `start..start + vertices.len()` (`vertices` is that part,
+    /// `changes` the whole batch's list) with the bits [`light_vertices`] gives them: the part
+    /// starts from the materials the calls before `start` left, and sees the later calls at
+    /// their indices within the part.
+    pub(crate) fn light_part(
+        &self,
+        vertices: &[ObjVertex],
+        changes: &[MaterialChange],
+        start: usize,
+        out: &mut [ClipVertex],
+    ) {
+        if start == 0 || changes.is_empty() {
+            light_prepared(&self.prepared, vertices, changes, out, self.simd);
+            return;
+        }
+        // The list is in vertex order (calls are recorded as the batch is specified).
+        let before = changes.partition_point(|c| (c.vertex as usize) < start);
+        let mut p = self.prepared.clone();
+        for change in &changes[..before] {
+            for (f, material) in p.materials.iter_mut().enumerate() {
+                material.set(change.mask[f], change.values);
+            }
+        }
+        let later: Vec<MaterialChange> = changes[before..]
+            .iter()
+            .map(|c| MaterialChange {
+                vertex: c.vertex - start as u32,
+                ..*c
+            })
+            .collect();
+        light_prepared(&p, vertices, &later, out, self.simd);
+    }
+}
+
+/// [`light_vertices_with`] on prepared constants.
+fn light_prepared(
+    p: &Prepared,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+    out: &mut [ClipVertex],
+    simd: bool,
+) {
     #[cfg(target_arch = "x86_64")]
     if simd && !p.plan.microfacet && simd::available() {
         // SAFETY: `available` checked AVX2. The vector loop has the Blinn-Phong term only;
         // Torrance-Sparrow batches take the scalar loop.
-        unsafe { simd::light(&p, vertices, material_changes, out) };
+        unsafe { simd::light(p, vertices, material_changes, out) };
         return;
     }
     let _ = simd;
@@ -734,14 +802,14 @@ pub fn light_vertices_with(
         p.plan.two_side,
         p.plan.microfacet,
     ) {
-        (true, false, false) => shade::<true, false, true, false>(&p, vertices, c, out),
-        (true, true, false) => shade::<true, true, true, false>(&p, vertices, c, out),
-        (false, false, false) => shade::<false, false, true, false>(&p, vertices, c, out),
-        (false, true, false) => shade::<false, true, true, false>(&p, vertices, c, out),
-        (true, false, true) => shade::<true, false, true, true>(&p, vertices, c, out),
-        (true, true, true) => shade::<true, true, true, true>(&p, vertices, c, out),
-        (false, false, true) => shade::<false, false, true, true>(&p, vertices, c, out),
-        (false, true, true) => shade::<false, true, true, true>(&p, vertices, c, out),
+        (true, false, false) => shade::<true, false, true, false>(p, vertices, c, out),
+        (true, true, false) => shade::<true, true, true, false>(p, vertices, c, out),
+        (false, false, false) => shade::<false, false, true, false>(p, vertices, c, out),
+        (false, true, false) => shade::<false, true, true, false>(p, vertices, c, out),
+        (true, false, true) => shade::<true, false, true, true>(p, vertices, c, out),
+        (true, true, true) => shade::<true, true, true, true>(p, vertices, c, out),
+        (false, false, true) => shade::<false, false, true, true>(p, vertices, c, out),
+        (false, true, true) => shade::<false, true, true, true>(p, vertices, c, out),
     }
 }
 

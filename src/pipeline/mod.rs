@@ -19,7 +19,7 @@ use crate::state::lighting::MaterialChange;
 use stage::{FramebufferSink, PrimitiveStage, RasterSink, StageConfig};
 use viewport::ViewportTransform;
 
-pub use transform::Scratch;
+pub use transform::{Scratch, StageOptions, vertex_stage};
 
 /// A vertex as the application specified it between glBegin and glEnd: object-space position
 /// and the current attributes latched at the glVertex call.

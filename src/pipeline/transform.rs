@@ -52,6 +52,49 @@ fn clamp_color(color: [f32; 4]) -> [f32; 4] {
     color.map(|c| if c.is_nan() { 0.0 } else { c.clamp(0.0, 1.0) })
 }
 
+/// Estimated work (in unlit vertices) below which a batch stays on the calling thread:
+/// starting a worker costs about as much as transforming a few thousand vertices.
+/// `FIXEDGL_VERTEX_MIN_WORK` overrides it (tests set 0 to split every batch).
+const PARALLEL_MIN_WORK: usize = 16 * 1024;
+
+/// How the vertex stage may run: threads to split a batch over, the work from which it splits,
+/// and whether the vector loops may be used (they give the same bits).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StageOptions {
+    pub threads: usize,
+    pub min_work: usize,
+    pub simd: bool,
+}
+
+impl StageOptions {
+    /// `FIXEDGL_THREADS`, `FIXEDGL_VERTEX_MIN_WORK` and `FIXEDGL_SIMD` (each read once).
+    pub fn from_env() -> StageOptions {
+        static MIN_WORK: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+        StageOptions {
+            threads: crate::threads::thread_count(),
+            min_work: crate::threads::env_usize(
+                &MIN_WORK,
+                "FIXEDGL_VERTEX_MIN_WORK",
+                PARALLEL_MIN_WORK,
+            ),
+            simd: super::simd::avx2(),
+        }
+    }
+}
+
+/// Per-batch constants of the vertex stage, shared read-only by the threads running parts.
+struct BatchConstants<'a> {
+    columns: [[f32; 4]; 4],
+    /// AVX2 + FMA loops for positions, outcodes and window positions.
+    vector: bool,
+    lighting: Option<lighting::BatchLighting>,
+    changes: &'a [MaterialChange],
+    viewport: &'a ViewportTransform,
+    user_planes: &'a (UserPlanes, u8),
+    /// The modelview's third row for the fog coordinate, when fog needs it.
+    fog_row: Option<[f32; 4]>,
+}
+
 /// Run the vertex stage over `vertices` into `scratch`; returns the OR of all outcodes
 /// (non-zero when some vertex lies outside the view volume, which sends the whole batch through
 /// the draw module's pipeline in Mesa).
@@ -63,62 +106,219 @@ pub(crate) fn run(
     user_planes: &(UserPlanes, u8),
     scratch: &mut Scratch,
 ) -> u16 {
-    let columns = model_view_projection(state).to_cols_array_2d();
-    #[cfg(target_arch = "x86_64")]
-    let vector = super::simd::avx2_fma();
-    #[cfg(not(target_arch = "x86_64"))]
-    let vector = false;
+    run_with(
+        state,
+        vertices,
+        material_changes,
+        viewport,
+        user_planes,
+        scratch,
+        StageOptions::from_env(),
+    )
+}
 
-    if vector {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: the host has AVX2 and FMA.
-        unsafe {
-            simd::clip_positions(&columns, vertices, &mut scratch.vertices)
-        };
-    } else {
-        scratch.vertices.clear();
-        scratch.vertices.reserve(vertices.len());
-        for vertex in vertices {
-            scratch.vertices.push(ClipVertex {
-                clip: clip_position(&columns, vertex.position),
-                color: [[0.0; 4]; 2],
-                specular: [[0.0; 4]; 2],
-            });
-        }
-    }
-
-    if state.lighting.enabled {
-        lighting::light_vertices(state, vertices, material_changes, &mut scratch.vertices);
-    } else {
-        for (out, vertex) in scratch.vertices.iter_mut().zip(vertices) {
-            let color = clamp_color(vertex.color);
-            out.color = [color, color];
-        }
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    let any = if vector && user_planes.1 == 0 {
-        let Scratch {
-            vertices: clip,
-            window,
-            outcodes,
-            ..
-        } = scratch;
-        // SAFETY: the host has AVX2 and FMA.
-        unsafe { simd::window(clip, viewport, outcodes, window) }
-    } else if vector {
-        // SAFETY: the host has AVX2 and FMA.
-        unsafe { window_fma(scratch, viewport, user_planes) }
-    } else {
-        window_body(scratch, viewport, user_planes)
+/// [`run`] under explicit options. Every vertex's results depend on that vertex (and the
+/// glMaterial calls before it) only, so a batch split into contiguous parts on several threads
+/// gives the bytes of one thread.
+pub(crate) fn run_with(
+    state: &State,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+    viewport: &ViewportTransform,
+    user_planes: &(UserPlanes, u8),
+    scratch: &mut Scratch,
+    options: StageOptions,
+) -> u16 {
+    let n = vertices.len();
+    fit(&mut scratch.vertices, n);
+    fit(&mut scratch.outcodes, n);
+    fit(&mut scratch.window, n);
+    let fog = state.caps.fog && state.fragment.fog.coord_src == crate::enums::GL_FRAGMENT_DEPTH;
+    let batch = BatchConstants {
+        columns: model_view_projection(state).to_cols_array_2d(),
+        vector: options.simd && super::simd::avx2_fma(),
+        lighting: state
+            .lighting
+            .enabled
+            .then(|| lighting::BatchLighting::new(state, material_changes, options.simd)),
+        changes: material_changes,
+        viewport,
+        user_planes,
+        fog_row: fog.then(|| {
+            let m = state.matrices.modelview().to_cols_array();
+            [m[2], m[6], m[10], m[14]]
+        }),
     };
-    #[cfg(not(target_arch = "x86_64"))]
-    let any = window_body(scratch, viewport, user_planes);
-
-    if state.caps.fog {
-        fog_coordinates(state, vertices, &mut scratch.window);
+    let lights = if state.lighting.enabled {
+        state.lighting.lights.iter().filter(|l| l.enabled).count()
+    } else {
+        0
+    };
+    let work = n.saturating_mul(1 + 2 * lights);
+    let threads = if work >= options.min_work {
+        options.threads.clamp(1, n.max(1))
+    } else {
+        1
+    };
+    let Scratch {
+        vertices: clip,
+        window,
+        outcodes,
+        ..
+    } = scratch;
+    if threads <= 1 {
+        return batch.part(vertices, 0, clip, outcodes, window);
+    }
+    // Parts of whole eight-vertex chunks, so that the vector loops see the same chunks.
+    let part = n.div_ceil(threads).next_multiple_of(8);
+    let mut any = 0u16;
+    let mut unstarted = Vec::new();
+    std::thread::scope(|scope| {
+        let mut workers = Vec::with_capacity(threads);
+        let (mut clip, mut outcodes, mut window) =
+            (&mut clip[..], &mut outcodes[..], &mut window[..]);
+        let mut start = 0;
+        while n - start > part {
+            let (c, c_rest) = clip.split_at_mut(part);
+            let (o, o_rest) = outcodes.split_at_mut(part);
+            let (w, w_rest) = window.split_at_mut(part);
+            (clip, outcodes, window) = (c_rest, o_rest, w_rest);
+            let batch = &batch;
+            let part_vertices = &vertices[start..start + part];
+            let spawned = std::thread::Builder::new()
+                .spawn_scoped(scope, move || batch.part(part_vertices, start, c, o, w));
+            match spawned {
+                Ok(worker) => workers.push(worker),
+                // No thread to be had: this part runs on the calling thread after the others.
+                Err(_) => unstarted.push(start),
+            }
+            start += part;
+        }
+        any |= batch.part(&vertices[start..], start, clip, outcodes, window);
+        for worker in workers {
+            any |= worker
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+        }
+    });
+    for start in unstarted {
+        let end = start + part;
+        any |= batch.part(
+            &vertices[start..end],
+            start,
+            &mut clip[start..end],
+            &mut outcodes[start..end],
+            &mut window[start..end],
+        );
     }
     any
+}
+
+/// The vertex stage alone for a buffer `fb_height` rows tall, under explicit options (for
+/// tests and measurements); returns the OR of the outcodes. Results are in `scratch`.
+#[doc(hidden)]
+pub fn vertex_stage(
+    state: &State,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+    fb_height: usize,
+    options: StageOptions,
+    scratch: &mut Scratch,
+) -> u16 {
+    let viewport = ViewportTransform::new(&state.viewport, state.depth_range, fb_height);
+    let user_planes = super::clip::user_planes(state);
+    run_with(
+        state,
+        vertices,
+        material_changes,
+        &viewport,
+        &user_planes,
+        scratch,
+        options,
+    )
+}
+
+impl Scratch {
+    /// The last batch's clip-space vertices and colours.
+    pub fn clip_vertices(&self) -> &[ClipVertex] {
+        &self.vertices
+    }
+
+    /// The last batch's window positions, colours and fog coordinates.
+    pub fn window_vertices(&self) -> &[WindowVertex] {
+        &self.window
+    }
+
+    /// The last batch's outcodes.
+    pub fn outcodes(&self) -> &[u16] {
+        &self.outcodes
+    }
+}
+
+/// `v` with exactly `n` elements, growing only when it must (every element is then written).
+fn fit<T: Copy + Default>(v: &mut Vec<T>, n: usize) {
+    if v.len() < n {
+        v.resize(n, T::default());
+    } else {
+        v.truncate(n);
+    }
+}
+
+impl BatchConstants<'_> {
+    /// The vertex stage of the batch's vertices `start..start + vertices.len()` into the
+    /// equally long output slices; returns the OR of their outcodes.
+    fn part(
+        &self,
+        vertices: &[ObjVertex],
+        start: usize,
+        clip: &mut [ClipVertex],
+        outcodes: &mut [u16],
+        window: &mut [WindowVertex],
+    ) -> u16 {
+        if self.vector {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the host has AVX2 and FMA.
+            unsafe {
+                simd::clip_positions(&self.columns, vertices, clip)
+            };
+        } else {
+            for (out, vertex) in clip.iter_mut().zip(vertices) {
+                *out = ClipVertex {
+                    clip: clip_position(&self.columns, vertex.position),
+                    color: [[0.0; 4]; 2],
+                    specular: [[0.0; 4]; 2],
+                };
+            }
+        }
+
+        if let Some(lighting) = &self.lighting {
+            lighting.light_part(vertices, self.changes, start, clip);
+        } else {
+            for (out, vertex) in clip.iter_mut().zip(vertices) {
+                let color = clamp_color(vertex.color);
+                out.color = [color, color];
+            }
+        }
+
+        let (viewport, user_planes) = (self.viewport, self.user_planes);
+        #[cfg(target_arch = "x86_64")]
+        let any = if self.vector && user_planes.1 == 0 {
+            // SAFETY: the host has AVX2 and FMA.
+            unsafe { simd::window(clip, viewport, outcodes, window) }
+        } else if self.vector {
+            // SAFETY: the host has AVX2 and FMA.
+            unsafe { window_fma(clip, viewport, user_planes, outcodes, window) }
+        } else {
+            window_body(clip, viewport, user_planes, outcodes, window)
+        };
+        #[cfg(not(target_arch = "x86_64"))]
+        let any = window_body(clip, viewport, user_planes, outcodes, window);
+
+        if let Some(row) = self.fog_row {
+            fog_coordinates(row, vertices, window);
+        }
+        any
+    }
 }
 
 /// [`window_body`] compiled for an FMA host: the viewport's fused multiply-add becomes one
@@ -127,36 +327,36 @@ pub(crate) fn run(
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn window_fma(
-    scratch: &mut Scratch,
+    clip: &[ClipVertex],
     viewport: &ViewportTransform,
     user_planes: &(UserPlanes, u8),
+    outcodes: &mut [u16],
+    window: &mut [WindowVertex],
 ) -> u16 {
-    window_body(scratch, viewport, user_planes)
+    window_body(clip, viewport, user_planes, outcodes, window)
 }
 
-/// Outcodes and window positions of the batch's clip vertices; returns the OR of the outcodes.
+/// Outcodes and window positions of clip vertices; returns the OR of the outcodes.
 /// Plain loops (no closures) so that all of it is compiled with the caller's features.
 #[inline(always)]
 fn window_body(
-    scratch: &mut Scratch,
+    clip: &[ClipVertex],
     viewport: &ViewportTransform,
     user_planes: &(UserPlanes, u8),
+    outcodes: &mut [u16],
+    window: &mut [WindowVertex],
 ) -> u16 {
     let (planes, enabled) = user_planes;
     let mut any = 0u16;
-    scratch.outcodes.clear();
-    scratch.outcodes.reserve(scratch.vertices.len());
-    scratch.window.clear();
-    scratch.window.reserve(scratch.vertices.len());
-    for vertex in &scratch.vertices {
+    for ((vertex, code_out), out) in clip.iter().zip(outcodes.iter_mut()).zip(window.iter_mut()) {
         let mut code = outcode(vertex.clip);
         if *enabled != 0 {
             code |= user_outcode(vertex.clip, planes, *enabled);
         }
         any |= code;
-        scratch.outcodes.push(code);
+        *code_out = code;
         let [x, y, z, inv_w] = viewport.window_fused(vertex.clip);
-        scratch.window.push(WindowVertex {
+        *out = WindowVertex {
             x,
             y,
             z,
@@ -165,7 +365,7 @@ fn window_body(
             specular: vertex.specular,
             fog: 0.0,
             phong: Default::default(),
-        });
+        };
     }
     any
 }
@@ -189,16 +389,12 @@ pub(crate) fn per_pixel_inputs(
 }
 
 /// The fixed-function vertex program's fog coordinate: |z_eye|, z_eye being the dot product
-/// of the position with the modelview's third row, left to right (GL_FRAGMENT_DEPTH; a
+/// of the position with the modelview's third row `row`, left to right (GL_FRAGMENT_DEPTH; a
 /// glFogCoord source is 0, the current fog coordinate we do not track).
-fn fog_coordinates(state: &State, vertices: &[ObjVertex], window: &mut [WindowVertex]) {
-    if state.fragment.fog.coord_src != crate::enums::GL_FRAGMENT_DEPTH {
-        return;
-    }
-    let m = state.matrices.modelview().to_cols_array();
+fn fog_coordinates(row: [f32; 4], vertices: &[ObjVertex], window: &mut [WindowVertex]) {
     for (out, vertex) in window.iter_mut().zip(vertices) {
         let [x, y, z, w] = vertex.position;
-        let eye_z = x * m[2] + y * m[6] + z * m[10] + w * m[14];
+        let eye_z = x * row[0] + y * row[1] + z * row[2] + w * row[3];
         out.fog = eye_z.abs();
     }
 }
@@ -283,16 +479,30 @@ mod tests {
         let state = State::new(333, 77);
         let viewport = ViewportTransform::new(&state.viewport, [0.0, 1.0], 77);
         let planes = (super::super::clip::NO_PLANES, 0);
-        let any_plain = window_body(&mut scratch, &viewport, &planes);
-        let plain = (scratch.outcodes.clone(), scratch.window.clone());
+        let n = scratch.vertices.len();
+        fit(&mut scratch.outcodes, n);
+        fit(&mut scratch.window, n);
+        let Scratch {
+            vertices: clip,
+            window,
+            outcodes,
+            ..
+        } = &mut scratch;
+        let any_plain = window_body(clip, &viewport, &planes, outcodes, window);
+        let plain = (outcodes.clone(), window.clone());
         // SAFETY: AVX2 and FMA checked above.
-        let any_fused = unsafe { window_fma(&mut scratch, &viewport, &planes) };
+        let any_fused = unsafe { window_fma(clip, &viewport, &planes, outcodes, window) };
         assert_eq!(any_plain, any_fused);
         assert_eq!(plain.0, scratch.outcodes);
         for (a, b) in plain.1.iter().zip(&scratch.window) {
             let bits = |w: &WindowVertex| [w.x, w.y, w.z, w.inv_w].map(f32::to_bits);
             assert_eq!(bits(a), bits(b));
         }
+    }
+
+    /// The bits of `x`, every NaN as the same quiet NaN.
+    fn nan_as_one(x: f32) -> u32 {
+        if x.is_nan() { 0x7fc0_0000 } else { x.to_bits() }
     }
 
     #[test]
@@ -352,6 +562,7 @@ mod tests {
                 });
             }
             let mut vector = Scratch::default();
+            fit(&mut vector.vertices, n);
             // SAFETY: AVX2 and FMA checked above.
             unsafe { simd::clip_positions(&columns, &vertices, &mut vector.vertices) };
             let clip_bits = |s: &Scratch| -> Vec<[u32; 4]> {
@@ -363,7 +574,19 @@ mod tests {
             assert_eq!(clip_bits(&scalar), clip_bits(&vector), "round {round}");
 
             vector.vertices = scalar.vertices.clone();
-            let any_scalar = window_body(&mut scalar, &viewport, &planes);
+            for s in [&mut scalar, &mut vector] {
+                fit(&mut s.outcodes, n);
+                fit(&mut s.window, n);
+            }
+            let any_scalar = {
+                let Scratch {
+                    vertices: clip,
+                    window,
+                    outcodes,
+                    ..
+                } = &mut scalar;
+                window_body(clip, &viewport, &planes, outcodes, window)
+            };
             let Scratch {
                 vertices: clip,
                 window,
@@ -374,9 +597,11 @@ mod tests {
             let any_vector = unsafe { simd::window(clip, &viewport, outcodes, window) };
             assert_eq!(any_scalar, any_vector, "round {round}");
             assert_eq!(scalar.outcodes, vector.outcodes, "round {round}");
+            // NaNs compare as NaN: which operand's sign a NaN product keeps depends on the
+            // operand order LLVM picks for the scalar multiply (such vertices are clipped away).
             let bits = |w: &WindowVertex| {
                 (
-                    [w.x, w.y, w.z, w.inv_w, w.fog].map(f32::to_bits),
+                    [w.x, w.y, w.z, w.inv_w, w.fog].map(nan_as_one),
                     w.color,
                     w.specular,
                 )

@@ -57,17 +57,17 @@ fn rows(get: impl Fn(usize) -> [f32; 4]) -> [V; 4] {
     }))
 }
 
-/// `clip_position` of every vertex into `out` (colours zero).
+/// `clip_position` of every vertex into the equally long `out` (colours zero).
 #[target_feature(enable = "avx2,fma")]
 pub(super) fn clip_positions(
     columns: &[[f32; 4]; 4],
     vertices: &[ObjVertex],
-    out: &mut Vec<ClipVertex>,
+    out: &mut [ClipVertex],
 ) {
-    out.clear();
-    out.reserve(vertices.len());
+    let out = &mut out[..vertices.len()];
     let mut chunks = vertices.chunks_exact(LANES);
-    for chunk in &mut chunks {
+    let mut outs = out.chunks_exact_mut(LANES);
+    for (chunk, outs) in (&mut chunks).zip(&mut outs) {
         let [x, y, z, w] = rows(|j| chunk[j].position);
         let row = |r: usize| {
             let mut sum = _mm256_mul_ps(x, _mm256_set1_ps(columns[0][r]));
@@ -76,20 +76,20 @@ pub(super) fn clip_positions(
             _mm256_add_ps(sum, _mm256_mul_ps(w, _mm256_set1_ps(columns[3][r])))
         };
         let clip = transpose([row(0), row(1), row(2), row(3)]);
-        for lane in 0..LANES {
-            out.push(ClipVertex {
+        for (lane, out) in outs.iter_mut().enumerate() {
+            *out = ClipVertex {
                 clip: quad(&clip, lane),
                 color: [[0.0; 4]; 2],
                 specular: [[0.0; 4]; 2],
-            });
+            };
         }
     }
-    for vertex in chunks.remainder() {
-        out.push(ClipVertex {
+    for (vertex, out) in chunks.remainder().iter().zip(outs.into_remainder()) {
+        *out = ClipVertex {
             clip: clip_position(columns, vertex.position),
             color: [[0.0; 4]; 2],
             specular: [[0.0; 4]; 2],
-        });
+        };
     }
 }
 
@@ -101,24 +101,26 @@ fn outside(lhs: V, rhs: V, bit: i32) -> __m256i {
     _mm256_and_si256(m, _mm256_set1_epi32(bit))
 }
 
-/// Outcodes (view volume only: no user planes) and window positions of `vertices`; returns
-/// the OR of the outcodes.
+/// Outcodes (view volume only: no user planes) and window positions of `vertices` into the
+/// equally long `outcodes` and `window`; returns the OR of the outcodes.
 #[target_feature(enable = "avx2,fma")]
 pub(super) fn window(
     vertices: &[ClipVertex],
     viewport: &ViewportTransform,
-    outcodes: &mut Vec<u16>,
-    window: &mut Vec<WindowVertex>,
+    outcodes: &mut [u16],
+    window: &mut [WindowVertex],
 ) -> u16 {
-    outcodes.clear();
-    outcodes.reserve(vertices.len());
-    window.clear();
-    window.reserve(vertices.len());
+    let n = vertices.len();
+    let (outcodes, window) = (&mut outcodes[..n], &mut window[..n]);
     let zero = _mm256_setzero_ps();
     let one = _mm256_set1_ps(1.0);
     let mut any = _mm256_setzero_si256();
     let mut chunks = vertices.chunks_exact(LANES);
-    for chunk in &mut chunks {
+    let mut code_chunks = outcodes.chunks_exact_mut(LANES);
+    let mut window_chunks = window.chunks_exact_mut(LANES);
+    for ((chunk, code_out), window_out) in
+        (&mut chunks).zip(&mut code_chunks).zip(&mut window_chunks)
+    {
         let [x, y, z, w] = rows(|j| chunk[j].clip);
         let code = _mm256_or_si256(
             _mm256_or_si256(
@@ -131,7 +133,9 @@ pub(super) fn window(
         let mut codes = [0i32; LANES];
         // SAFETY: `codes` holds eight i32.
         unsafe { _mm256_storeu_si256(codes.as_mut_ptr() as *mut __m256i, code) };
-        outcodes.extend(codes.iter().map(|&c| c as u16));
+        for (out, &c) in code_out.iter_mut().zip(&codes) {
+            *out = c as u16;
+        }
 
         let inv_w = _mm256_div_ps(one, w);
         let coordinate = |c: V, k: usize| {
@@ -142,9 +146,9 @@ pub(super) fn window(
             )
         };
         let positions = transpose([coordinate(x, 0), coordinate(y, 1), coordinate(z, 2), inv_w]);
-        for (lane, vertex) in chunk.iter().enumerate() {
+        for (lane, (vertex, out)) in chunk.iter().zip(window_out.iter_mut()).enumerate() {
             let [x, y, z, inv_w] = quad(&positions, lane);
-            window.push(WindowVertex {
+            *out = WindowVertex {
                 x,
                 y,
                 z,
@@ -153,19 +157,24 @@ pub(super) fn window(
                 specular: vertex.specular,
                 fog: 0.0,
                 phong: Default::default(),
-            });
+            };
         }
     }
     let mut codes = [0i32; LANES];
     // SAFETY: `codes` holds eight i32.
     unsafe { _mm256_storeu_si256(codes.as_mut_ptr() as *mut __m256i, any) };
     let mut any = codes.iter().fold(0u16, |a, &c| a | c as u16);
-    for vertex in chunks.remainder() {
+    let tail = chunks
+        .remainder()
+        .iter()
+        .zip(code_chunks.into_remainder())
+        .zip(window_chunks.into_remainder());
+    for ((vertex, code_out), out) in tail {
         let code = outcode(vertex.clip);
         any |= code;
-        outcodes.push(code);
+        *code_out = code;
         let [x, y, z, inv_w] = viewport.window_fused(vertex.clip);
-        window.push(WindowVertex {
+        *out = WindowVertex {
             x,
             y,
             z,
@@ -174,7 +183,7 @@ pub(super) fn window(
             specular: vertex.specular,
             fog: 0.0,
             phong: Default::default(),
-        });
+        };
     }
     any
 }

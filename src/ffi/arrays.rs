@@ -133,30 +133,101 @@ unsafe fn element_commands(ctx: &Context, i: usize, out: &mut Vec<Command>) {
     }
 }
 
-/// The vertex of element `i` for an array draw (disabled arrays give the current values).
-///
-/// # Safety
-/// As [`element_commands`].
-unsafe fn draw_vertex(ctx: &Context, i: usize) -> ObjVertex {
-    let a = &ctx.arrays;
-    let current = &ctx.state.current;
-    // SAFETY (all three): the caller guarantees the elements are readable.
-    let position = unsafe { element(&a.vertex, i, false, [0.0, 0.0, 0.0, 1.0]) };
-    let color = if a.color.enabled {
-        unsafe { element(&a.color, i, true, [0.0, 0.0, 0.0, 1.0]) }
-    } else {
-        current.color
-    };
-    let normal = if a.normal.enabled {
-        let n = unsafe { element(&a.normal, i, true, [0.0; 4]) };
-        [n[0], n[1], n[2]]
-    } else {
-        current.normal
-    };
-    ObjVertex {
-        position,
-        color,
-        normal,
+/// One array prepared for reading many elements: [`element`]'s reads with the stride and the
+/// float case resolved once per draw.
+struct ArrayReader {
+    array: ArrayPointer,
+    stride: usize,
+    size: usize,
+    normalized: bool,
+    default: [f32; 4],
+}
+
+impl ArrayReader {
+    fn new(array: &ArrayPointer, normalized: bool, default: [f32; 4]) -> ArrayReader {
+        ArrayReader {
+            array: *array,
+            stride: array.effective_stride(),
+            size: array.size.clamp(1, 4) as usize,
+            normalized,
+            default,
+        }
+    }
+
+    /// Element `i`, the components the array lacks from the default.
+    ///
+    /// # Safety
+    /// As [`element`].
+    #[inline(always)]
+    unsafe fn read(&self, i: usize) -> [f32; 4] {
+        if self.array.type_ != GL_FLOAT {
+            // SAFETY: as the caller guarantees.
+            return unsafe { element(&self.array, i, self.normalized, self.default) };
+        }
+        let at = (self.array.pointer as *const u8)
+            .wrapping_add(i * self.stride)
+            .cast::<f32>();
+        let mut out = self.default;
+        for (c, value) in out.iter_mut().enumerate().take(self.size) {
+            // SAFETY: as the caller guarantees.
+            *value = unsafe { at.wrapping_add(c).read_unaligned() };
+        }
+        out
+    }
+}
+
+/// The vertices of an array draw: the enabled arrays' elements, the current values for the
+/// disabled ones.
+struct VertexReader {
+    position: ArrayReader,
+    color: Option<ArrayReader>,
+    normal: Option<ArrayReader>,
+    current_color: [f32; 4],
+    current_normal: [f32; 3],
+}
+
+impl VertexReader {
+    fn new(ctx: &Context) -> VertexReader {
+        let a = &ctx.arrays;
+        VertexReader {
+            position: ArrayReader::new(&a.vertex, false, [0.0, 0.0, 0.0, 1.0]),
+            color: a
+                .color
+                .enabled
+                .then(|| ArrayReader::new(&a.color, true, [0.0, 0.0, 0.0, 1.0])),
+            normal: a
+                .normal
+                .enabled
+                .then(|| ArrayReader::new(&a.normal, true, [0.0; 4])),
+            current_color: ctx.state.current.color,
+            current_normal: ctx.state.current.normal,
+        }
+    }
+
+    /// The vertex of element `i`.
+    ///
+    /// # Safety
+    /// As [`element_commands`].
+    #[inline(always)]
+    unsafe fn vertex(&self, i: usize) -> ObjVertex {
+        // SAFETY (all three): the caller guarantees the elements are readable.
+        let position = unsafe { self.position.read(i) };
+        let color = match &self.color {
+            Some(color) => unsafe { color.read(i) },
+            None => self.current_color,
+        };
+        let normal = match &self.normal {
+            Some(normal) => {
+                let n = unsafe { normal.read(i) };
+                [n[0], n[1], n[2]]
+            }
+            None => self.current_normal,
+        };
+        ObjVertex {
+            position,
+            color,
+            normal,
+        }
     }
 }
 
@@ -196,8 +267,9 @@ unsafe fn draw(
     if !ctx.arrays.vertex.enabled {
         return Ok(());
     }
+    let reader = VertexReader::new(ctx);
     // SAFETY: as above.
-    let vertices: Vec<ObjVertex> = indices.map(|i| unsafe { draw_vertex(ctx, i) }).collect();
+    let vertices: Vec<ObjVertex> = indices.map(|i| unsafe { reader.vertex(i) }).collect();
     ctx.draw_array_vertices(mode, vertices, indexed);
     Ok(())
 }
@@ -560,4 +632,61 @@ pub extern "C" fn glPushClientAttrib(mask: GLbitfield) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glPopClientAttrib() {
     with_context(|ctx| ctx.pop_client_attrib())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The per-draw reader's float path gives the bits of the per-component reads, for every
+    /// size and for packed and padded strides; other types go through `element` itself.
+    #[test]
+    fn array_reader_reads_what_element_reads() {
+        let mut x = 0x2545_f491u32;
+        let data: Vec<f32> = (0..4096)
+            .map(|i| {
+                x ^= x << 13;
+                x ^= x >> 17;
+                x ^= x << 5;
+                match i % 29 {
+                    0 => f32::NAN,
+                    1 => -0.0,
+                    2 => f32::INFINITY,
+                    3 => 1e-40,
+                    _ => f32::from_bits(x) % 1e6,
+                }
+            })
+            .collect();
+        // Odd offsets too: client arrays need not be aligned.
+        let bytes: Vec<u8> = data.iter().flat_map(|v| v.to_ne_bytes()).collect();
+        for (type_, normalized) in [(GL_FLOAT, false), (GL_FLOAT, true), (GL_SHORT, true)] {
+            for size in 1..=4 {
+                for stride in [0, 16, 20, 44] {
+                    for offset in [0usize, 1, 3] {
+                        let array = ArrayPointer {
+                            enabled: true,
+                            size,
+                            type_,
+                            stride,
+                            pointer: bytes[offset..].as_ptr() as usize,
+                        };
+                        let default = [0.5, 0.25, 0.125, 1.0];
+                        let reader = ArrayReader::new(&array, normalized, default);
+                        let count = (bytes.len() - offset - 64) / array.effective_stride();
+                        for i in 0..count {
+                            // SAFETY: element `i` lies inside `bytes`.
+                            let (fast, general) = unsafe {
+                                (reader.read(i), element(&array, i, normalized, default))
+                            };
+                            assert_eq!(
+                                fast.map(f32::to_bits),
+                                general.map(f32::to_bits),
+                                "size {size} stride {stride} offset {offset} element {i}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
 }

@@ -1,6 +1,6 @@
 //! The vertex stage split over 1, 2, 3 or 4 threads gives the same bytes (clip positions,
 //! colours, outcodes, window positions, fog coordinates) as one thread, with the vector loops
-//! on and off: random lit and unlit batches with glMaterial calls between vertices (which each
+//! on and off (and the vector stage gives the scalar stage's bytes): random lit and unlit batches with glMaterial calls between vertices (which each
 //! part must pick up from the right vertex), colour material, fog and user clip planes. The
 //! work threshold is set to zero so that small batches take the threaded path too.
 
@@ -60,6 +60,30 @@ fn run(
     )
 }
 
+/// `a == b` except that a NaN's sign may differ (which operand's sign a NaN product keeps
+/// depends on the operand order LLVM picks for a scalar multiply; such vertices are clipped).
+fn same_but_nan_signs(a: &Output, b: &Output) -> bool {
+    let canonical = |bits: &Vec<Vec<u32>>| -> Vec<Vec<u32>> {
+        bits.iter()
+            .map(|v| {
+                v.iter()
+                    .map(|&x| {
+                        if f32::from_bits(x).is_nan() {
+                            0x7fc0_0000
+                        } else {
+                            x
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    };
+    a.0 == b.0
+        && a.1 == b.1
+        && canonical(&a.2) == canonical(&b.2)
+        && canonical(&a.3) == canonical(&b.3)
+}
+
 /// A random state from the lighting tests, sometimes unlit, with a projection that puts some
 /// vertices outside, and sometimes fog and a user clip plane.
 fn stage_state(rng: &mut Rng, extreme: f32) -> State {
@@ -100,6 +124,12 @@ fn any_thread_count_gives_the_one_thread_bytes() {
         if !changes.is_empty() && n > 16 {
             split_with_changes += 1;
         }
+        let scalar = run(&state, &vertices, &changes, 1, false);
+        let vector = run(&state, &vertices, &changes, 1, true);
+        assert!(
+            same_but_nan_signs(&scalar, &vector),
+            "round {round}: vector and scalar stages differ"
+        );
         for simd in [true, false] {
             let one = run(&state, &vertices, &changes, 1, simd);
             assert_eq!(one.2.len(), n);

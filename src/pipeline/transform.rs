@@ -275,11 +275,16 @@ impl BatchConstants<'_> {
         outcodes: &mut [u16],
         window: &mut [WindowVertex],
     ) -> u16 {
+        let unlit = self.lighting.is_none();
         if self.vector {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: the host has AVX2 and FMA.
             unsafe {
-                simd::clip_positions(&self.columns, vertices, clip)
+                if unlit {
+                    simd::clip_positions::<true>(&self.columns, vertices, clip)
+                } else {
+                    simd::clip_positions::<false>(&self.columns, vertices, clip)
+                }
             };
         } else {
             for (out, vertex) in clip.iter_mut().zip(vertices) {
@@ -293,7 +298,8 @@ impl BatchConstants<'_> {
 
         if let Some(lighting) = &self.lighting {
             lighting.light_part(vertices, self.changes, start, clip);
-        } else {
+        } else if !self.vector {
+            // (The vector loop above has stored the clamped colours.)
             for (out, vertex) in clip.iter_mut().zip(vertices) {
                 let color = clamp_color(vertex.color);
                 out.color = [color, color];
@@ -519,8 +525,10 @@ mod tests {
             1.0,
             -1.0,
             1e-40,
+            -1e-40,
             1e30,
             f32::INFINITY,
+            f32::NEG_INFINITY,
             f32::NAN,
             -3.5,
         ];
@@ -549,7 +557,7 @@ mod tests {
             let vertices: Vec<ObjVertex> = (0..n)
                 .map(|_| ObjVertex {
                     position: core::array::from_fn(|_| value(&mut next)),
-                    color: [0.0; 4],
+                    color: core::array::from_fn(|_| value(&mut next)),
                     normal: [0.0; 3],
                 })
                 .collect();
@@ -564,14 +572,22 @@ mod tests {
             let mut vector = Scratch::default();
             fit(&mut vector.vertices, n);
             // SAFETY: AVX2 and FMA checked above.
-            unsafe { simd::clip_positions(&columns, &vertices, &mut vector.vertices) };
+            unsafe { simd::clip_positions::<false>(&columns, &vertices, &mut vector.vertices) };
+            // NaNs as NaN, as below.
             let clip_bits = |s: &Scratch| -> Vec<[u32; 4]> {
-                s.vertices
-                    .iter()
-                    .map(|v| v.clip.map(f32::to_bits))
-                    .collect()
+                s.vertices.iter().map(|v| v.clip.map(nan_as_one)).collect()
             };
             assert_eq!(clip_bits(&scalar), clip_bits(&vector), "round {round}");
+            let mut unlit = Scratch::default();
+            fit(&mut unlit.vertices, n);
+            // SAFETY: AVX2 and FMA checked above.
+            unsafe { simd::clip_positions::<true>(&columns, &vertices, &mut unlit.vertices) };
+            assert_eq!(clip_bits(&scalar), clip_bits(&unlit), "round {round}");
+            for (v, out) in vertices.iter().zip(&unlit.vertices) {
+                let c = clamp_color(v.color).map(f32::to_bits);
+                assert_eq!(out.color.map(|f| f.map(f32::to_bits)), [c, c], "{v:?}");
+                assert_eq!(out.specular, [[0.0; 4]; 2]);
+            }
 
             vector.vertices = scalar.vertices.clone();
             for s in [&mut scalar, &mut vector] {
@@ -610,6 +626,54 @@ mod tests {
                 assert_eq!(bits(a), bits(b), "round {round}");
             }
             assert_eq!(scalar.window.len(), vector.window.len());
+        }
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn vector_colour_clamp_gives_the_scalar_bits() {
+        if !(std::arch::is_x86_feature_detected!("fma")
+            && std::arch::is_x86_feature_detected!("avx2"))
+        {
+            return;
+        }
+        let values = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            0.5,
+            1.0 + f32::EPSILON,
+            1e-40,
+            -1e-40,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+            -f32::NAN,
+            f32::from_bits(0x7f80_0001),
+            f32::from_bits(0xffff_ffff),
+        ];
+        for &a in &values {
+            for &b in &values {
+                let color = [a, b, -a, 1.0 - b];
+                let vertex = ObjVertex {
+                    position: [0.0, 0.0, 0.0, 1.0],
+                    color,
+                    normal: [0.0; 3],
+                };
+                let mut out = [ClipVertex::default()];
+                // SAFETY: AVX2 and FMA checked above.
+                unsafe { simd::clip_positions::<true>(&[[0.0; 4]; 4], &[vertex], &mut out) };
+                let expected = clamp_color(color).map(f32::to_bits);
+                assert_eq!(out[0].color[0].map(f32::to_bits), expected, "{color:?}");
+                // The eight-vertex loop, not only the tail.
+                let mut outs = [ClipVertex::default(); 8];
+                // SAFETY: as above.
+                unsafe { simd::clip_positions::<true>(&[[0.0; 4]; 4], &[vertex; 8], &mut outs) };
+                for out in outs {
+                    assert_eq!(out.color.map(|c| c.map(f32::to_bits)), [expected; 2]);
+                }
+            }
         }
     }
 

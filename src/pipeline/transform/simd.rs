@@ -57,13 +57,37 @@ fn rows(get: impl Fn(usize) -> [f32; 4]) -> [V; 4] {
     }))
 }
 
-/// `clip_position` of every vertex into the equally long `out` (colours zero).
+/// `clamp_color`: NaN to +0, below 0 to 0, above 1 to 1, everything else (-0 included)
+/// unchanged; `max(0, c)` and `min(1, c)` return `c` when it is NaN or equal to the bound.
 #[target_feature(enable = "avx2,fma")]
-pub(super) fn clip_positions(
+#[inline]
+fn clamp_color(color: [f32; 4]) -> [f32; 4] {
+    // SAFETY: `color` holds four floats.
+    let c = unsafe { _mm_loadu_ps(color.as_ptr()) };
+    let clamped = _mm_min_ps(_mm_set1_ps(1.0), _mm_max_ps(_mm_setzero_ps(), c));
+    let result = _mm_andnot_ps(_mm_cmpunord_ps(c, c), clamped);
+    let mut out = [0.0f32; 4];
+    // SAFETY: `out` holds four floats.
+    unsafe { _mm_storeu_ps(out.as_mut_ptr(), result) };
+    out
+}
+
+/// `clip_position` of every vertex into the equally long `out`; colours zero, or with
+/// `UNLIT` the vertex colour clamped into both faces (the unlit stage's colours).
+#[target_feature(enable = "avx2,fma")]
+pub(super) fn clip_positions<const UNLIT: bool>(
     columns: &[[f32; 4]; 4],
     vertices: &[ObjVertex],
     out: &mut [ClipVertex],
 ) {
+    let color = |vertex: &ObjVertex| {
+        if UNLIT {
+            let c = clamp_color(vertex.color);
+            [c, c]
+        } else {
+            [[0.0; 4]; 2]
+        }
+    };
     let out = &mut out[..vertices.len()];
     let mut chunks = vertices.chunks_exact(LANES);
     let mut outs = out.chunks_exact_mut(LANES);
@@ -76,10 +100,10 @@ pub(super) fn clip_positions(
             _mm256_add_ps(sum, _mm256_mul_ps(w, _mm256_set1_ps(columns[3][r])))
         };
         let clip = transpose([row(0), row(1), row(2), row(3)]);
-        for (lane, out) in outs.iter_mut().enumerate() {
+        for (lane, (out, vertex)) in outs.iter_mut().zip(chunk).enumerate() {
             *out = ClipVertex {
                 clip: quad(&clip, lane),
-                color: [[0.0; 4]; 2],
+                color: color(vertex),
                 specular: [[0.0; 4]; 2],
             };
         }
@@ -87,7 +111,7 @@ pub(super) fn clip_positions(
     for (vertex, out) in chunks.remainder().iter().zip(outs.into_remainder()) {
         *out = ClipVertex {
             clip: clip_position(columns, vertex.position),
-            color: [[0.0; 4]; 2],
+            color: color(vertex),
             specular: [[0.0; 4]; 2],
         };
     }

@@ -168,9 +168,12 @@ impl ArrayReader {
             .wrapping_add(i * self.stride)
             .cast::<f32>();
         let mut out = self.default;
-        for (c, value) in out.iter_mut().enumerate().take(self.size) {
-            // SAFETY: as the caller guarantees.
-            *value = unsafe { at.wrapping_add(c).read_unaligned() };
+        // Four fixed steps rather than a loop of `size`: unrolled, one predictable branch each.
+        for (c, value) in out.iter_mut().enumerate() {
+            if c < self.size {
+                // SAFETY: as the caller guarantees.
+                *value = unsafe { at.wrapping_add(c).read_unaligned() };
+            }
         }
         out
     }

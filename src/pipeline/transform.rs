@@ -155,8 +155,11 @@ pub(crate) fn run_with(
         0
     };
     let work = n.saturating_mul(1 + 2 * lights);
+    // Each part gets at least half the threshold's work, so that many cores do not turn a
+    // batch into parts too small to pay for their threads.
     let threads = if work >= options.min_work {
-        options.threads.clamp(1, n.max(1))
+        let parts = work / (options.min_work / 2).max(1);
+        options.threads.min(parts).clamp(1, n.max(1))
     } else {
         1
     };

@@ -172,7 +172,8 @@ pub(crate) fn run_with(
     if threads <= 1 {
         return batch.part(vertices, 0, clip, outcodes, window);
     }
-    // Parts of whole eight-vertex chunks, so that the vector loops see the same chunks.
+    // Parts of whole eight-vertex chunks keep the vector loops' partial chunk at the batch's
+    // end (each lane computes its own vertex, so the bits do not depend on where parts start).
     let part = n.div_ceil(threads).next_multiple_of(8);
     let mut any = 0u16;
     let mut unstarted = Vec::new();

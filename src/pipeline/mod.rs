@@ -13,10 +13,10 @@ mod viewport;
 
 use std::cell::RefCell;
 
-use crate::raster::Framebuffer;
+use crate::raster::RenderTarget;
 use crate::state::State;
 use crate::state::lighting::MaterialChange;
-use stage::{FramebufferSink, PrimitiveStage, RasterSink, StageConfig};
+use stage::{PrimitiveStage, RasterSink, StageConfig, TargetSink};
 use viewport::ViewportTransform;
 
 pub use transform::{Scratch, StageOptions, vertex_stage};
@@ -79,10 +79,11 @@ thread_local! {
     static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
 }
 
-/// Draw one glBegin/glEnd batch (or an equivalent vertex list) under `state`.
+/// Draw one glBegin/glEnd batch (or an equivalent vertex list) under `state`: its primitives
+/// are set up and recorded in `fb`, which rasterizes them when flushed.
 pub fn draw(
     state: &State,
-    fb: &mut Framebuffer,
+    fb: &mut RenderTarget,
     primitive: Primitive,
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
@@ -112,7 +113,7 @@ pub fn draw(
 pub fn draw_with_scratch(
     scratch: &mut Scratch,
     state: &State,
-    fb: &mut Framebuffer,
+    fb: &mut RenderTarget,
     primitive: Primitive,
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
@@ -126,9 +127,8 @@ pub fn draw_with_scratch(
     let phong = state
         .per_pixel_lighting()
         .then(|| lighting::PixelLighting::new(state, material_changes));
-    let mut sink = FramebufferSink {
-        fb,
-        plan: &plan,
+    let mut sink = TargetSink {
+        draw: fb.draw(&plan),
         phong: phong.as_ref(),
     };
     run(
@@ -204,7 +204,7 @@ mod tests {
     }
 
     fn render(state: &State, primitive: Primitive, vertices: &[ObjVertex]) -> RasterRecorder {
-        let plan = state.raster_plan(&Framebuffer::new(SIZE, SIZE, 0, 0));
+        let plan = state.raster_plan(&crate::raster::Framebuffer::new(SIZE, SIZE, 0, 0));
         let mut recorder = RasterRecorder::default();
         run(
             &mut Scratch::default(),
@@ -533,7 +533,7 @@ mod tests {
     #[test]
     fn scratch_is_reused_without_growing() {
         let state = State::new(SIZE as i32, SIZE as i32);
-        let plan = state.raster_plan(&Framebuffer::new(SIZE, SIZE, 0, 0));
+        let plan = state.raster_plan(&crate::raster::Framebuffer::new(SIZE, SIZE, 0, 0));
         let mut scratch = Scratch::default();
         let vertices = ring(64);
         let mut recorder = RasterRecorder::default();
@@ -565,7 +565,7 @@ mod tests {
     #[test]
     fn draw_runs_on_a_framebuffer() {
         let state = State::new(8, 8);
-        let mut fb = Framebuffer::new(8, 8, 0, 0);
+        let mut fb = RenderTarget::new(crate::raster::Framebuffer::new(8, 8, 0, 0));
         draw(&state, &mut fb, Primitive::Triangles, &ring(3), &[]);
         draw(&state, &mut fb, Primitive::Quads, &[], &[]);
     }

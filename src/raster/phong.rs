@@ -15,7 +15,7 @@ use super::coverage::intersect;
 use super::fragment::{
     SpanInputs, depth_passes, depth_usable, fragment_tail, host_has_fma, writable,
 };
-use super::framebuffer::Framebuffer;
+use super::framebuffer::{Framebuffer, FramebufferRows};
 use super::ops;
 use super::plan::{FragmentPlan, PixelRect, RasterPlan};
 use super::setup::{Plane, SetupTriangle, TrianglePlanes, clip_rect, setup_triangle};
@@ -45,7 +45,7 @@ struct PhongPlanes {
     back: bool,
 }
 
-type PhongSpanFn = fn(&mut Framebuffer, &SpanInputs, &PhongPlanes, &PixelLighting, usize, i32, i32);
+type PhongSpanFn = fn(&mut FramebufferRows, &SpanInputs, &PhongPlanes, &PixelLighting, usize, i32, i32);
 
 /// Rasterize a lit GL_PHONG_WIN triangle with the batch's specialised loop.
 pub fn draw_triangle(
@@ -92,11 +92,11 @@ pub fn draw_triangle_with(
         material: v[2].phong.material,
         back: !setup.front_facing && lighting.two_side(),
     };
-    rasterize(fb, plan, &setup, &phong, lighting, key, clip);
+    rasterize(&mut fb.all_rows(), plan, &setup, &phong, lighting, key, clip);
 }
 
 fn rasterize(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     plan: &RasterPlan,
     setup: &SetupTriangle,
     phong: &PhongPlanes,
@@ -114,7 +114,7 @@ fn rasterize(
         return;
     };
     let without_stencil;
-    let fragment = if plan.fragment.stencil.is_some() && fb.stencil.len() < fb.width * fb.height {
+    let fragment = if plan.fragment.stencil.is_some() && fb.stencil.len() < fb.pixels() {
         without_stencil = FragmentPlan {
             stencil: None,
             ..plan.fragment
@@ -153,7 +153,7 @@ fn span_body<
     const COLOR_MATERIAL: bool,
     const FUSED: bool,
 >(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     phong: &PhongPlanes,
     lighting: &PixelLighting,
@@ -163,7 +163,7 @@ fn span_body<
 ) {
     let s = inputs.shading;
     let ops = inputs.fragment;
-    let row = y * fb.width;
+    let row = (y - fb.y0) * fb.width;
     let yf = y as f32;
     let gl_row = fb.height - 1 - y;
     let z16 = fb.depth_bits == 16;
@@ -227,7 +227,7 @@ fn span_body<
 }
 
 fn span_plain<const DI: bool, const SPECIALISED: bool, const MF: bool, const CM: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     phong: &PhongPlanes,
     lighting: &PixelLighting,
@@ -241,7 +241,7 @@ fn span_plain<const DI: bool, const SPECIALISED: bool, const MF: bool, const CM:
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma")]
 fn span_fma_inner<const DI: bool, const SPECIALISED: bool, const MF: bool, const CM: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     phong: &PhongPlanes,
     lighting: &PixelLighting,
@@ -256,7 +256,7 @@ fn span_fma_inner<const DI: bool, const SPECIALISED: bool, const MF: bool, const
 /// and 1/w are the same values as theirs).
 #[cfg(target_arch = "x86_64")]
 fn span_fma<const DI: bool, const SPECIALISED: bool, const MF: bool, const CM: bool>(
-    fb: &mut Framebuffer,
+    fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     phong: &PhongPlanes,
     lighting: &PixelLighting,

@@ -18,6 +18,7 @@ pub mod raster;
 pub mod reference;
 pub mod state;
 pub mod study;
+pub mod threads;
 pub mod trace;
 pub mod types;
 

@@ -39,22 +39,9 @@ const MAX_CLEARS: usize = 1024;
 const PARALLEL_MIN_WORK: u64 = 1024 * 1024;
 /// Estimated cost of one bin entry beyond its pixels (choosing the span loop, clipping).
 const ENTRY_COST: u64 = 64;
-/// Upper limit of `FIXEDGL_THREADS`.
-const MAX_THREADS: usize = 64;
-
-/// Threads that run tiles: `FIXEDGL_THREADS` (read once), else the available cores; 1 runs
-/// them on the calling thread.
+/// Threads that run tiles: the one `FIXEDGL_THREADS` setting shared with the vertex stage.
 pub fn thread_count() -> usize {
-    static COUNT: OnceLock<usize> = OnceLock::new();
-    *COUNT.get_or_init(|| {
-        let cores = || std::thread::available_parallelism().map_or(1, |n| n.get());
-        let count = std::env::var("FIXEDGL_THREADS")
-            .ok()
-            .and_then(|v| v.trim().parse::<usize>().ok())
-            .filter(|&n| n > 0)
-            .unwrap_or_else(cores);
-        count.clamp(1, MAX_THREADS)
-    })
+    crate::threads::thread_count()
 }
 
 /// [`PARALLEL_MIN_WORK`] or its override (read once).

@@ -45,7 +45,8 @@ struct PhongPlanes {
     back: bool,
 }
 
-type PhongSpanFn = fn(&mut FramebufferRows, &SpanInputs, &PhongPlanes, &PixelLighting, usize, i32, i32);
+type PhongSpanFn =
+    fn(&mut FramebufferRows, &SpanInputs, &PhongPlanes, &PixelLighting, usize, i32, i32);
 
 /// Rasterize a lit GL_PHONG_WIN triangle with the batch's specialised loop.
 pub fn draw_triangle(
@@ -92,7 +93,15 @@ pub fn draw_triangle_with(
         material: v[2].phong.material,
         back: !setup.front_facing && lighting.two_side(),
     };
-    rasterize(&mut fb.all_rows(), plan, &setup, &phong, lighting, key, clip);
+    rasterize(
+        &mut fb.all_rows(),
+        plan,
+        &setup,
+        &phong,
+        lighting,
+        key,
+        clip,
+    );
 }
 
 fn rasterize(

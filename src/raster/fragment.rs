@@ -7,7 +7,7 @@ use super::convert::{depth16, depth24, fmuladd, unorm8};
 use super::coverage::{Coverage, intersect};
 use super::framebuffer::Framebuffer;
 use super::ops;
-use super::plan::{DepthFunc, FragmentPlan, PixelRect, RasterPlan};
+use super::plan::{DepthFunc, FogMode, FogPlan, FragmentPlan, PixelRect, RasterPlan};
 use super::setup::{Plane, SetupTriangle, Shading};
 
 /// The per-primitive constants the span loop reads.
@@ -122,7 +122,9 @@ pub(super) fn span_body<
 /// The general loop, for any fragment operation beyond depth and colour mask, in Mesa's
 /// order: polygon stipple, colour (with fog), alpha test, stencil and depth tests with the
 /// stencil updates, then blending or the logic op, and the colour-masked store. `FOG` and
-/// the shading are compile-time; the rest is decided per primitive.
+/// the shading are compile-time; the rest is decided per pixel. It is the reference the
+/// specialised loop ([`rows_ops`]) is tested against.
+#[cfg(test)]
 #[inline(always)]
 fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FUSED: bool>(
     fb: &mut Framebuffer,
@@ -240,6 +242,196 @@ pub(super) fn fragment_tail<const FUSED: bool>(
     }
 }
 
+/// Colours of the `n` fragments from pixel `(x0, y)`, as the general loop computes them.
+type ColoursFn = fn(&Shading, &FogPlan, usize, i32, usize, &mut [[u8; 4]; ops::CHUNK]);
+
+/// Converted window depths of the `n` fragments from pixel `(x0, y)`.
+type DepthsFn = fn(&Shading, usize, i32, usize, &mut [u32; ops::CHUNK]);
+
+/// The fog plan read when fog is off (never used for arithmetic then).
+const NO_FOG: FogPlan = FogPlan {
+    mode: FogMode::Linear,
+    params: [0.0; 4],
+    color: [0.0; 3],
+};
+
+/// The colour part of [`span_ops_body`] for fog mode number `FOG` (0 = off).
+#[inline(always)]
+fn colours_body<const SMOOTH: bool, const SPEC: bool, const FOG: u8, const FUSED: bool>(
+    s: &Shading,
+    fog: &FogPlan,
+    y: usize,
+    x0: i32,
+    n: usize,
+    out: &mut [[u8; 4]; ops::CHUNK],
+) {
+    let yf = y as f32;
+    for (i, rgba) in out.iter_mut().enumerate().take(n) {
+        let xf = (x0 + i as i32) as f32;
+        *rgba = if SMOOTH || FOG != 0 {
+            let oow = 1.0 / s.inv_w.at::<FUSED>(xf, yf);
+            let mut c = s.flat_color;
+            if SMOOTH {
+                for (ch, plane) in s.color.iter().enumerate() {
+                    c[ch] = plane.at::<FUSED>(xf, yf) * oow;
+                }
+                if SPEC {
+                    for (ch, plane) in s.specular.iter().enumerate() {
+                        c[ch] += plane.at::<FUSED>(xf, yf) * oow;
+                    }
+                }
+            }
+            if FOG != 0 {
+                let f = ops::fog_factor_of::<FOG>(fog, s.fog.at::<FUSED>(xf, yf) * oow);
+                ops::apply_fog(fog, &mut c, f);
+            }
+            [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
+        } else {
+            s.rgba
+        };
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn colours_fma<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
+    s: &Shading,
+    fog: &FogPlan,
+    y: usize,
+    x0: i32,
+    n: usize,
+    out: &mut [[u8; 4]; ops::CHUNK],
+) {
+    colours_body::<SMOOTH, SPEC, FOG, true>(s, fog, y, x0, n, out);
+}
+
+fn colours<const SMOOTH: bool, const SPEC: bool, const FOG: u8, const FUSED: bool>(
+    s: &Shading,
+    fog: &FogPlan,
+    y: usize,
+    x0: i32,
+    n: usize,
+    out: &mut [[u8; 4]; ops::CHUNK],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if FUSED {
+        // SAFETY: fused loops are only chosen after `host_has_fma()` confirmed FMA.
+        unsafe { colours_fma::<SMOOTH, SPEC, FOG>(s, fog, y, x0, n, out) };
+        return;
+    }
+    colours_body::<SMOOTH, SPEC, FOG, FUSED>(s, fog, y, x0, n, out);
+}
+
+/// The depth part of [`fragment_tail`]: the plane, the polygon offset and the conversion.
+#[inline(always)]
+fn depths_body<const Z16: bool, const FUSED: bool>(
+    s: &Shading,
+    y: usize,
+    x0: i32,
+    n: usize,
+    out: &mut [u32; ops::CHUNK],
+) {
+    let yf = y as f32;
+    for (i, depth) in out.iter_mut().enumerate().take(n) {
+        let xf = (x0 + i as i32) as f32;
+        let z = s.z.at::<FUSED>(xf, yf) + s.z_offset;
+        *depth = if Z16 { depth16(z) } else { depth24(z) };
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+fn depths_fma<const Z16: bool>(
+    s: &Shading,
+    y: usize,
+    x0: i32,
+    n: usize,
+    out: &mut [u32; ops::CHUNK],
+) {
+    depths_body::<Z16, true>(s, y, x0, n, out);
+}
+
+fn depths<const Z16: bool, const FUSED: bool>(
+    s: &Shading,
+    y: usize,
+    x0: i32,
+    n: usize,
+    out: &mut [u32; ops::CHUNK],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if FUSED {
+        // SAFETY: fused loops are only chosen after `host_has_fma()` confirmed FMA.
+        unsafe { depths_fma::<Z16>(s, y, x0, n, out) };
+        return;
+    }
+    depths_body::<Z16, FUSED>(s, y, x0, n, out);
+}
+
+fn pick_colours<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(fog: u8) -> ColoursFn {
+    match fog {
+        0 => colours::<SMOOTH, SPEC, 0, FUSED>,
+        ops::FOG_LINEAR => colours::<SMOOTH, SPEC, { ops::FOG_LINEAR }, FUSED>,
+        ops::FOG_EXP => colours::<SMOOTH, SPEC, { ops::FOG_EXP }, FUSED>,
+        _ => colours::<SMOOTH, SPEC, { ops::FOG_EXP2 }, FUSED>,
+    }
+}
+
+/// The specialised loop for primitives with fragment operations: per chunk of a span, the
+/// colours (with fog) and depths, then the tail monomorphised over the operations that are
+/// on ([`ops::OpsKernel`]). The same arithmetic in the same order as [`span_ops_body`].
+fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
+    fb: &mut Framebuffer,
+    inputs: &SpanInputs,
+    coverage: &Coverage,
+    area: PixelRect,
+) {
+    let Some(kernel) = ops::OpsKernel::new(
+        inputs.fragment,
+        inputs.depth,
+        inputs.depth_func,
+        inputs.depth_write,
+        inputs.color_mask,
+        inputs.stipple,
+    ) else {
+        return;
+    };
+    let colours = pick_colours::<SMOOTH, SPEC, FUSED>(ops::fog_mode_key(kernel.fog.as_ref()));
+    let depths: DepthsFn = if fb.depth_bits == 16 {
+        depths::<true, FUSED>
+    } else {
+        depths::<false, FUSED>
+    };
+    let tail = kernel.tail();
+    let fog = kernel.fog.unwrap_or(NO_FOG);
+    let mut rgba = [[0u8; 4]; ops::CHUNK];
+    let mut z = [0u32; ops::CHUNK];
+    for y in area.y0..area.y1 {
+        let (x0, x1) = coverage.row_span(y, area.x0, area.x1);
+        let mut x = x0;
+        while x < x1 {
+            let n = ((x1 - x) as usize).min(ops::CHUNK);
+            colours(inputs.shading, &fog, y as usize, x, n, &mut rgba);
+            if kernel.depth {
+                depths(inputs.shading, y as usize, x, n, &mut z);
+            }
+            tail(fb, &kernel, y as usize, x, n, &rgba, &z);
+            x += n as i32;
+        }
+    }
+}
+
+fn pick_rows_ops(smooth: bool, spec: bool, fused: bool) -> RowsFn {
+    match (smooth, spec, fused) {
+        (true, true, true) => rows_ops::<true, true, true>,
+        (true, true, false) => rows_ops::<true, true, false>,
+        (true, false, true) => rows_ops::<true, false, true>,
+        (true, false, false) => rows_ops::<true, false, false>,
+        (false, _, true) => rows_ops::<false, false, true>,
+        (false, _, false) => rows_ops::<false, false, false>,
+    }
+}
+
+#[cfg(test)]
 fn span_ops_plain<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
     fb: &mut Framebuffer,
     inputs: &SpanInputs,
@@ -250,6 +442,7 @@ fn span_ops_plain<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
     span_ops_body::<SMOOTH, SPEC, FOG, false>(fb, inputs, y, x0, x1);
 }
 
+#[cfg(test)]
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "fma")]
 fn span_ops_fma_inner<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
@@ -262,6 +455,7 @@ fn span_ops_fma_inner<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
     span_ops_body::<SMOOTH, SPEC, FOG, true>(fb, inputs, y, x0, x1);
 }
 
+#[cfg(test)]
 #[cfg(target_arch = "x86_64")]
 fn span_ops_fma<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
     fb: &mut Framebuffer,
@@ -274,6 +468,7 @@ fn span_ops_fma<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(
     unsafe { span_ops_fma_inner::<SMOOTH, SPEC, FOG>(fb, inputs, y, x0, x1) }
 }
 
+#[cfg(test)]
 fn pick_ops_fused<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(fused: bool) -> SpanFn {
     #[cfg(target_arch = "x86_64")]
     if fused {
@@ -283,6 +478,7 @@ fn pick_ops_fused<const SMOOTH: bool, const SPEC: bool, const FOG: bool>(fused: 
     span_ops_plain::<SMOOTH, SPEC, FOG>
 }
 
+#[cfg(test)]
 fn pick_ops(smooth: bool, spec: bool, fog: bool, fused: bool) -> SpanFn {
     match (smooth, spec, fog) {
         (true, true, true) => pick_ops_fused::<true, true, true>(fused),
@@ -440,8 +636,16 @@ fn pick_colour<const DEPTH: bool, const Z16: bool>(
     }
 }
 
-pub(super) fn depth_usable(fb: &Framebuffer, plan: &RasterPlan) -> bool {
+/// The buffer has the depth plane the depth test needs.
+fn depth_present(fb: &Framebuffer, plan: &RasterPlan) -> bool {
     plan.depth_test && fb.depth_bits > 0 && fb.depth.len() >= fb.width * fb.height
+}
+
+/// Whether the depth test runs. GL_ALWAYS without depth writes changes nothing and, as
+/// GL runs the stencil zpass update when the depth test is off, neither the stencil
+/// outcome: it counts as off.
+pub(super) fn depth_usable(fb: &Framebuffer, plan: &RasterPlan) -> bool {
+    depth_present(fb, plan) && (plan.depth_write || plan.depth_func != DepthFunc::Always)
 }
 
 /// The span loop for this plan, buffer and primitive, or `None` when fragments can change
@@ -467,9 +671,18 @@ fn choose_span_with(
     let smooth = shading.smooth;
     let spec = smooth && plan.color_sum;
     let fused = host_has_fma();
-    let fog = plan.fragment.fog.is_some();
-    if fog || plan.fragment.any_ops() {
-        return Some(Spans::Span(pick_ops(smooth, spec, fog, fused)));
+    if plan.fragment.fog.is_some() || plan.fragment.any_ops() {
+        let kernel = ops::OpsKernel::new(
+            &plan.fragment,
+            depth,
+            plan.depth_func,
+            plan.depth_write,
+            plan.color_mask,
+            true,
+        )?;
+        if !kernel.is_plain() {
+            return Some(Spans::Rows(pick_rows_ops(smooth, spec, fused)));
+        }
     }
     Some(match (depth, fb.depth_bits == 16) {
         (true, true) => pick_colour::<true, true>(smooth, spec, masked, fused, simd),
@@ -579,6 +792,7 @@ pub fn for_each_covered(setup: &SetupTriangle, rect: PixelRect, mut visit: impl 
 mod tests {
     use super::*;
     use crate::raster::WindowVertex;
+    use crate::raster::ops::OpsKernel;
     use crate::raster::plan::CullMode;
     use crate::raster::setup::setup_triangle;
 
@@ -643,6 +857,332 @@ mod tests {
             }
         }
         fb
+    }
+
+    /// A small deterministic generator.
+    struct Lcg(u64);
+
+    impl Lcg {
+        fn next(&mut self) -> u32 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (self.0 >> 33) as u32
+        }
+        fn unit(&mut self) -> f32 {
+            self.next() as f32 / (1u64 << 31) as f32
+        }
+        fn pick<T: Copy>(&mut self, items: &[T]) -> T {
+            items[self.next() as usize % items.len()]
+        }
+        fn chance(&mut self, one_in: u32) -> bool {
+            self.next().is_multiple_of(one_in)
+        }
+    }
+
+    /// The loops before specialisation: the general loop for every primitive, with the depth
+    /// test run whenever it is on (GL_ALWAYS without writes included).
+    fn rasterize_reference(
+        fb: &mut Framebuffer,
+        plan: &RasterPlan,
+        setup: &SetupTriangle,
+        rect: PixelRect,
+    ) {
+        let Some(area) = writable(fb, rect).and_then(|r| intersect(r, setup.coverage.bounds))
+        else {
+            return;
+        };
+        let fragment = FragmentPlan {
+            stencil: plan
+                .fragment
+                .stencil
+                .filter(|_| fb.stencil.len() >= fb.width * fb.height),
+            ..plan.fragment
+        };
+        let inputs = SpanInputs {
+            shading: &setup.shading,
+            depth_func: plan.depth_func,
+            depth_write: plan.depth_write,
+            color_mask: plan.color_mask,
+            fragment: &fragment,
+            depth: depth_present(fb, plan),
+            stipple: setup.is_polygon,
+        };
+        let smooth = setup.shading.smooth;
+        let span = pick_ops(
+            smooth,
+            smooth && plan.color_sum,
+            fragment.fog.is_some(),
+            host_has_fma(),
+        );
+        for y in area.y0..area.y1 {
+            let (x0, x1) = setup.coverage.row_span(y, area.x0, area.x1);
+            if x0 < x1 {
+                span(fb, &inputs, y as usize, x0, x1);
+            }
+        }
+    }
+
+    fn random_fragment_plan(rng: &mut Lcg) -> FragmentPlan {
+        use crate::raster::plan::{
+            AlphaPlan, BlendFactor as F, BlendPlan, CompareFunc as C, FogMode, LogicOp as L,
+            StencilOp as S, StencilPlan,
+        };
+        let funcs = [
+            C::Never,
+            C::Less,
+            C::Equal,
+            C::LessEqual,
+            C::Greater,
+            C::NotEqual,
+            C::GreaterEqual,
+            C::Always,
+        ];
+        let factors = [
+            F::Zero,
+            F::One,
+            F::SrcColor,
+            F::OneMinusSrcColor,
+            F::DstColor,
+            F::OneMinusDstColor,
+            F::SrcAlpha,
+            F::OneMinusSrcAlpha,
+            F::DstAlpha,
+            F::OneMinusDstAlpha,
+            F::SrcAlphaSaturate,
+            F::ConstantColor,
+            F::OneMinusConstantColor,
+            F::ConstantAlpha,
+            F::OneMinusConstantAlpha,
+        ];
+        let equations = [0x8006, 0x8007, 0x8008, 0x800A, 0x800B];
+        let stencil_ops = [
+            S::Keep,
+            S::Zero,
+            S::Replace,
+            S::Incr,
+            S::Decr,
+            S::Invert,
+            S::IncrWrap,
+            S::DecrWrap,
+        ];
+        let logic_ops = [
+            L::Clear,
+            L::And,
+            L::AndReverse,
+            L::AndInverted,
+            L::Noop,
+            L::Xor,
+            L::Or,
+            L::Nor,
+            L::Equiv,
+            L::Invert,
+            L::OrReverse,
+            L::CopyInverted,
+            L::OrInverted,
+            L::Nand,
+            L::Set,
+        ];
+        let byte = |rng: &mut Lcg| {
+            if rng.chance(4) {
+                rng.pick(&[0u8, 255])
+            } else {
+                rng.next() as u8
+            }
+        };
+        let fog = rng.chance(2).then(|| FogPlan {
+            mode: rng.pick(&[FogMode::Linear, FogMode::Exp, FogMode::Exp2]),
+            params: [
+                -1.0 / (0.5 + rng.unit() * 3.0),
+                rng.unit() * 2.0,
+                rng.unit() * 3.0,
+                rng.unit() * 2.0,
+            ],
+            color: [rng.unit(), rng.unit(), rng.unit()],
+        });
+        let alpha = rng.chance(2).then(|| AlphaPlan {
+            func: rng.pick(&funcs),
+            reference: byte(rng),
+        });
+        let stencil = rng.chance(2).then(|| StencilPlan {
+            func: rng.pick(&funcs),
+            reference: byte(rng) & 7,
+            value_mask: byte(rng),
+            write_mask: byte(rng),
+            fail: rng.pick(&stencil_ops),
+            zfail: rng.pick(&stencil_ops),
+            zpass: rng.pick(&stencil_ops),
+        });
+        let logic = rng.chance(4).then(|| rng.pick(&logic_ops));
+        let blend = (logic.is_none() && rng.chance(2)).then(|| match rng.next() % 4 {
+            0 => BlendPlan {
+                src_rgb: F::SrcAlpha,
+                dst_rgb: F::OneMinusSrcAlpha,
+                src_alpha: F::SrcAlpha,
+                dst_alpha: F::OneMinusSrcAlpha,
+                equation_rgb: 0x8006,
+                equation_alpha: 0x8006,
+                color: [0; 4],
+            },
+            1 => BlendPlan {
+                src_rgb: F::One,
+                dst_rgb: F::One,
+                src_alpha: F::One,
+                dst_alpha: F::One,
+                equation_rgb: 0x8006,
+                equation_alpha: 0x8006,
+                color: [0; 4],
+            },
+            _ => BlendPlan {
+                src_rgb: rng.pick(&factors),
+                dst_rgb: rng.pick(&factors),
+                src_alpha: rng.pick(&factors),
+                dst_alpha: rng.pick(&factors),
+                equation_rgb: rng.pick(&equations),
+                equation_alpha: rng.pick(&equations),
+                color: [byte(rng), byte(rng), byte(rng), byte(rng)],
+            },
+        });
+        let polygon_stipple = rng.chance(4).then(|| core::array::from_fn(|_| rng.next()));
+        FragmentPlan {
+            fog,
+            alpha,
+            stencil,
+            blend,
+            logic,
+            polygon_stipple,
+        }
+    }
+
+    #[test]
+    fn specialised_fragment_loops_give_the_general_bytes() {
+        let funcs = [
+            DepthFunc::Never,
+            DepthFunc::Less,
+            DepthFunc::Equal,
+            DepthFunc::LessEqual,
+            DepthFunc::Greater,
+            DepthFunc::NotEqual,
+            DepthFunc::GreaterEqual,
+            DepthFunc::Always,
+        ];
+        let (w, h) = (97usize, 71usize);
+        let clip = PixelRect {
+            x0: 0,
+            y0: 0,
+            x1: w as i32,
+            y1: h as i32,
+        };
+        let mut rng = Lcg(2026);
+        let (mut changed_colour, mut changed_stencil) = (0usize, 0usize);
+        let (mut rounds_plain, mut rounds_specialised) = (0usize, 0usize);
+        for round in 0..400 {
+            let depth_bits = [16, 24, 0][round % 3];
+            let stencil_bits = if round % 5 == 4 { 0 } else { 8 };
+            let mut reference = Framebuffer::new(w, h, depth_bits, stencil_bits);
+            for c in &mut reference.color {
+                *c = rng.next().to_le_bytes();
+            }
+            let depth_max = if depth_bits == 16 { 0xffff } else { 0xff_ffff };
+            for d in &mut reference.depth {
+                *d = rng.next() & depth_max;
+            }
+            for s in &mut reference.stencil {
+                *s = rng.next() as u8 & 7;
+            }
+            let before = reference.clone();
+            let mut specialised = reference.clone();
+            let bits = rng.next();
+            let plan = RasterPlan {
+                cull: CullMode::None,
+                front_ccw: true,
+                two_side: false,
+                flat: bits & 3 == 0,
+                color_sum: bits & 4 != 0,
+                depth_test: bits & 0x18 != 0,
+                depth_func: if bits & 0x20 != 0 {
+                    DepthFunc::Always
+                } else {
+                    funcs[(bits >> 6) as usize % 8]
+                },
+                depth_write: bits & 0x200 != 0,
+                color_mask: match (bits >> 10) % 4 {
+                    0 => [false; 4],
+                    1 => [
+                        bits & 0x1000 != 0,
+                        bits & 0x2000 != 0,
+                        true,
+                        bits & 0x4000 != 0,
+                    ],
+                    _ => [true; 4],
+                },
+                clip_rect: clip,
+                line_width: 1.0 + (bits >> 15 & 3) as f32,
+                point_size: 1.0 + (bits >> 17 & 7) as f32,
+                fragment: random_fragment_plan(&mut rng),
+                offset: Default::default(),
+            };
+            let depth = depth_usable(&specialised, &plan);
+            if OpsKernel::new(
+                &plan.fragment,
+                depth,
+                plan.depth_func,
+                plan.depth_write,
+                plan.color_mask,
+                true,
+            )
+            .is_none_or(|k| k.is_plain())
+            {
+                rounds_plain += 1;
+            } else {
+                rounds_specialised += 1;
+            }
+            for k in 0..6 {
+                let mut v = [WindowVertex::default(); 3];
+                for vert in &mut v {
+                    vert.x = rng.unit() * 130.0 - 15.0;
+                    vert.y = rng.unit() * 95.0 - 12.0;
+                    vert.z = rng.unit() * 1.2 - 0.1;
+                    vert.inv_w = 0.1 + rng.unit() * 2.0;
+                    let c = |rng: &mut Lcg| rng.unit() * 1.2 - 0.1;
+                    vert.color[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
+                    vert.specular[0] = [c(&mut rng), c(&mut rng), c(&mut rng), 0.0];
+                    vert.fog = rng.unit() * 4.0;
+                }
+                let setup = match k {
+                    0..4 => setup_triangle(&plan, &v, clip),
+                    4 => crate::raster::setup_line(&plan, &[v[0], v[1]], clip),
+                    _ => crate::raster::setup_point(&plan, &v[2], clip),
+                };
+                let Some(setup) = setup else {
+                    continue;
+                };
+                rasterize_reference(&mut reference, &plan, &setup, clip);
+                rasterize(&mut specialised, &plan, &setup, clip);
+            }
+            assert!(
+                reference.color == specialised.color,
+                "colour differs in round {round}: {plan:?}"
+            );
+            assert!(
+                reference.depth == specialised.depth,
+                "depth differs in round {round}: {plan:?}"
+            );
+            assert!(
+                reference.stencil == specialised.stencil,
+                "stencil differs in round {round}: {plan:?}"
+            );
+            changed_colour += usize::from(reference.color != before.color);
+            changed_stencil += usize::from(reference.stencil != before.stencil);
+        }
+        // The states draw something most of the time, and both kinds of loop are covered.
+        assert!(changed_colour > 150, "{changed_colour}");
+        assert!(changed_stencil > 80, "{changed_stencil}");
+        assert!(
+            rounds_plain > 50 && rounds_specialised > 150,
+            "{rounds_plain} {rounds_specialised}"
+        );
     }
 
     #[test]

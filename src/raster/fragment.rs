@@ -24,6 +24,9 @@ pub(super) struct SpanInputs<'a> {
     pub(super) stipple: bool,
 }
 
+#[cfg(target_arch = "x86_64")]
+mod colours_simd;
+
 type SpanFn = fn(&mut Framebuffer, &SpanInputs, usize, i32, i32);
 
 /// A loop over all covered rows of a rectangle (the vector loop sets up once per primitive).
@@ -367,7 +370,48 @@ fn depths<const Z16: bool, const FUSED: bool>(
     depths_body::<Z16, FUSED>(s, y, x0, n, out);
 }
 
-fn pick_colours<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(fog: u8) -> ColoursFn {
+/// The colour stage eight fragments at a time ([`colours_simd`]); the same bytes.
+#[cfg(target_arch = "x86_64")]
+fn colours_vector<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
+    s: &Shading,
+    fog: &FogPlan,
+    y: usize,
+    x0: i32,
+    n: usize,
+    out: &mut [[u8; 4]; ops::CHUNK],
+) {
+    // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
+    unsafe { colours_simd::colours_avx2::<SMOOTH, SPEC, FOG>(s, fog, y, x0, n, out) }
+}
+
+/// The depth stage eight fragments at a time ([`colours_simd`]); the same bytes.
+#[cfg(target_arch = "x86_64")]
+fn depths_vector<const Z16: bool>(
+    s: &Shading,
+    y: usize,
+    x0: i32,
+    n: usize,
+    out: &mut [u32; ops::CHUNK],
+) {
+    // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
+    unsafe { colours_simd::depths_avx2::<Z16>(s, y, x0, n, out) }
+}
+
+fn pick_colours<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
+    fog: u8,
+    simd: bool,
+) -> ColoursFn {
+    // Flat without fog copies the primitive's bytes: nothing to vectorise.
+    #[cfg(target_arch = "x86_64")]
+    if FUSED && simd && (SMOOTH || fog != 0) {
+        return match fog {
+            0 => colours_vector::<SMOOTH, SPEC, 0>,
+            ops::FOG_LINEAR => colours_vector::<SMOOTH, SPEC, { ops::FOG_LINEAR }>,
+            ops::FOG_EXP => colours_vector::<SMOOTH, SPEC, { ops::FOG_EXP }>,
+            _ => colours_vector::<SMOOTH, SPEC, { ops::FOG_EXP2 }>,
+        };
+    }
+    let _ = simd;
     match fog {
         0 => colours::<SMOOTH, SPEC, 0, FUSED>,
         ops::FOG_LINEAR => colours::<SMOOTH, SPEC, { ops::FOG_LINEAR }, FUSED>,
@@ -376,10 +420,27 @@ fn pick_colours<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(fog: u8
     }
 }
 
+fn pick_depths<const FUSED: bool>(z16: bool, simd: bool) -> DepthsFn {
+    #[cfg(target_arch = "x86_64")]
+    if FUSED && simd {
+        return if z16 {
+            depths_vector::<true>
+        } else {
+            depths_vector::<false>
+        };
+    }
+    let _ = simd;
+    if z16 {
+        depths::<true, FUSED>
+    } else {
+        depths::<false, FUSED>
+    }
+}
+
 /// The specialised loop for primitives with fragment operations: per chunk of a span, the
 /// colours (with fog) and depths, then the tail monomorphised over the operations that are
 /// on ([`ops::OpsKernel`]). The same arithmetic in the same order as [`span_ops_body`].
-fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
+fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool, const SIMD: bool>(
     fb: &mut Framebuffer,
     inputs: &SpanInputs,
     coverage: &Coverage,
@@ -395,12 +456,9 @@ fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
     ) else {
         return;
     };
-    let colours = pick_colours::<SMOOTH, SPEC, FUSED>(ops::fog_mode_key(kernel.fog.as_ref()));
-    let depths: DepthsFn = if fb.depth_bits == 16 {
-        depths::<true, FUSED>
-    } else {
-        depths::<false, FUSED>
-    };
+    let simd = SIMD;
+    let colours = pick_colours::<SMOOTH, SPEC, FUSED>(ops::fog_mode_key(kernel.fog.as_ref()), simd);
+    let depths = pick_depths::<FUSED>(fb.depth_bits == 16, simd);
     let tail = kernel.tail();
     let fog = kernel.fog.unwrap_or(NO_FOG);
     let mut rgba = [[0u8; 4]; ops::CHUNK];
@@ -420,14 +478,17 @@ fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
     }
 }
 
-fn pick_rows_ops(smooth: bool, spec: bool, fused: bool) -> RowsFn {
-    match (smooth, spec, fused) {
-        (true, true, true) => rows_ops::<true, true, true>,
-        (true, true, false) => rows_ops::<true, true, false>,
-        (true, false, true) => rows_ops::<true, false, true>,
-        (true, false, false) => rows_ops::<true, false, false>,
-        (false, _, true) => rows_ops::<false, false, true>,
-        (false, _, false) => rows_ops::<false, false, false>,
+fn pick_rows_ops(smooth: bool, spec: bool, fused: bool, simd: bool) -> RowsFn {
+    match (smooth, spec, fused, simd) {
+        (true, true, true, true) => rows_ops::<true, true, true, true>,
+        (true, true, true, false) => rows_ops::<true, true, true, false>,
+        (true, true, false, _) => rows_ops::<true, true, false, false>,
+        (true, false, true, true) => rows_ops::<true, false, true, true>,
+        (true, false, true, false) => rows_ops::<true, false, true, false>,
+        (true, false, false, _) => rows_ops::<true, false, false, false>,
+        (false, _, true, true) => rows_ops::<false, false, true, true>,
+        (false, _, true, false) => rows_ops::<false, false, true, false>,
+        (false, _, false, _) => rows_ops::<false, false, false, false>,
     }
 }
 
@@ -681,7 +742,7 @@ fn choose_span_with(
             true,
         )?;
         if !kernel.is_plain() {
-            return Some(Spans::Rows(pick_rows_ops(smooth, spec, fused)));
+            return Some(Spans::Rows(pick_rows_ops(smooth, spec, fused, simd)));
         }
     }
     Some(match (depth, fb.depth_bits == 16) {
@@ -794,7 +855,7 @@ mod tests {
     use crate::raster::WindowVertex;
     use crate::raster::ops::OpsKernel;
     use crate::raster::plan::CullMode;
-    use crate::raster::setup::setup_triangle;
+    use crate::raster::setup::{Plane, setup_triangle};
 
     /// Rasterize with the plain or the fused loop explicitly.
     fn render(fused: bool) -> Framebuffer {
@@ -1093,6 +1154,7 @@ mod tests {
             }
             let before = reference.clone();
             let mut specialised = reference.clone();
+            let mut vector = reference.clone();
             let bits = rng.next();
             let plan = RasterPlan {
                 cull: CullMode::None,
@@ -1144,7 +1206,11 @@ mod tests {
                     vert.x = rng.unit() * 130.0 - 15.0;
                     vert.y = rng.unit() * 95.0 - 12.0;
                     vert.z = rng.unit() * 1.2 - 0.1;
-                    vert.inv_w = 0.1 + rng.unit() * 2.0;
+                    vert.inv_w = if rng.chance(97) {
+                        0.0
+                    } else {
+                        0.1 + rng.unit() * 2.0
+                    };
                     let c = |rng: &mut Lcg| rng.unit() * 1.2 - 0.1;
                     vert.color[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
                     vert.specular[0] = [c(&mut rng), c(&mut rng), c(&mut rng), 0.0];
@@ -1159,20 +1225,23 @@ mod tests {
                     continue;
                 };
                 rasterize_reference(&mut reference, &plan, &setup, clip);
-                rasterize(&mut specialised, &plan, &setup, clip);
+                rasterize_simd(&mut specialised, &plan, &setup, clip, false);
+                rasterize_simd(&mut vector, &plan, &setup, clip, simd_available());
             }
-            assert!(
-                reference.color == specialised.color,
-                "colour differs in round {round}: {plan:?}"
-            );
-            assert!(
-                reference.depth == specialised.depth,
-                "depth differs in round {round}: {plan:?}"
-            );
-            assert!(
-                reference.stencil == specialised.stencil,
-                "stencil differs in round {round}: {plan:?}"
-            );
+            for (name, fb) in [("scalar", &specialised), ("vector", &vector)] {
+                assert!(
+                    reference.color == fb.color,
+                    "{name} colour differs in round {round}: {plan:?}"
+                );
+                assert!(
+                    reference.depth == fb.depth,
+                    "{name} depth differs in round {round}: {plan:?}"
+                );
+                assert!(
+                    reference.stencil == fb.stencil,
+                    "{name} stencil differs in round {round}: {plan:?}"
+                );
+            }
             changed_colour += usize::from(reference.color != before.color);
             changed_stencil += usize::from(reference.stencil != before.stencil);
         }
@@ -1183,6 +1252,89 @@ mod tests {
             rounds_plain > 50 && rounds_specialised > 150,
             "{rounds_plain} {rounds_specialised}"
         );
+    }
+
+    /// The vector colour and depth stages against the scalar ones over many random planes and
+    /// fog plans (every shading and fog mode, Z16 and Z24), fragment by fragment.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn vector_colour_and_depth_stages_give_the_scalar_bytes() {
+        use crate::raster::plan::FogMode;
+        if !(simd_available() && host_has_fma()) {
+            return;
+        }
+        let mut rng = Lcg(77);
+        let plane = |rng: &mut Lcg, scale: f32| Plane {
+            a0: (rng.unit() * 2.0 - 0.5) * scale,
+            dadx: (rng.unit() - 0.5) * scale * 0.03,
+            dady: (rng.unit() - 0.5) * scale * 0.03,
+        };
+        let mut compared = 0usize;
+        for round in 0..3000 {
+            let mut s = Shading {
+                z: plane(&mut rng, 1.0),
+                inv_w: plane(&mut rng, 1.0),
+                color: [Plane::default(); 4],
+                specular: [Plane::default(); 3],
+                smooth: round % 3 != 0,
+                rgba: [0; 4],
+                flat_color: [rng.unit(), rng.unit(), rng.unit(), rng.unit()],
+                fog: plane(&mut rng, 3.0),
+                z_offset: if rng.chance(2) {
+                    0.0
+                } else {
+                    rng.unit() * 1e-3
+                },
+            };
+            for ch in 0..4 {
+                s.color[ch] = plane(&mut rng, 1.0);
+            }
+            for ch in 0..3 {
+                s.specular[ch] = plane(&mut rng, 0.5);
+            }
+            let fog = FogPlan {
+                mode: FogMode::Linear,
+                params: [
+                    -1.0 / (0.3 + rng.unit() * 4.0),
+                    rng.unit() * 2.0,
+                    rng.unit() * 3.0,
+                    rng.unit() * 2.0,
+                ],
+                color: [rng.unit(), rng.unit(), rng.unit()],
+            };
+            let y = (rng.next() % 300) as usize;
+            let x0 = (rng.next() % 300) as i32;
+            let n = 1 + rng.next() as usize % ops::CHUNK;
+            for fog_mode in [0, ops::FOG_LINEAR, ops::FOG_EXP, ops::FOG_EXP2] {
+                let pick = |smooth, spec| match (smooth, spec) {
+                    (true, true) => (
+                        pick_colours::<true, true, true>(fog_mode, false),
+                        pick_colours::<true, true, true>(fog_mode, true),
+                    ),
+                    (true, false) => (
+                        pick_colours::<true, false, true>(fog_mode, false),
+                        pick_colours::<true, false, true>(fog_mode, true),
+                    ),
+                    _ => (
+                        pick_colours::<false, false, true>(fog_mode, false),
+                        pick_colours::<false, false, true>(fog_mode, true),
+                    ),
+                };
+                let (scalar, vector) = pick(s.smooth, round % 2 == 0);
+                let (mut a, mut b) = ([[1u8; 4]; ops::CHUNK], [[2u8; 4]; ops::CHUNK]);
+                scalar(&s, &fog, y, x0, n, &mut a);
+                vector(&s, &fog, y, x0, n, &mut b);
+                assert_eq!(a[..n], b[..n], "colours, round {round}, fog {fog_mode}");
+                compared += n;
+            }
+            for z16 in [false, true] {
+                let (mut a, mut b) = ([1u32; ops::CHUNK], [2u32; ops::CHUNK]);
+                pick_depths::<true>(z16, false)(&s, y, x0, n, &mut a);
+                pick_depths::<true>(z16, true)(&s, y, x0, n, &mut b);
+                assert_eq!(a[..n], b[..n], "depths, round {round}, z16 {z16}");
+            }
+        }
+        assert!(compared > 300_000);
     }
 
     #[test]

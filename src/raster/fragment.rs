@@ -420,6 +420,47 @@ fn pick_colours<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
     }
 }
 
+/// The tail without stencil eight fragments at a time ([`colours_simd`]); the same bytes.
+#[cfg(target_arch = "x86_64")]
+#[allow(clippy::too_many_arguments)]
+fn tail_vector<const ALPHA: bool, const DEPTH: bool, const COLOUR: u8>(
+    fb: &mut Framebuffer,
+    kernel: &ops::OpsKernel,
+    y: usize,
+    x0: i32,
+    n: usize,
+    rgba: &[[u8; 4]; ops::CHUNK],
+    z: &[u32; ops::CHUNK],
+) {
+    // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
+    unsafe { colours_simd::tail_avx2::<ALPHA, DEPTH, COLOUR>(fb, kernel, y, x0, n, rgba, z) }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn pick_tail_vector<const ALPHA: bool, const DEPTH: bool>(colour: u8) -> ops::TailFn {
+    match colour {
+        ops::COLOUR_DISCARD => tail_vector::<ALPHA, DEPTH, { ops::COLOUR_DISCARD }>,
+        ops::COLOUR_OVER => tail_vector::<ALPHA, DEPTH, { ops::COLOUR_OVER }>,
+        ops::COLOUR_ADD => tail_vector::<ALPHA, DEPTH, { ops::COLOUR_ADD }>,
+        _ => tail_vector::<ALPHA, DEPTH, { ops::COLOUR_STORE }>,
+    }
+}
+
+/// The kernel's tail, in vector form when allowed and it has one.
+fn pick_tail(kernel: &ops::OpsKernel, simd: bool) -> ops::TailFn {
+    #[cfg(target_arch = "x86_64")]
+    if simd && colours_simd::tail_vectorised(kernel) {
+        return match (kernel.alpha.is_some(), kernel.depth) {
+            (false, false) => pick_tail_vector::<false, false>(kernel.colour),
+            (false, true) => pick_tail_vector::<false, true>(kernel.colour),
+            (true, false) => pick_tail_vector::<true, false>(kernel.colour),
+            (true, true) => pick_tail_vector::<true, true>(kernel.colour),
+        };
+    }
+    let _ = simd;
+    kernel.tail()
+}
+
 fn pick_depths<const FUSED: bool>(z16: bool, simd: bool) -> DepthsFn {
     #[cfg(target_arch = "x86_64")]
     if FUSED && simd {
@@ -459,7 +500,7 @@ fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool, const SIMD:
     let simd = SIMD;
     let colours = pick_colours::<SMOOTH, SPEC, FUSED>(ops::fog_mode_key(kernel.fog.as_ref()), simd);
     let depths = pick_depths::<FUSED>(fb.depth_bits == 16, simd);
-    let tail = kernel.tail();
+    let tail = pick_tail(&kernel, simd);
     let fog = kernel.fog.unwrap_or(NO_FOG);
     let mut rgba = [[0u8; 4]; ops::CHUNK];
     let mut z = [0u32; ops::CHUNK];

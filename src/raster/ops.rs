@@ -237,9 +237,9 @@ pub fn logic32(op: LogicOp, s: u32, d: u32) -> u32 {
 /// it for `invert` (GL_NOTEQUAL, GL_NEVER). The same truth table as [`compare`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct AlphaRange {
-    lo: u8,
-    span: u8,
-    invert: bool,
+    pub(super) lo: u8,
+    pub(super) span: u8,
+    pub(super) invert: bool,
 }
 
 impl AlphaRange {

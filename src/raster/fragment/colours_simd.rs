@@ -1,13 +1,17 @@
-//! The colour and depth stage of the specialised fragment-op loop ([`super::rows_ops`]) eight
-//! fragments at a time with AVX2 and FMA: the IEEE operations of the scalar stage in the same
-//! order (fused plane evaluation, the divide by the 1/w plane, unfused colour-sum add, fog
-//! blend and products, the clamp and nearest-even conversions), so every lane gives the
-//! scalar bits. The exponential fog factors go through the scalar `exp2` per lane.
+//! The specialised fragment-op loop ([`super::rows_ops`]) eight fragments at a time with AVX2
+//! and FMA. The colour and depth stage does the IEEE operations of the scalar stage in the
+//! same order (fused plane evaluation, the divide by the 1/w plane, unfused colour-sum add,
+//! fog blend and products, the clamp and nearest-even conversions), so every lane gives the
+//! scalar bits; the exponential fog factors go through the scalar `exp2` per lane. The tail
+//! (without stencil) does the 8-bit integer operations of the scalar tail per lane.
 
 use std::arch::x86_64::*;
 
-use super::super::ops::{self, CHUNK, FOG_LINEAR};
-use super::super::plan::FogPlan;
+use super::super::framebuffer::Framebuffer;
+use super::super::ops::{
+    self, CHUNK, COLOUR_ADD, COLOUR_DISCARD, COLOUR_OVER, COLOUR_STORE, FOG_LINEAR, OpsKernel,
+};
+use super::super::plan::{DepthFunc, FogPlan};
 use super::super::setup::{Plane, Shading};
 
 /// Fragments per vector step; `CHUNK` is a multiple of it.
@@ -64,6 +68,16 @@ fn lanes_x(x: i32) -> __m256 {
         _mm256_set1_epi32(x),
         _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
     ))
+}
+
+/// The exponential fog factors of eight fog coordinates, in place (compiled for AVX2 so that
+/// the scalar `exp2`'s floor is one instruction).
+#[target_feature(enable = "avx2,fma")]
+#[inline(never)]
+fn fog_factors<const FOG: u8>(fog: &FogPlan, lanes: &mut [f32; LANES]) {
+    for c in lanes.iter_mut() {
+        *c = ops::fog_factor_of::<FOG>(fog, *c);
+    }
 }
 
 /// Colours of the `n` fragments from `(x0, y)` into `out` as `colours_body::<SMOOTH, SPEC,
@@ -123,9 +137,9 @@ pub(super) fn colours_avx2<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
                 let mut lanes = [0.0f32; LANES];
                 // SAFETY: `lanes` holds eight floats; the store needs no alignment.
                 unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), coord) };
-                let factors = lanes.map(|c| ops::fog_factor_of::<FOG>(fog, c));
+                fog_factors::<FOG>(fog, &mut lanes);
                 // SAFETY: as above.
-                unsafe { _mm256_loadu_ps(factors.as_ptr()) }
+                unsafe { _mm256_loadu_ps(lanes.as_ptr()) }
             };
             let g = _mm256_sub_ps(one, f);
             for ch in 0..3 {
@@ -175,4 +189,158 @@ pub(super) fn depths_avx2<const Z16: bool>(
         // SAFETY: `chunk` is eight u32, 32 bytes; the store needs no alignment.
         unsafe { _mm256_storeu_si256(chunk.as_mut_ptr().cast::<__m256i>(), depth) };
     }
+}
+
+/// Unsigned `a > b` on lanes of u32.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn gt_u32(a: __m256i, b: __m256i) -> __m256i {
+    let bias = _mm256_set1_epi32(i32::MIN);
+    _mm256_cmpgt_epi32(_mm256_xor_si256(a, bias), _mm256_xor_si256(b, bias))
+}
+
+/// The lanes where `depth_passes(func, fragment, stored)` (all ones).
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn depth_mask(func: DepthFunc, fragment: __m256i, stored: __m256i) -> __m256i {
+    let ones = _mm256_set1_epi32(-1);
+    match func {
+        DepthFunc::Never => _mm256_setzero_si256(),
+        DepthFunc::Less => gt_u32(stored, fragment),
+        DepthFunc::Equal => _mm256_cmpeq_epi32(fragment, stored),
+        DepthFunc::LessEqual => _mm256_xor_si256(gt_u32(fragment, stored), ones),
+        DepthFunc::Greater => gt_u32(fragment, stored),
+        DepthFunc::NotEqual => _mm256_xor_si256(_mm256_cmpeq_epi32(fragment, stored), ones),
+        DepthFunc::GreaterEqual => _mm256_xor_si256(gt_u32(stored, fragment), ones),
+        DepthFunc::Always => ones,
+    }
+}
+
+/// `mul8` on the 16-bit lanes (products of bytes): t = a·b; t += t >> 8; (t + 128) >> 8. No
+/// step leaves 16 bits (at most 65025 + 254 + 128).
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn mul8_epi16(a: __m256i, b: __m256i) -> __m256i {
+    let t = _mm256_mullo_epi16(a, b);
+    let t = _mm256_add_epi16(t, _mm256_srli_epi16(t, 8));
+    _mm256_srli_epi16(_mm256_add_epi16(t, _mm256_set1_epi16(128)), 8)
+}
+
+/// `mul8` of every byte of `a` by the byte of `b` in the same position.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn mul8_bytes(a: __m256i, b: __m256i) -> __m256i {
+    let zero = _mm256_setzero_si256();
+    let lo = mul8_epi16(_mm256_unpacklo_epi8(a, zero), _mm256_unpacklo_epi8(b, zero));
+    let hi = mul8_epi16(_mm256_unpackhi_epi8(a, zero), _mm256_unpackhi_epi8(b, zero));
+    _mm256_packus_epi16(lo, hi)
+}
+
+/// The specialised tail without stencil ([`ops::OpsKernel::tail`]) eight fragments at a time:
+/// stipple, the alpha range, the depth test and write, and the colour operation `COLOUR`
+/// (discard, store, SRC_ALPHA over, ONE/ONE add) with the colour mask. Each lane is one pixel
+/// and nothing depends on another, so the bytes are those of the scalar tail.
+#[target_feature(enable = "avx2,fma")]
+#[allow(clippy::too_many_arguments)]
+pub(super) fn tail_avx2<const ALPHA: bool, const DEPTH: bool, const COLOUR: u8>(
+    fb: &mut Framebuffer,
+    k: &OpsKernel,
+    y: usize,
+    x0: i32,
+    n: usize,
+    rgba: &[[u8; 4]; CHUNK],
+    z: &[u32; CHUNK],
+) {
+    let n = n.min(CHUNK);
+    let start = y * fb.width + x0 as usize;
+    let colour = &mut fb.color[start..start + n];
+    let depth: &mut [u32] = if DEPTH {
+        &mut fb.depth[start..start + n]
+    } else {
+        &mut []
+    };
+    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    let stipple = k
+        .stipple
+        .map(|p| _mm256_set1_epi32(p[(fb.height - 1 - y) & 31] as i32));
+    let alpha = k.alpha.unwrap_or(ops::AlphaRange {
+        lo: 0,
+        span: 255,
+        invert: false,
+    });
+    let (alpha_lo, alpha_span) = (
+        _mm256_set1_epi32(i32::from(alpha.lo)),
+        _mm256_set1_epi32(i32::from(alpha.span)),
+    );
+    let alpha_invert = _mm256_set1_epi32(if alpha.invert { -1 } else { 0 });
+    let mask = _mm256_set1_epi32(k.byte_mask as i32);
+    let alpha_bytes = _mm256_setr_epi8(
+        3, 3, 3, 3, 7, 7, 7, 7, 11, 11, 11, 11, 15, 15, 15, 15, 3, 3, 3, 3, 7, 7, 7, 7, 11, 11, 11,
+        11, 15, 15, 15, 15,
+    );
+    let ones = _mm256_set1_epi32(-1);
+    let mut i = 0;
+    while i < n {
+        let live = _mm256_cmpgt_epi32(_mm256_set1_epi32((n - i) as i32), lane);
+        // SAFETY: `rgba` and `z` hold CHUNK entries and `i + 8 <= CHUNK`.
+        let src = unsafe { _mm256_loadu_si256(rgba.as_ptr().add(i).cast::<__m256i>()) };
+        let mut pass = live;
+        if let Some(bits) = stipple {
+            let column = _mm256_and_si256(
+                _mm256_add_epi32(_mm256_set1_epi32(x0.wrapping_add(i as i32)), lane),
+                _mm256_set1_epi32(31),
+            );
+            let shifted = _mm256_srlv_epi32(bits, _mm256_sub_epi32(_mm256_set1_epi32(31), column));
+            let on = _mm256_and_si256(shifted, _mm256_set1_epi32(1));
+            pass = _mm256_and_si256(pass, _mm256_cmpeq_epi32(on, _mm256_set1_epi32(1)));
+        }
+        if ALPHA {
+            let a = _mm256_srli_epi32(src, 24);
+            let offset = _mm256_and_si256(_mm256_sub_epi32(a, alpha_lo), _mm256_set1_epi32(0xff));
+            let inside = _mm256_cmpeq_epi32(_mm256_min_epu32(offset, alpha_span), offset);
+            pass = _mm256_and_si256(pass, _mm256_xor_si256(inside, alpha_invert));
+        }
+        if DEPTH {
+            // SAFETY: `i + 8 <= CHUNK`; the masked load and store touch only the live lanes,
+            // pixels `i..n` of the `depth` slice.
+            unsafe {
+                let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
+                let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
+                let stored = _mm256_maskload_epi32(ptr, live);
+                pass = _mm256_and_si256(pass, depth_mask(k.depth_func, fragment, stored));
+                if k.depth_write {
+                    _mm256_maskstore_epi32(ptr, pass, fragment);
+                }
+            }
+        }
+        if COLOUR != COLOUR_DISCARD && _mm256_testz_si256(pass, pass) == 0 {
+            // SAFETY: as for the depth, within the `colour` slice.
+            unsafe {
+                let ptr = colour.as_mut_ptr().add(i).cast::<i32>();
+                let dst = _mm256_maskload_epi32(ptr, live);
+                let out = match COLOUR {
+                    COLOUR_OVER => {
+                        let a = _mm256_shuffle_epi8(src, alpha_bytes);
+                        let inv = _mm256_xor_si256(a, ones);
+                        _mm256_adds_epu8(mul8_bytes(src, a), mul8_bytes(dst, inv))
+                    }
+                    COLOUR_ADD => _mm256_adds_epu8(src, dst),
+                    _ => src,
+                };
+                let merged =
+                    _mm256_or_si256(_mm256_and_si256(out, mask), _mm256_andnot_si256(mask, dst));
+                _mm256_maskstore_epi32(ptr, pass, merged);
+            }
+        }
+        i += LANES;
+    }
+}
+
+/// Whether [`tail_avx2`] runs this kernel's operations.
+pub(super) fn tail_vectorised(k: &OpsKernel) -> bool {
+    k.stencil.is_none()
+        && matches!(
+            k.colour,
+            COLOUR_DISCARD | COLOUR_STORE | COLOUR_OVER | COLOUR_ADD
+        )
 }

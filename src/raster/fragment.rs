@@ -420,10 +420,10 @@ fn pick_colours<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
     }
 }
 
-/// The tail without stencil eight fragments at a time ([`colours_simd`]); the same bytes.
+/// The tail eight fragments at a time ([`colours_simd`]); the same bytes.
 #[cfg(target_arch = "x86_64")]
 #[allow(clippy::too_many_arguments)]
-fn tail_vector<const ALPHA: bool, const DEPTH: bool, const COLOUR: u8>(
+fn tail_vector<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool, const COLOUR: u8>(
     fb: &mut Framebuffer,
     kernel: &ops::OpsKernel,
     y: usize,
@@ -433,16 +433,20 @@ fn tail_vector<const ALPHA: bool, const DEPTH: bool, const COLOUR: u8>(
     z: &[u32; ops::CHUNK],
 ) {
     // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
-    unsafe { colours_simd::tail_avx2::<ALPHA, DEPTH, COLOUR>(fb, kernel, y, x0, n, rgba, z) }
+    unsafe {
+        colours_simd::tail_avx2::<ALPHA, STENCIL, DEPTH, COLOUR>(fb, kernel, y, x0, n, rgba, z)
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
-fn pick_tail_vector<const ALPHA: bool, const DEPTH: bool>(colour: u8) -> ops::TailFn {
+fn pick_tail_vector<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool>(
+    colour: u8,
+) -> ops::TailFn {
     match colour {
-        ops::COLOUR_DISCARD => tail_vector::<ALPHA, DEPTH, { ops::COLOUR_DISCARD }>,
-        ops::COLOUR_OVER => tail_vector::<ALPHA, DEPTH, { ops::COLOUR_OVER }>,
-        ops::COLOUR_ADD => tail_vector::<ALPHA, DEPTH, { ops::COLOUR_ADD }>,
-        _ => tail_vector::<ALPHA, DEPTH, { ops::COLOUR_STORE }>,
+        ops::COLOUR_DISCARD => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_DISCARD }>,
+        ops::COLOUR_OVER => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_OVER }>,
+        ops::COLOUR_ADD => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_ADD }>,
+        _ => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_STORE }>,
     }
 }
 
@@ -450,11 +454,20 @@ fn pick_tail_vector<const ALPHA: bool, const DEPTH: bool>(colour: u8) -> ops::Ta
 fn pick_tail(kernel: &ops::OpsKernel, simd: bool) -> ops::TailFn {
     #[cfg(target_arch = "x86_64")]
     if simd && colours_simd::tail_vectorised(kernel) {
-        return match (kernel.alpha.is_some(), kernel.depth) {
-            (false, false) => pick_tail_vector::<false, false>(kernel.colour),
-            (false, true) => pick_tail_vector::<false, true>(kernel.colour),
-            (true, false) => pick_tail_vector::<true, false>(kernel.colour),
-            (true, true) => pick_tail_vector::<true, true>(kernel.colour),
+        let c = kernel.colour;
+        return match (
+            kernel.alpha.is_some(),
+            kernel.stencil.is_some(),
+            kernel.depth,
+        ) {
+            (false, false, false) => pick_tail_vector::<false, false, false>(c),
+            (false, false, true) => pick_tail_vector::<false, false, true>(c),
+            (false, true, false) => pick_tail_vector::<false, true, false>(c),
+            (false, true, true) => pick_tail_vector::<false, true, true>(c),
+            (true, false, false) => pick_tail_vector::<true, false, false>(c),
+            (true, false, true) => pick_tail_vector::<true, false, true>(c),
+            (true, true, false) => pick_tail_vector::<true, true, false>(c),
+            (true, true, true) => pick_tail_vector::<true, true, true>(c),
         };
     }
     let _ = simd;
@@ -1191,7 +1204,8 @@ mod tests {
                 *d = rng.next() & depth_max;
             }
             for s in &mut reference.stencil {
-                *s = rng.next() as u8 & 7;
+                let low = rng.next() as u8 & 7;
+                *s = rng.pick(&[low, low, 255, 254]);
             }
             let before = reference.clone();
             let mut specialised = reference.clone();

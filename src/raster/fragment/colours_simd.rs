@@ -11,7 +11,7 @@ use super::super::framebuffer::Framebuffer;
 use super::super::ops::{
     self, CHUNK, COLOUR_ADD, COLOUR_DISCARD, COLOUR_OVER, COLOUR_STORE, FOG_LINEAR, OpsKernel,
 };
-use super::super::plan::{DepthFunc, FogPlan};
+use super::super::plan::{DepthFunc, FogPlan, StencilOp, StencilPlan};
 use super::super::setup::{Plane, Shading};
 
 /// Fragments per vector step; `CHUNK` is a multiple of it.
@@ -236,13 +236,19 @@ fn mul8_bytes(a: __m256i, b: __m256i) -> __m256i {
     _mm256_packus_epi16(lo, hi)
 }
 
-/// The specialised tail without stencil ([`ops::OpsKernel::tail`]) eight fragments at a time:
-/// stipple, the alpha range, the depth test and write, and the colour operation `COLOUR`
-/// (discard, store, SRC_ALPHA over, ONE/ONE add) with the colour mask. Each lane is one pixel
-/// and nothing depends on another, so the bytes are those of the scalar tail.
+/// The specialised tail ([`ops::OpsKernel::tail`]) eight fragments at a time: stipple, the
+/// alpha range, the stencil test, the depth test and write, the stencil updates, and the
+/// colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add) with the colour
+/// mask. Each lane is one pixel and nothing depends on another, so the bytes are those of the
+/// scalar tail.
 #[target_feature(enable = "avx2,fma")]
 #[allow(clippy::too_many_arguments)]
-pub(super) fn tail_avx2<const ALPHA: bool, const DEPTH: bool, const COLOUR: u8>(
+pub(super) fn tail_avx2<
+    const ALPHA: bool,
+    const STENCIL: bool,
+    const DEPTH: bool,
+    const COLOUR: u8,
+>(
     fb: &mut Framebuffer,
     k: &OpsKernel,
     y: usize,
@@ -279,6 +285,24 @@ pub(super) fn tail_avx2<const ALPHA: bool, const DEPTH: bool, const COLOUR: u8>(
         11, 15, 15, 15, 15,
     );
     let ones = _mm256_set1_epi32(-1);
+    let stencil: &mut [u8] = if STENCIL {
+        &mut fb.stencil[start..start + n]
+    } else {
+        &mut []
+    };
+    let st = k.stencil.unwrap_or(StencilPlan {
+        func: DepthFunc::Always,
+        reference: 0,
+        value_mask: 0,
+        write_mask: 0,
+        fail: StencilOp::Keep,
+        zfail: StencilOp::Keep,
+        zpass: StencilOp::Keep,
+    });
+    let stencil_reference = _mm256_set1_epi32(i32::from(st.reference));
+    let stencil_value_mask = _mm256_set1_epi32(i32::from(st.value_mask));
+    let stencil_write_mask = _mm256_set1_epi32(i32::from(st.write_mask));
+    let stencil_fragment = _mm256_set1_epi32(i32::from(st.reference & st.value_mask));
     let mut i = 0;
     while i < n {
         let live = _mm256_cmpgt_epi32(_mm256_set1_epi32((n - i) as i32), lane);
@@ -300,7 +324,47 @@ pub(super) fn tail_avx2<const ALPHA: bool, const DEPTH: bool, const COLOUR: u8>(
             let inside = _mm256_cmpeq_epi32(_mm256_min_epu32(offset, alpha_span), offset);
             pass = _mm256_and_si256(pass, _mm256_xor_si256(inside, alpha_invert));
         }
-        if DEPTH {
+        if STENCIL {
+            let count = (n - i).min(LANES);
+            let mut bytes = [0u8; 16];
+            bytes[..count].copy_from_slice(&stencil[i..i + count]);
+            // SAFETY: `bytes` holds 16 bytes.
+            let stored =
+                _mm256_cvtepu8_epi32(unsafe { _mm_loadu_si128(bytes.as_ptr().cast::<__m128i>()) });
+            let stored_masked = _mm256_and_si256(stored, stencil_value_mask);
+            let test = depth_mask(st.func, stencil_fragment, stored_masked);
+            let fail = _mm256_andnot_si256(test, pass);
+            pass = _mm256_and_si256(pass, test);
+            let depth_ok = if DEPTH {
+                // SAFETY: `i + 8 <= CHUNK`; the masked load and store touch only the live
+                // lanes, pixels `i..n` of the `depth` slice.
+                unsafe {
+                    let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
+                    let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
+                    let stored_depth = _mm256_maskload_epi32(ptr, live);
+                    let ok = depth_mask(k.depth_func, fragment, stored_depth);
+                    if k.depth_write {
+                        _mm256_maskstore_epi32(ptr, _mm256_and_si256(pass, ok), fragment);
+                    }
+                    ok
+                }
+            } else {
+                ones
+            };
+            let zfail = _mm256_andnot_si256(depth_ok, pass);
+            pass = _mm256_and_si256(pass, depth_ok);
+            let update = |op| stencil_update(op, stored, stencil_reference, stencil_write_mask);
+            let mut value = stored;
+            value = _mm256_blendv_epi8(value, update(st.fail), fail);
+            value = _mm256_blendv_epi8(value, update(st.zfail), zfail);
+            value = _mm256_blendv_epi8(value, update(st.zpass), pass);
+            let mut lanes = [0u32; LANES];
+            // SAFETY: `lanes` holds eight u32; the store needs no alignment.
+            unsafe { _mm256_storeu_si256(lanes.as_mut_ptr().cast::<__m256i>(), value) };
+            for (dst, v) in stencil[i..i + count].iter_mut().zip(lanes) {
+                *dst = v as u8;
+            }
+        } else if DEPTH {
             // SAFETY: `i + 8 <= CHUNK`; the masked load and store touch only the live lanes,
             // pixels `i..n` of the `depth` slice.
             unsafe {
@@ -336,11 +400,32 @@ pub(super) fn tail_avx2<const ALPHA: bool, const DEPTH: bool, const COLOUR: u8>(
     }
 }
 
+/// `ops::stencil_update` on lanes of u32 holding bytes: `op` on `old`, through the write mask.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn stencil_update(op: StencilOp, old: __m256i, reference: __m256i, write_mask: __m256i) -> __m256i {
+    let one = _mm256_set1_epi32(1);
+    let byte = _mm256_set1_epi32(0xff);
+    let new = match op {
+        StencilOp::Keep => return old,
+        StencilOp::Zero => _mm256_setzero_si256(),
+        StencilOp::Replace => reference,
+        StencilOp::Incr => _mm256_min_epi32(_mm256_add_epi32(old, one), byte),
+        StencilOp::Decr => _mm256_max_epi32(_mm256_sub_epi32(old, one), _mm256_setzero_si256()),
+        StencilOp::Invert => _mm256_xor_si256(old, byte),
+        StencilOp::IncrWrap => _mm256_and_si256(_mm256_add_epi32(old, one), byte),
+        StencilOp::DecrWrap => _mm256_and_si256(_mm256_sub_epi32(old, one), byte),
+    };
+    _mm256_or_si256(
+        _mm256_andnot_si256(write_mask, old),
+        _mm256_and_si256(new, write_mask),
+    )
+}
+
 /// Whether [`tail_avx2`] runs this kernel's operations.
 pub(super) fn tail_vectorised(k: &OpsKernel) -> bool {
-    k.stencil.is_none()
-        && matches!(
-            k.colour,
-            COLOUR_DISCARD | COLOUR_STORE | COLOUR_OVER | COLOUR_ADD
-        )
+    matches!(
+        k.colour,
+        COLOUR_DISCARD | COLOUR_STORE | COLOUR_OVER | COLOUR_ADD
+    )
 }

@@ -446,6 +446,7 @@ fn pick_tail_vector<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool>(
         ops::COLOUR_DISCARD => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_DISCARD }>,
         ops::COLOUR_OVER => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_OVER }>,
         ops::COLOUR_ADD => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_ADD }>,
+        ops::COLOUR_LOGIC => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_LOGIC }>,
         _ => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_STORE }>,
     }
 }

@@ -9,9 +9,10 @@ use std::arch::x86_64::*;
 
 use super::super::framebuffer::Framebuffer;
 use super::super::ops::{
-    self, CHUNK, COLOUR_ADD, COLOUR_DISCARD, COLOUR_OVER, COLOUR_STORE, FOG_LINEAR, OpsKernel,
+    self, CHUNK, COLOUR_ADD, COLOUR_BLEND, COLOUR_DISCARD, COLOUR_LOGIC, COLOUR_OVER, FOG_LINEAR,
+    OpsKernel,
 };
-use super::super::plan::{DepthFunc, FogPlan, StencilOp, StencilPlan};
+use super::super::plan::{DepthFunc, FogPlan, LogicOp, StencilOp, StencilPlan};
 use super::super::setup::{Plane, Shading};
 
 /// Fragments per vector step; `CHUNK` is a multiple of it.
@@ -238,7 +239,7 @@ fn mul8_bytes(a: __m256i, b: __m256i) -> __m256i {
 
 /// The specialised tail ([`ops::OpsKernel::tail`]) eight fragments at a time: stipple, the
 /// alpha range, the stencil test, the depth test and write, the stencil updates, and the
-/// colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add) with the colour
+/// colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add, logic op) with the colour
 /// mask. Each lane is one pixel and nothing depends on another, so the bytes are those of the
 /// scalar tail.
 #[target_feature(enable = "avx2,fma")]
@@ -326,11 +327,15 @@ pub(super) fn tail_avx2<
         }
         if STENCIL {
             let count = (n - i).min(LANES);
-            let mut bytes = [0u8; 16];
-            bytes[..count].copy_from_slice(&stencil[i..i + count]);
-            // SAFETY: `bytes` holds 16 bytes.
-            let stored =
-                _mm256_cvtepu8_epi32(unsafe { _mm_loadu_si128(bytes.as_ptr().cast::<__m128i>()) });
+            let mut bytes = [0u8; LANES];
+            if count == LANES {
+                bytes.copy_from_slice(&stencil[i..i + LANES]);
+            } else {
+                for (b, v) in bytes.iter_mut().zip(&stencil[i..i + count]) {
+                    *b = *v;
+                }
+            }
+            let stored = _mm256_cvtepu8_epi32(_mm_set_epi64x(0, i64::from_le_bytes(bytes)));
             let stored_masked = _mm256_and_si256(stored, stencil_value_mask);
             let test = depth_mask(st.func, stencil_fragment, stored_masked);
             let fail = _mm256_andnot_si256(test, pass);
@@ -358,11 +363,18 @@ pub(super) fn tail_avx2<
             value = _mm256_blendv_epi8(value, update(st.fail), fail);
             value = _mm256_blendv_epi8(value, update(st.zfail), zfail);
             value = _mm256_blendv_epi8(value, update(st.zpass), pass);
-            let mut lanes = [0u32; LANES];
-            // SAFETY: `lanes` holds eight u32; the store needs no alignment.
-            unsafe { _mm256_storeu_si256(lanes.as_mut_ptr().cast::<__m256i>(), value) };
-            for (dst, v) in stencil[i..i + count].iter_mut().zip(lanes) {
-                *dst = v as u8;
+            // Lanes hold bytes: pack them (in lane order within each half) to eight bytes.
+            let words = _mm256_packus_epi32(value, value);
+            let packed = _mm256_packus_epi16(words, words);
+            let low = _mm_cvtsi128_si32(_mm256_castsi256_si128(packed)) as u32;
+            let high = _mm_cvtsi128_si32(_mm256_extracti128_si256::<1>(packed)) as u32;
+            let bytes = (u64::from(low) | (u64::from(high) << 32)).to_le_bytes();
+            if count == LANES {
+                stencil[i..i + LANES].copy_from_slice(&bytes);
+            } else {
+                for (dst, v) in stencil[i..i + count].iter_mut().zip(bytes) {
+                    *dst = v;
+                }
             }
         } else if DEPTH {
             // SAFETY: `i + 8 <= CHUNK`; the masked load and store touch only the live lanes,
@@ -389,6 +401,7 @@ pub(super) fn tail_avx2<
                         _mm256_adds_epu8(mul8_bytes(src, a), mul8_bytes(dst, inv))
                     }
                     COLOUR_ADD => _mm256_adds_epu8(src, dst),
+                    COLOUR_LOGIC => logic(k.logic, src, dst),
                     _ => src,
                 };
                 let merged =
@@ -422,10 +435,33 @@ fn stencil_update(op: StencilOp, old: __m256i, reference: __m256i, write_mask: _
     )
 }
 
+/// `ops::logic32` on vectors (every op is bitwise).
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn logic(op: LogicOp, s: __m256i, d: __m256i) -> __m256i {
+    let ones = _mm256_set1_epi32(-1);
+    let not = |v| _mm256_xor_si256(v, ones);
+    match op {
+        LogicOp::Clear => _mm256_setzero_si256(),
+        LogicOp::And => _mm256_and_si256(s, d),
+        LogicOp::AndReverse => _mm256_andnot_si256(d, s),
+        LogicOp::Copy => s,
+        LogicOp::AndInverted => _mm256_andnot_si256(s, d),
+        LogicOp::Noop => d,
+        LogicOp::Xor => _mm256_xor_si256(s, d),
+        LogicOp::Or => _mm256_or_si256(s, d),
+        LogicOp::Nor => not(_mm256_or_si256(s, d)),
+        LogicOp::Equiv => not(_mm256_xor_si256(s, d)),
+        LogicOp::Invert => not(d),
+        LogicOp::OrReverse => _mm256_or_si256(s, not(d)),
+        LogicOp::CopyInverted => not(s),
+        LogicOp::OrInverted => _mm256_or_si256(not(s), d),
+        LogicOp::Nand => not(_mm256_and_si256(s, d)),
+        LogicOp::Set => ones,
+    }
+}
+
 /// Whether [`tail_avx2`] runs this kernel's operations.
 pub(super) fn tail_vectorised(k: &OpsKernel) -> bool {
-    matches!(
-        k.colour,
-        COLOUR_DISCARD | COLOUR_STORE | COLOUR_OVER | COLOUR_ADD
-    )
+    k.colour != COLOUR_BLEND
 }

@@ -2,8 +2,8 @@
 //! and FMA. The colour and depth stage does the IEEE operations of the scalar stage in the
 //! same order (fused plane evaluation, the divide by the 1/w plane, unfused colour-sum add,
 //! fog blend and products, the clamp and nearest-even conversions), so every lane gives the
-//! scalar bits; the exponential fog factors go through the scalar `exp2` per lane. The tail
-//! (without stencil) does the 8-bit integer operations of the scalar tail per lane.
+//! scalar bits, the exponential fog factors included (`exp2_llvmpipe` per lane). The tail
+//! does the 8-bit integer operations of the scalar tail per lane (all but the general blend).
 
 use std::arch::x86_64::*;
 
@@ -71,14 +71,54 @@ fn lanes_x(x: i32) -> __m256 {
     ))
 }
 
-/// The exponential fog factors of eight fog coordinates, in place (compiled for AVX2 so that
-/// the scalar `exp2`'s floor is one instruction).
+/// gallivm's exp2 coefficients (those of `pipeline::lighting::exp2_llvmpipe`), rounded to f32
+/// the same way; the test against the scalar function would catch a mismatch.
+#[allow(clippy::excessive_precision)]
+const EXP2_COEFFS: [f32; 6] = [
+    1.0f64 as f32,
+    0.693153073200168932794f64 as f32,
+    0.240153617044375388211f64 as f32,
+    0.0558263180532956664775f64 as f32,
+    0.00898934009049466391101f64 as f32,
+    0.00187757667519147912699f64 as f32,
+];
+
+/// `exp2_llvmpipe` per lane: NaN stays NaN; clamp to [-126.99999, 128]; 2^floor through the
+/// exponent bits times the polynomial of the fraction in its two unfused Horner chains.
 #[target_feature(enable = "avx2,fma")]
-#[inline(never)]
-fn fog_factors<const FOG: u8>(fog: &FogPlan, lanes: &mut [f32; LANES]) {
-    for c in lanes.iter_mut() {
-        *c = ops::fog_factor_of::<FOG>(fog, *c);
-    }
+#[inline]
+fn exp2_avx2(x: __m256) -> __m256 {
+    let nan = _mm256_cmp_ps::<_CMP_UNORD_Q>(x, x);
+    let xc = _mm256_min_ps(
+        _mm256_max_ps(x, _mm256_set1_ps(-126.99999)),
+        _mm256_set1_ps(128.0),
+    );
+    let ipart = _mm256_floor_ps(xc);
+    let fpart = _mm256_sub_ps(xc, ipart);
+    let exponent = _mm256_add_epi32(_mm256_cvttps_epi32(ipart), _mm256_set1_epi32(127));
+    let scale = _mm256_castsi256_ps(_mm256_slli_epi32(exponent, 23));
+    let c = EXP2_COEFFS.map(|v| _mm256_set1_ps(v));
+    let x2 = _mm256_mul_ps(fpart, fpart);
+    let odd = _mm256_add_ps(c[3], _mm256_mul_ps(x2, c[5]));
+    let odd = _mm256_add_ps(c[1], _mm256_mul_ps(x2, odd));
+    let even = _mm256_add_ps(c[2], _mm256_mul_ps(x2, c[4]));
+    let even = _mm256_add_ps(c[0], _mm256_mul_ps(x2, even));
+    let p = _mm256_add_ps(_mm256_mul_ps(odd, fpart), even);
+    _mm256_blendv_ps(_mm256_mul_ps(scale, p), x, nan)
+}
+
+/// `fog_factor_of::<FOG>` per lane for the exponential modes.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn exp_fog_factors<const FOG: u8>(fog: &FogPlan, coord: __m256) -> __m256 {
+    let sign = _mm256_set1_ps(-0.0);
+    let arg = if FOG == ops::FOG_EXP {
+        _mm256_mul_ps(coord, _mm256_set1_ps(fog.params[2]))
+    } else {
+        let t = _mm256_mul_ps(coord, _mm256_set1_ps(fog.params[3]));
+        _mm256_mul_ps(t, t)
+    };
+    clamp_unit(exp2_avx2(_mm256_xor_ps(arg, sign)))
 }
 
 /// Colours of the `n` fragments from `(x0, y)` into `out` as `colours_body::<SMOOTH, SPEC,
@@ -135,12 +175,7 @@ pub(super) fn colours_avx2<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
                 // saturate(c·scale + bias), unfused as in `fog_factor_of`.
                 clamp_unit(_mm256_add_ps(_mm256_mul_ps(coord, fog_scale), fog_bias))
             } else {
-                let mut lanes = [0.0f32; LANES];
-                // SAFETY: `lanes` holds eight floats; the store needs no alignment.
-                unsafe { _mm256_storeu_ps(lanes.as_mut_ptr(), coord) };
-                fog_factors::<FOG>(fog, &mut lanes);
-                // SAFETY: as above.
-                unsafe { _mm256_loadu_ps(lanes.as_ptr()) }
+                exp_fog_factors::<FOG>(fog, coord)
             };
             let g = _mm256_sub_ps(one, f);
             for ch in 0..3 {
@@ -464,4 +499,70 @@ fn logic(op: LogicOp, s: __m256i, d: __m256i) -> __m256i {
 /// Whether [`tail_avx2`] runs this kernel's operations.
 pub(super) fn tail_vectorised(k: &OpsKernel) -> bool {
     k.colour != COLOUR_BLEND
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::pipeline::lighting::exp2_llvmpipe;
+
+    #[test]
+    fn vector_exp2_is_the_scalar_exp2() {
+        if !super::super::simd_available() {
+            return;
+        }
+        let mut inputs = vec![
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            0.0,
+            -0.0,
+            128.0,
+            127.99999,
+            -126.99999,
+            -127.0,
+            -1e30,
+            1e30,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+        ];
+        for k in -130..=130 {
+            let v = k as f32;
+            inputs.extend([
+                v,
+                f32::from_bits(v.to_bits() + 1),
+                f32::from_bits(v.to_bits().wrapping_sub(1)),
+            ]);
+        }
+        let mut state = 12345u64;
+        while inputs.len() < 2_000_000 {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let bits = (state >> 32) as u32;
+            // Mostly the fog range (-40..0), also any float.
+            let v = if bits.is_multiple_of(4) {
+                f32::from_bits(bits)
+            } else {
+                -((bits >> 8) as f32 / (1u32 << 24) as f32) * 40.0
+            };
+            inputs.push(v);
+        }
+        inputs.truncate(inputs.len() / LANES * LANES);
+        for chunk in inputs.chunks_exact(LANES) {
+            // SAFETY: AVX2 and FMA were confirmed above; the chunk holds eight floats.
+            let out = unsafe {
+                let mut out = [0.0f32; LANES];
+                _mm256_storeu_ps(out.as_mut_ptr(), exp2_avx2(_mm256_loadu_ps(chunk.as_ptr())));
+                out
+            };
+            for (&x, &y) in chunk.iter().zip(&out) {
+                let expected = exp2_llvmpipe(x);
+                assert!(
+                    expected.to_bits() == y.to_bits() || expected.is_nan() && y.is_nan(),
+                    "exp2({x:e}) = {expected:e}, vector {y:e}"
+                );
+            }
+        }
+    }
 }

@@ -1004,6 +1004,7 @@ mod tests {
         plan: &RasterPlan,
         setup: &SetupTriangle,
         rect: PixelRect,
+        fused: bool,
     ) {
         let Some(area) = writable(fb, rect).and_then(|r| intersect(r, setup.coverage.bounds))
         else {
@@ -1030,7 +1031,7 @@ mod tests {
             smooth,
             smooth && plan.color_sum,
             fragment.fog.is_some(),
-            host_has_fma(),
+            fused,
         );
         for y in area.y0..area.y1 {
             let (x0, x1) = setup.coverage.row_span(y, area.x0, area.x1);
@@ -1211,6 +1212,7 @@ mod tests {
             let before = reference.clone();
             let mut specialised = reference.clone();
             let mut vector = reference.clone();
+            let (mut reference_unfused, mut unfused) = (reference.clone(), reference.clone());
             let bits = rng.next();
             let plan = RasterPlan {
                 cull: CullMode::None,
@@ -1280,10 +1282,21 @@ mod tests {
                 let Some(setup) = setup else {
                     continue;
                 };
-                rasterize_reference(&mut reference, &plan, &setup, clip);
+                rasterize_reference(&mut reference, &plan, &setup, clip, host_has_fma());
                 rasterize_simd(&mut specialised, &plan, &setup, clip, false);
                 rasterize_simd(&mut vector, &plan, &setup, clip, simd_available());
+                // The unfused loops (hosts without FMA): the specialised one for every state.
+                rasterize_reference(&mut reference_unfused, &plan, &setup, clip, false);
+                let smooth = setup.shading.smooth;
+                let rows = pick_rows_ops(smooth, smooth && plan.color_sum, false, false);
+                rasterize_with(&mut unfused, &plan, &setup, clip, Spans::Rows(rows));
             }
+            assert!(
+                reference_unfused.color == unfused.color
+                    && reference_unfused.depth == unfused.depth
+                    && reference_unfused.stencil == unfused.stencil,
+                "unfused loops differ in round {round}: {plan:?}"
+            );
             for (name, fb) in [("scalar", &specialised), ("vector", &vector)] {
                 assert!(
                     reference.color == fb.color,

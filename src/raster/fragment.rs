@@ -447,14 +447,15 @@ fn pick_tail_vector<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool>(
         ops::COLOUR_OVER => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_OVER }>,
         ops::COLOUR_ADD => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_ADD }>,
         ops::COLOUR_LOGIC => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_LOGIC }>,
+        ops::COLOUR_BLEND => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_BLEND }>,
         _ => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_STORE }>,
     }
 }
 
-/// The kernel's tail, in vector form when allowed and it has one.
+/// The kernel's tail, in vector form when allowed.
 fn pick_tail(kernel: &ops::OpsKernel, simd: bool) -> ops::TailFn {
     #[cfg(target_arch = "x86_64")]
-    if simd && colours_simd::tail_vectorised(kernel) {
+    if simd {
         let c = kernel.colour;
         return match (
             kernel.alpha.is_some(),

@@ -13,10 +13,10 @@ use super::plan::{
 };
 use crate::pipeline::lighting::exp2_llvmpipe;
 
-const FUNC_ADD: u32 = 0x8006;
-const FUNC_MIN: u32 = 0x8007;
-const FUNC_MAX: u32 = 0x8008;
-const FUNC_SUBTRACT: u32 = 0x800A;
+pub const FUNC_ADD: u32 = 0x8006;
+pub const FUNC_MIN: u32 = 0x8007;
+pub const FUNC_MAX: u32 = 0x8008;
+pub const FUNC_SUBTRACT: u32 = 0x800A;
 
 /// The comparison of the depth, stencil and alpha tests: `fragment func stored`.
 #[inline(always)]

@@ -3,16 +3,18 @@
 //! same order (fused plane evaluation, the divide by the 1/w plane, unfused colour-sum add,
 //! fog blend and products, the clamp and nearest-even conversions), so every lane gives the
 //! scalar bits, the exponential fog factors included (`exp2_llvmpipe` per lane). The tail
-//! does the 8-bit integer operations of the scalar tail per lane (all but the general blend).
+//! does the 8-bit integer operations of the scalar tail per lane.
 
 use std::arch::x86_64::*;
 
 use super::super::framebuffer::Framebuffer;
 use super::super::ops::{
     self, CHUNK, COLOUR_ADD, COLOUR_BLEND, COLOUR_DISCARD, COLOUR_LOGIC, COLOUR_OVER, FOG_LINEAR,
-    OpsKernel,
+    FUNC_ADD, FUNC_MAX, FUNC_MIN, FUNC_SUBTRACT, OpsKernel,
 };
-use super::super::plan::{DepthFunc, FogPlan, LogicOp, StencilOp, StencilPlan};
+use super::super::plan::{
+    BlendFactor, BlendPlan, DepthFunc, FogPlan, LogicOp, StencilOp, StencilPlan,
+};
 use super::super::setup::{Plane, Shading};
 
 /// Fragments per vector step; `CHUNK` is a multiple of it.
@@ -274,9 +276,9 @@ fn mul8_bytes(a: __m256i, b: __m256i) -> __m256i {
 
 /// The specialised tail ([`ops::OpsKernel::tail`]) eight fragments at a time: stipple, the
 /// alpha range, the stencil test, the depth test and write, the stencil updates, and the
-/// colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add, logic op) with the colour
-/// mask. Each lane is one pixel and nothing depends on another, so the bytes are those of the
-/// scalar tail.
+/// colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add, logic op, any
+/// blend) with the colour mask. Each lane is one pixel and nothing depends on another, so the
+/// bytes are those of the scalar tail.
 #[target_feature(enable = "avx2,fma")]
 #[allow(clippy::too_many_arguments)]
 pub(super) fn tail_avx2<
@@ -437,6 +439,7 @@ pub(super) fn tail_avx2<
                     }
                     COLOUR_ADD => _mm256_adds_epu8(src, dst),
                     COLOUR_LOGIC => logic(k.logic, src, dst),
+                    COLOUR_BLEND => blend(&k.blend, src, dst),
                     _ => src,
                 };
                 let merged =
@@ -496,9 +499,81 @@ fn logic(op: LogicOp, s: __m256i, d: __m256i) -> __m256i {
     }
 }
 
-/// Whether [`tail_avx2`] runs this kernel's operations.
-pub(super) fn tail_vectorised(k: &OpsKernel) -> bool {
-    k.colour != COLOUR_BLEND
+/// The bytes of blend factor `f` for every channel of eight pixels (`ops::blend`'s factor;
+/// `rgb` selects the colour channels' meaning of SRC_ALPHA_SATURATE).
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn factor(f: BlendFactor, rgb: bool, src: __m256i, dst: __m256i, constant: __m256i) -> __m256i {
+    let alpha_bytes = _mm256_setr_epi8(
+        3, 3, 3, 3, 7, 7, 7, 7, 11, 11, 11, 11, 15, 15, 15, 15, 3, 3, 3, 3, 7, 7, 7, 7, 11, 11, 11,
+        11, 15, 15, 15, 15,
+    );
+    let ones = _mm256_set1_epi32(-1);
+    let not = |v| _mm256_xor_si256(v, ones);
+    let src_alpha = _mm256_shuffle_epi8(src, alpha_bytes);
+    let dst_alpha = _mm256_shuffle_epi8(dst, alpha_bytes);
+    match f {
+        BlendFactor::Zero => _mm256_setzero_si256(),
+        BlendFactor::One => ones,
+        BlendFactor::SrcColor => src,
+        BlendFactor::OneMinusSrcColor => not(src),
+        BlendFactor::DstColor => dst,
+        BlendFactor::OneMinusDstColor => not(dst),
+        BlendFactor::SrcAlpha => src_alpha,
+        BlendFactor::OneMinusSrcAlpha => not(src_alpha),
+        BlendFactor::DstAlpha => dst_alpha,
+        BlendFactor::OneMinusDstAlpha => not(dst_alpha),
+        BlendFactor::SrcAlphaSaturate if rgb => _mm256_min_epu8(src_alpha, not(dst_alpha)),
+        BlendFactor::SrcAlphaSaturate => ones,
+        BlendFactor::ConstantColor => constant,
+        BlendFactor::OneMinusConstantColor => not(constant),
+        BlendFactor::ConstantAlpha => _mm256_shuffle_epi8(constant, alpha_bytes),
+        BlendFactor::OneMinusConstantAlpha => not(_mm256_shuffle_epi8(constant, alpha_bytes)),
+    }
+}
+
+/// One blend equation on all bytes with the given factors (`scaled` is `mul8` throughout:
+/// `mul8(v, 255) == v` and `mul8(v, 0) == 0`).
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn equation(eq: u32, src: __m256i, dst: __m256i, sf: __m256i, df: __m256i) -> __m256i {
+    match eq {
+        FUNC_MIN => _mm256_min_epu8(src, dst),
+        FUNC_MAX => _mm256_max_epu8(src, dst),
+        _ => {
+            let s = mul8_bytes(src, sf);
+            let d = mul8_bytes(dst, df);
+            match eq {
+                FUNC_ADD => _mm256_adds_epu8(s, d),
+                FUNC_SUBTRACT => _mm256_subs_epu8(s, d),
+                _ => _mm256_subs_epu8(d, s),
+            }
+        }
+    }
+}
+
+/// `ops::blend` on eight pixels: the colour channels with the rgb factors and equation, alpha
+/// with the alpha ones.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn blend(b: &BlendPlan, src: __m256i, dst: __m256i) -> __m256i {
+    let constant = _mm256_set1_epi32(u32::from_le_bytes(b.color) as i32);
+    let rgb = equation(
+        b.equation_rgb,
+        src,
+        dst,
+        factor(b.src_rgb, true, src, dst, constant),
+        factor(b.dst_rgb, true, src, dst, constant),
+    );
+    let alpha = equation(
+        b.equation_alpha,
+        src,
+        dst,
+        factor(b.src_alpha, false, src, dst, constant),
+        factor(b.dst_alpha, false, src, dst, constant),
+    );
+    let alpha_lane = _mm256_set1_epi32(0xff00_0000_u32 as i32);
+    _mm256_blendv_epi8(rgb, alpha, alpha_lane)
 }
 
 #[cfg(test)]

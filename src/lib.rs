@@ -16,6 +16,7 @@ pub mod fuzzing;
 pub mod pipeline;
 pub mod raster;
 pub mod reference;
+pub(crate) mod simd;
 pub mod state;
 pub mod study;
 pub mod threads;

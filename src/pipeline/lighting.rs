@@ -700,14 +700,7 @@ pub fn light_vertices(
 
 /// Whether [`light_vertices`] uses the vector loop (AVX2 host, not `FIXEDGL_SIMD=0`).
 pub fn simd_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        simd::available()
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
+    crate::simd::avx2()
 }
 
 /// [`light_vertices`] with the vector loop allowed or not (the bits are the same either way;
@@ -789,8 +782,8 @@ fn light_prepared(
     simd: bool,
 ) {
     #[cfg(target_arch = "x86_64")]
-    if simd && !p.plan.microfacet && simd::available() {
-        // SAFETY: `available` checked AVX2. The vector loop has the Blinn-Phong term only;
+    if simd && !p.plan.microfacet && crate::simd::avx2() {
+        // SAFETY: `crate::simd::avx2` checked AVX2. The vector loop has the Blinn-Phong term only;
         // Torrance-Sparrow batches take the scalar loop.
         unsafe { simd::light(p, vertices, material_changes, out) };
         return;

@@ -6,7 +6,6 @@
 mod assemble;
 mod clip;
 pub mod lighting;
-mod simd;
 mod stage;
 mod transform;
 mod viewport;

@@ -77,7 +77,7 @@ impl StageOptions {
                 "FIXEDGL_VERTEX_MIN_WORK",
                 PARALLEL_MIN_WORK,
             ),
-            simd: super::simd::avx2(),
+            simd: crate::simd::avx2(),
         }
     }
 }
@@ -136,7 +136,7 @@ pub(crate) fn run_with(
     let fog = state.caps.fog && state.fragment.fog.coord_src == crate::enums::GL_FRAGMENT_DEPTH;
     let batch = BatchConstants {
         columns: model_view_projection(state).to_cols_array_2d(),
-        vector: options.simd && super::simd::avx2_fma(),
+        vector: options.simd && crate::simd::avx2_fma(),
         lighting: state
             .lighting
             .enabled

@@ -675,7 +675,7 @@ fn rows_fma_simd<
     coverage: &Coverage,
     area: PixelRect,
 ) {
-    // SAFETY: only selected after `span_simd::available()` confirmed AVX2 and FMA.
+    // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
     unsafe {
         super::span_simd::rows_avx2::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area)
     }
@@ -715,16 +715,9 @@ fn pick_fused<
     Spans::Span(span_plain::<DEPTH, Z16, SMOOTH, SPEC, MASKED>)
 }
 
-/// Whether the vector span loop is available (and not turned off by `FIXEDGL_SIMD=0`).
+/// Whether the vector loops may run (AVX2 and FMA host, not `FIXEDGL_SIMD=0`).
 fn simd_available() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        super::span_simd::available()
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    {
-        false
-    }
+    crate::simd::avx2_fma()
 }
 
 fn pick_masked<const DEPTH: bool, const Z16: bool, const SMOOTH: bool, const SPEC: bool>(

@@ -16,17 +16,6 @@ use super::setup::Plane;
 /// Pixels per vector step.
 const LANES: i32 = 8;
 
-/// Whether the vector loop may be used: the host has AVX2 and FMA, and `FIXEDGL_SIMD=0` does
-/// not turn it off (the scalar loop gives the same bytes; the switch exists to show that).
-pub(super) fn available() -> bool {
-    static AVAILABLE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
-    *AVAILABLE.get_or_init(|| {
-        let off = std::env::var_os("FIXEDGL_SIMD").is_some_and(|v| v == "0");
-        !off && std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma")
-    })
-}
-
 /// A plane broadcast to the lanes.
 #[derive(Clone, Copy)]
 struct VPlane {

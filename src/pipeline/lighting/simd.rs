@@ -17,11 +17,6 @@ use crate::state::lighting::{
 /// Vertices per vector step.
 const LANES: usize = 8;
 
-/// Whether the vector loop may be used (AVX2 host, not `FIXEDGL_SIMD=0`).
-pub(crate) fn available() -> bool {
-    crate::pipeline::simd::avx2()
-}
-
 type V = __m256;
 type V3 = [V; 3];
 

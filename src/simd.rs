@@ -1,6 +1,6 @@
-//! The vertex stage's switch for its vector code: which instruction sets the host has, and
-//! `FIXEDGL_SIMD=0` turning every vector path off (they give the scalar paths' bits, so the
-//! switch only shows that). Detected once per process.
+//! The one switch for every vector path (vertex stage and rasterizer): which instruction sets
+//! the host has, and `FIXEDGL_SIMD=0` turning all vector code off (it gives the scalar code's
+//! bits, so the switch only shows that). Detected once per process.
 
 use std::sync::OnceLock;
 

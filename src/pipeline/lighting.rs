@@ -12,7 +12,7 @@
 //! (`simd`, the same operations per lane); the scalar `shade` stays the reference for it.
 
 #[cfg(target_arch = "x86_64")]
-mod simd;
+pub(crate) mod simd;
 
 use super::{ClipVertex, ObjVertex};
 use crate::state::State;

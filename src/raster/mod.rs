@@ -12,6 +12,8 @@ pub mod coverage;
 pub mod deferred;
 pub mod fragment;
 pub mod framebuffer;
+#[cfg(target_arch = "x86_64")]
+mod lanes;
 pub mod ops;
 pub mod phong;
 pub mod plan;

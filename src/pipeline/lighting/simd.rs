@@ -234,7 +234,7 @@ fn polynomial<const N: usize>(x: V, coeffs: &[f32; N]) -> V {
 /// [`super::exp2_llvmpipe`] per lane.
 #[target_feature(enable = "avx2")]
 #[inline]
-pub(super) fn exp2(x: V) -> V {
+pub(crate) fn exp2(x: V) -> V {
     let c = clamp(x, -126.99999, 128.0);
     let ipart = _mm256_round_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(c);
     let fpart = sub(c, ipart);

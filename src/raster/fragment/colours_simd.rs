@@ -8,6 +8,9 @@
 use std::arch::x86_64::*;
 
 use super::super::framebuffer::FramebufferRows;
+use crate::pipeline::lighting::simd::exp2;
+
+use super::super::lanes::{VPlane, clamp_unit, depth_mask, unorm8};
 use super::super::ops::{
     self, CHUNK, COLOUR_ADD, COLOUR_BLEND, COLOUR_DISCARD, COLOUR_LOGIC, COLOUR_OVER, FOG_LINEAR,
     FUNC_ADD, FUNC_MAX, FUNC_MIN, FUNC_SUBTRACT, OpsKernel,
@@ -15,53 +18,11 @@ use super::super::ops::{
 use super::super::plan::{
     BlendFactor, BlendPlan, DepthFunc, FogPlan, LogicOp, StencilOp, StencilPlan,
 };
-use super::super::setup::{Plane, Shading};
+use super::super::setup::Shading;
 
 /// Fragments per vector step; `CHUNK` is a multiple of it.
 const LANES: usize = 8;
 const _: () = assert!(CHUNK.is_multiple_of(LANES));
-
-/// A plane broadcast to the lanes.
-#[derive(Clone, Copy)]
-struct VPlane {
-    a0: __m256,
-    dadx: __m256,
-    dady: __m256,
-}
-
-impl VPlane {
-    #[target_feature(enable = "avx2,fma")]
-    #[inline]
-    fn new(p: &Plane) -> VPlane {
-        VPlane {
-            a0: _mm256_set1_ps(p.a0),
-            dadx: _mm256_set1_ps(p.dadx),
-            dady: _mm256_set1_ps(p.dady),
-        }
-    }
-
-    /// `fma(dady, y, fma(dadx, x, a0))` per lane, as `Plane::at::<true>`.
-    #[target_feature(enable = "avx2,fma")]
-    #[inline]
-    fn at(&self, x: __m256, y: __m256) -> __m256 {
-        _mm256_fmadd_ps(self.dady, y, _mm256_fmadd_ps(self.dadx, x, self.a0))
-    }
-}
-
-/// `c > 0 ? min(c, 1) : 0`: MAXPS returns its second operand when either is NaN or both are
-/// zeros, so NaN and -0 become +0 as in the scalar code.
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-fn clamp_unit(c: __m256) -> __m256 {
-    _mm256_min_ps(_mm256_max_ps(c, _mm256_setzero_ps()), _mm256_set1_ps(1.0))
-}
-
-/// `unorm8` per lane (CVTPS2DQ rounds nearest-even with the default MXCSR, as `rint_i32`).
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-fn unorm8(c: __m256) -> __m256i {
-    _mm256_cvtps_epi32(_mm256_mul_ps(clamp_unit(c), _mm256_set1_ps(255.0)))
-}
 
 /// The x coordinates of the eight fragments from `x`.
 #[target_feature(enable = "avx2,fma")]
@@ -71,42 +32,6 @@ fn lanes_x(x: i32) -> __m256 {
         _mm256_set1_epi32(x),
         _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
     ))
-}
-
-/// gallivm's exp2 coefficients (those of `pipeline::lighting::exp2_llvmpipe`), rounded to f32
-/// the same way; the test against the scalar function would catch a mismatch.
-#[allow(clippy::excessive_precision)]
-const EXP2_COEFFS: [f32; 6] = [
-    1.0f64 as f32,
-    0.693153073200168932794f64 as f32,
-    0.240153617044375388211f64 as f32,
-    0.0558263180532956664775f64 as f32,
-    0.00898934009049466391101f64 as f32,
-    0.00187757667519147912699f64 as f32,
-];
-
-/// `exp2_llvmpipe` per lane: NaN stays NaN; clamp to [-126.99999, 128]; 2^floor through the
-/// exponent bits times the polynomial of the fraction in its two unfused Horner chains.
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-fn exp2_avx2(x: __m256) -> __m256 {
-    let nan = _mm256_cmp_ps::<_CMP_UNORD_Q>(x, x);
-    let xc = _mm256_min_ps(
-        _mm256_max_ps(x, _mm256_set1_ps(-126.99999)),
-        _mm256_set1_ps(128.0),
-    );
-    let ipart = _mm256_floor_ps(xc);
-    let fpart = _mm256_sub_ps(xc, ipart);
-    let exponent = _mm256_add_epi32(_mm256_cvttps_epi32(ipart), _mm256_set1_epi32(127));
-    let scale = _mm256_castsi256_ps(_mm256_slli_epi32(exponent, 23));
-    let c = EXP2_COEFFS.map(|v| _mm256_set1_ps(v));
-    let x2 = _mm256_mul_ps(fpart, fpart);
-    let odd = _mm256_add_ps(c[3], _mm256_mul_ps(x2, c[5]));
-    let odd = _mm256_add_ps(c[1], _mm256_mul_ps(x2, odd));
-    let even = _mm256_add_ps(c[2], _mm256_mul_ps(x2, c[4]));
-    let even = _mm256_add_ps(c[0], _mm256_mul_ps(x2, even));
-    let p = _mm256_add_ps(_mm256_mul_ps(odd, fpart), even);
-    _mm256_blendv_ps(_mm256_mul_ps(scale, p), x, nan)
 }
 
 /// `fog_factor_of::<FOG>` per lane for the exponential modes.
@@ -120,7 +45,7 @@ fn exp_fog_factors<const FOG: u8>(fog: &FogPlan, coord: __m256) -> __m256 {
         let t = _mm256_mul_ps(coord, _mm256_set1_ps(fog.params[3]));
         _mm256_mul_ps(t, t)
     };
-    clamp_unit(exp2_avx2(_mm256_xor_ps(arg, sign)))
+    clamp_unit(exp2(_mm256_xor_ps(arg, sign)))
 }
 
 /// Colours of the `n` fragments from `(x0, y)` into `out` as `colours_body::<SMOOTH, SPEC,
@@ -226,31 +151,6 @@ pub(super) fn depths_avx2<const Z16: bool>(
         };
         // SAFETY: `chunk` is eight u32, 32 bytes; the store needs no alignment.
         unsafe { _mm256_storeu_si256(chunk.as_mut_ptr().cast::<__m256i>(), depth) };
-    }
-}
-
-/// Unsigned `a > b` on lanes of u32.
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-fn gt_u32(a: __m256i, b: __m256i) -> __m256i {
-    let bias = _mm256_set1_epi32(i32::MIN);
-    _mm256_cmpgt_epi32(_mm256_xor_si256(a, bias), _mm256_xor_si256(b, bias))
-}
-
-/// The lanes where `depth_passes(func, fragment, stored)` (all ones).
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-fn depth_mask(func: DepthFunc, fragment: __m256i, stored: __m256i) -> __m256i {
-    let ones = _mm256_set1_epi32(-1);
-    match func {
-        DepthFunc::Never => _mm256_setzero_si256(),
-        DepthFunc::Less => gt_u32(stored, fragment),
-        DepthFunc::Equal => _mm256_cmpeq_epi32(fragment, stored),
-        DepthFunc::LessEqual => _mm256_xor_si256(gt_u32(fragment, stored), ones),
-        DepthFunc::Greater => gt_u32(fragment, stored),
-        DepthFunc::NotEqual => _mm256_xor_si256(_mm256_cmpeq_epi32(fragment, stored), ones),
-        DepthFunc::GreaterEqual => _mm256_xor_si256(gt_u32(stored, fragment), ones),
-        DepthFunc::Always => ones,
     }
 }
 
@@ -628,7 +528,7 @@ mod tests {
             // SAFETY: AVX2 and FMA were confirmed above; the chunk holds eight floats.
             let out = unsafe {
                 let mut out = [0.0f32; LANES];
-                _mm256_storeu_ps(out.as_mut_ptr(), exp2_avx2(_mm256_loadu_ps(chunk.as_ptr())));
+                _mm256_storeu_ps(out.as_mut_ptr(), exp2(_mm256_loadu_ps(chunk.as_ptr())));
                 out
             };
             for (&x, &y) in chunk.iter().zip(&out) {

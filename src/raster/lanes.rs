@@ -1,0 +1,76 @@
+//! AVX2 lane helpers shared by the vector span loop (`span_simd`) and the vector fragment-op
+//! loop (`fragment::colours_simd`): broadcast planes, the unorm8 conversion and the depth
+//! comparison, each giving the scalar code's bits per lane.
+
+use std::arch::x86_64::*;
+
+use super::plan::DepthFunc;
+use super::setup::Plane;
+
+/// A plane broadcast to the lanes.
+#[derive(Clone, Copy)]
+pub(super) struct VPlane {
+    a0: __m256,
+    dadx: __m256,
+    dady: __m256,
+}
+
+impl VPlane {
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn new(p: &Plane) -> VPlane {
+        VPlane {
+            a0: _mm256_set1_ps(p.a0),
+            dadx: _mm256_set1_ps(p.dadx),
+            dady: _mm256_set1_ps(p.dady),
+        }
+    }
+
+    /// `fma(dady, y, fma(dadx, x, a0))` per lane, as `Plane::at::<true>`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn at(&self, x: __m256, y: __m256) -> __m256 {
+        _mm256_fmadd_ps(self.dady, y, _mm256_fmadd_ps(self.dadx, x, self.a0))
+    }
+}
+
+/// `unorm8`'s clamp: `c > 0 ? min(c, 1) : 0`. MAXPS returns its second operand when either is
+/// NaN or both are zeros, so NaN and -0 become +0 as in the scalar code.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+pub(super) fn clamp_unit(c: __m256) -> __m256 {
+    _mm256_min_ps(_mm256_max_ps(c, _mm256_setzero_ps()), _mm256_set1_ps(1.0))
+}
+
+/// Unsigned `a > b` on lanes of u32.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn gt_u32(a: __m256i, b: __m256i) -> __m256i {
+    let bias = _mm256_set1_epi32(i32::MIN);
+    _mm256_cmpgt_epi32(_mm256_xor_si256(a, bias), _mm256_xor_si256(b, bias))
+}
+
+/// The lanes where the depth test passes (all ones) for `fragment` against `stored`.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+pub(super) fn depth_mask(func: DepthFunc, fragment: __m256i, stored: __m256i) -> __m256i {
+    let ones = _mm256_set1_epi32(-1);
+    match func {
+        DepthFunc::Never => _mm256_setzero_si256(),
+        DepthFunc::Less => gt_u32(stored, fragment),
+        DepthFunc::Equal => _mm256_cmpeq_epi32(fragment, stored),
+        DepthFunc::LessEqual => _mm256_xor_si256(gt_u32(fragment, stored), ones),
+        DepthFunc::Greater => gt_u32(fragment, stored),
+        DepthFunc::NotEqual => _mm256_xor_si256(_mm256_cmpeq_epi32(fragment, stored), ones),
+        DepthFunc::GreaterEqual => _mm256_xor_si256(gt_u32(stored, fragment), ones),
+        DepthFunc::Always => ones,
+    }
+}
+
+/// Float colour lanes to unorm8 lanes (0..=255 in each u32), as `unorm8`.
+/// CVTPS2DQ rounds with MXCSR, nearest-even, as `rint_i32`.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+pub(super) fn unorm8(c: __m256) -> __m256i {
+    _mm256_cvtps_epi32(_mm256_mul_ps(clamp_unit(c), _mm256_set1_ps(255.0)))
+}

@@ -39,20 +39,11 @@ const MAX_CLEARS: usize = 1024;
 const PARALLEL_MIN_WORK: u64 = 1024 * 1024;
 /// Estimated cost of one bin entry beyond its pixels (choosing the span loop, clipping).
 const ENTRY_COST: u64 = 64;
-/// Threads that run tiles: the one `FIXEDGL_THREADS` setting shared with the vertex stage.
-pub fn thread_count() -> usize {
-    crate::threads::thread_count()
-}
-
 /// [`PARALLEL_MIN_WORK`] or its override (read once).
 fn parallel_min_work() -> u64 {
-    static MIN: OnceLock<u64> = OnceLock::new();
-    *MIN.get_or_init(|| {
-        std::env::var("FIXEDGL_PARALLEL_MIN_WORK")
-            .ok()
-            .and_then(|v| v.trim().parse::<u64>().ok())
-            .unwrap_or(PARALLEL_MIN_WORK)
-    })
+    static MIN: OnceLock<usize> = OnceLock::new();
+    let default = PARALLEL_MIN_WORK as usize;
+    crate::threads::env_usize(&MIN, "FIXEDGL_PARALLEL_MIN_WORK", default) as u64
 }
 
 /// A set-up primitive and the index of its raster plan.
@@ -102,7 +93,7 @@ impl Queue {
         // Work that would run on the calling thread anyway runs in batches small enough for
         // the recorded set-up data to stay in L1.
         count >= SMALL_BATCH
-            && (thread_count() == 1
+            && (crate::threads::thread_count() == 1
                 || self.work * ((MAX_PRIMITIVES / SMALL_BATCH) as u64) < parallel_min_work())
     }
 
@@ -265,7 +256,7 @@ impl RenderTarget {
         if self.queue.is_empty() {
             return;
         }
-        self.execute(thread_count(), parallel_min_work());
+        self.execute(crate::threads::thread_count(), parallel_min_work());
         self.queue.reset();
     }
 

@@ -15,7 +15,9 @@ use crate::types::GLenum;
 
 /// Where finished primitives go: the rasterizer, or a recorder in tests.
 pub(crate) trait RasterSink {
-    fn triangle(&mut self, v: &[WindowVertex; 3]);
+    /// A filled triangle. `flat_from`: a flat triangle whose colours are still to be taken
+    /// from this vertex (otherwise the vertices carry the colours to draw).
+    fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>);
     fn line(&mut self, v: &[WindowVertex; 2]);
     fn point(&mut self, v: &WindowVertex);
     /// The batch's per-pixel lighting when its triangles are lit with GL_PHONG_WIN.
@@ -34,10 +36,11 @@ pub(crate) struct TargetSink<'a> {
 
 impl RasterSink for TargetSink<'_> {
     #[inline]
-    fn triangle(&mut self, v: &[WindowVertex; 3]) {
+    fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
         match self.phong {
-            Some(lighting) => self.draw.phong_triangle(lighting, v),
-            None => self.draw.triangle(v),
+            // (Per-pixel lighting is never flat.)
+            Some(lighting) => self.draw.phong_triangle(lighting, &[*v[0], *v[1], *v[2]]),
+            None => self.draw.triangle_refs(v, flat_from.unwrap_or(v[0])),
         }
     }
     #[inline]
@@ -341,7 +344,7 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
         match mode {
             PolygonMode::Fill => {
                 self.stipple_counter = 0;
-                self.raster.triangle(&v)
+                self.raster.triangle([&v[0], &v[1], &v[2]], None)
             }
             PolygonMode::Line => {
                 // The unfilled stage's edge order: v2→v0, v0→v1, v1→v2.
@@ -456,6 +459,20 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
 
     #[inline]
     fn triangle(&mut self, v: [u32; 3], edges: u8) {
+        if !self.config.draw_pipeline {
+            // Straight to llvmpipe's setup: no vertex of the batch is outside. The vertices
+            // are borrowed, not copied; a flat triangle's colours come from the provoking
+            // (last) vertex.
+            let w = [
+                &self.window[v[0] as usize],
+                &self.window[v[1] as usize],
+                &self.window[v[2] as usize],
+            ];
+            if w.into_iter().all(finite) {
+                self.raster.triangle(w, self.config.flat.then_some(w[2]));
+            }
+            return;
+        }
         let mut w = [
             self.window[v[0] as usize],
             self.window[v[1] as usize],
@@ -465,13 +482,6 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
             let provoking = w[2];
             take_colors(&mut w[0], &provoking);
             take_colors(&mut w[1], &provoking);
-        }
-        if !self.config.draw_pipeline {
-            // Straight to llvmpipe's setup: no vertex of the batch is outside.
-            if w.iter().all(finite) {
-                self.raster.triangle(&w);
-            }
-            return;
         }
         let codes = [
             self.outcodes[v[0] as usize],
@@ -500,8 +510,15 @@ pub(crate) mod tests {
     }
 
     impl RasterSink for RasterRecorder {
-        fn triangle(&mut self, v: &[WindowVertex; 3]) {
-            self.triangles.push(*v);
+        fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+            // As drawn: a flat triangle with the provoking vertex's colours throughout.
+            let mut t = [*v[0], *v[1], *v[2]];
+            if let Some(provoking) = flat_from {
+                for vertex in &mut t {
+                    take_colors(vertex, provoking);
+                }
+            }
+            self.triangles.push(t);
         }
         fn line(&mut self, v: &[WindowVertex; 2]) {
             self.lines.push(*v);

@@ -99,7 +99,19 @@ pub fn clear_depth_quad(z: f64, depth_bits: u32) -> u32 {
 /// conversion llvmpipe uses). Callers have rejected non-finite and enormous coordinates.
 #[inline]
 pub fn snap_triangle(v: f32) -> i64 {
-    ((v - 0.5) * SUBPIXEL_ONE as f32).round_ties_even() as i64
+    let scaled = (v - 0.5) * SUBPIXEL_ONE as f32;
+    #[cfg(target_arch = "x86_64")]
+    {
+        // The conversion itself (cvtss2si, rounding to nearest even as llvmpipe's does),
+        // instead of a libm call: exact for |scaled| < 2^63, which callers guarantee.
+        use core::arch::x86_64::{_mm_cvtss_si64, _mm_set_ss};
+        // SAFETY: SSE is part of the x86-64 baseline.
+        unsafe { _mm_cvtss_si64(_mm_set_ss(scaled)) }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        scaled.round_ties_even() as i64
+    }
 }
 
 /// llvmpipe's scalar rounding (`util_iround` on x86-64): add or subtract 0.5 in float, then

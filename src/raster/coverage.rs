@@ -13,6 +13,14 @@ const NARROW_COORD_LIMIT: i64 = 1 << 28;
 const WALK_MIN_ROWS: i32 = 8;
 /// Pixel coordinates of the clip rectangle allowed on the i64 path.
 const NARROW_PIXEL_LIMIT: i32 = 1 << 24;
+/// Primitives whose bounds are at most this many pixels wide and high, and at most
+/// [`MASK_PIXELS`] in all, get their coverage decided at setup as a bit mask: small
+/// triangles then cost no divisions, and those that cover no pixel centre are dropped
+/// before their attributes are set up.
+const MASK_SIDE: i32 = 8;
+const MASK_PIXELS: i32 = 16;
+/// One row of a coverage mask.
+const ROW_BITS: u64 = (1 << MASK_SIDE) - 1;
 
 /// One edge: its value at pixel `(px, py)` is `c - step_x * px + step_y * py`, and the pixel
 /// centre is inside when the value is positive. The fill-rule bias is folded into `c`.
@@ -25,7 +33,7 @@ pub struct Edge {
 
 /// The coverage of one convex primitive: up to four edges (triangles use three, lines four,
 /// points none) and the pixel rectangle, already clipped, outside which nothing is covered.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Coverage {
     edges: [Edge; 4],
     edge_count: usize,
@@ -33,6 +41,9 @@ pub struct Coverage {
     pub bounds: PixelRect,
     /// All row arithmetic fits in i64.
     narrow: bool,
+    /// Non-zero for a small primitive: the covered pixels themselves, bit
+    /// `MASK_SIDE * row + column` for pixel `(bounds.x0 + column, bounds.y0 + row)`.
+    mask: u64,
 }
 
 impl Coverage {
@@ -40,17 +51,41 @@ impl Coverage {
     /// positive (counter-clockwise as seen on the y-down buffer), clipped to `clip`. `None`
     /// when nothing can be covered inside `clip`.
     pub fn polygon(xs: &[i64], ys: &[i64], clip: PixelRect) -> Option<Coverage> {
-        let n = xs.len();
-        debug_assert!((3..=4).contains(&n) && ys.len() == n);
-        let mut edges = [Edge::default(); 4];
-        let coord_ok = |v: &i64| v.abs() < NARROW_COORD_LIMIT;
-        let narrow_coords = xs.iter().all(coord_ok) && ys.iter().all(coord_ok);
-        for i in 0..n {
-            let j = if i + 1 == n { 0 } else { i + 1 };
+        debug_assert!(ys.len() == xs.len());
+        match xs.len() {
+            3 => Coverage::convex([xs[0], xs[1], xs[2]], [ys[0], ys[1], ys[2]], clip),
+            4 => Coverage::convex(
+                [xs[0], xs[1], xs[2], xs[3]],
+                [ys[0], ys[1], ys[2], ys[3]],
+                clip,
+            ),
+            _ => None,
+        }
+    }
+
+    /// [`Coverage::polygon`] for `N` (3 or 4) vertices, straight-line code per count.
+    pub fn convex<const N: usize>(xs: [i64; N], ys: [i64; N], clip: PixelRect) -> Option<Coverage> {
+        let mut coverage = Coverage::default();
+        coverage.set_convex(xs, ys, clip).then_some(coverage)
+    }
+
+    /// [`Coverage::convex`] written into `self` (set-up primitives live in the tile queue's
+    /// slots); false, with `self` unspecified, when nothing can be covered.
+    #[inline]
+    pub fn set_convex<const N: usize>(
+        &mut self,
+        xs: [i64; N],
+        ys: [i64; N],
+        clip: PixelRect,
+    ) -> bool {
+        let coord_ok = |v: i64| v.abs() < NARROW_COORD_LIMIT;
+        let narrow_coords = xs.into_iter().all(coord_ok) && ys.into_iter().all(coord_ok);
+        let edges = &mut self.edges;
+        for i in 0..N {
+            let j = if i + 1 == N { 0 } else { i + 1 };
             // Centres exactly on an edge belong to the primitive for which it is a left edge
             // (dcdx < 0), or, for horizontal edges, a bottom edge in GL terms (the edge runs
             // leftwards in the y-down buffer): OSMesa's bottom_edge_rule.
-            let bias = |dcdx: i128, dcdy: i128| i128::from(dcdx < 0 || (dcdx == 0 && dcdy < 0));
             edges[i] = if narrow_coords {
                 // |coordinates| < 2^28: every product below fits in i64, so this is the
                 // i128 arithmetic of the other branch, exactly.
@@ -63,41 +98,65 @@ impl Coverage {
                     step_y: dcdy * SUBPIXEL_ONE,
                 }
             } else {
-                let dcdx = i128::from(ys[i]) - i128::from(ys[j]);
-                let dcdy = i128::from(xs[i]) - i128::from(xs[j]);
-                let c = dcdx * i128::from(xs[i]) - dcdy * i128::from(ys[i]);
-                Edge {
-                    c: c + bias(dcdx, dcdy),
-                    step_x: (dcdx * i128::from(SUBPIXEL_ONE)) as i64,
-                    step_y: (dcdy * i128::from(SUBPIXEL_ONE)) as i64,
-                }
+                wide_edge(xs[i], ys[i], xs[j], ys[j])
             };
         }
-        // Pixel centres sit at whole multiples of SUBPIXEL_ONE; a centre outside the vertices'
-        // range cannot be inside.
+        // Pixel centres sit at whole multiples of SUBPIXEL_ONE. A centre outside the
+        // vertices' range lies strictly outside the polygon, so some edge is negative there
+        // (at most -1, which the fill-rule bias cannot lift above 0): the bounds hold exactly
+        // the centres inside the range.
+        let (mut min_x, mut max_x, mut min_y, mut max_y) = (xs[0], xs[0], ys[0], ys[0]);
+        for i in 1..N {
+            min_x = min_x.min(xs[i]);
+            max_x = max_x.max(xs[i]);
+            min_y = min_y.min(ys[i]);
+            max_y = max_y.max(ys[i]);
+        }
+        let ceil_px = |v: i64| -((-v).div_euclid(SUBPIXEL_ONE));
         let floor_px = |v: i64| v.div_euclid(SUBPIXEL_ONE);
-        let (min_x, max_x) = (*xs.iter().min()?, *xs.iter().max()?);
-        let (min_y, max_y) = (*ys.iter().min()?, *ys.iter().max()?);
-        let bounds = intersect(
+        let Some(bounds) = intersect(
             PixelRect {
-                x0: clamp_i32(floor_px(min_x)),
-                y0: clamp_i32(floor_px(min_y)),
+                x0: clamp_i32(ceil_px(min_x)),
+                y0: clamp_i32(ceil_px(min_y)),
                 x1: clamp_i32(floor_px(max_x) + 1),
                 y1: clamp_i32(floor_px(max_y) + 1),
             },
             clip,
-        )?;
+        ) else {
+            return false;
+        };
         let pixel_ok = |v: i32| v.abs() < NARROW_PIXEL_LIMIT;
         let narrow = narrow_coords
             && [bounds.x0, bounds.x1, bounds.y0, bounds.y1]
                 .into_iter()
                 .all(pixel_ok);
-        Some(Coverage {
-            edges,
-            edge_count: n,
-            bounds,
-            narrow,
-        })
+        let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
+        let mut mask = 0;
+        if narrow && width <= MASK_SIDE && height <= MASK_SIDE && width * height <= MASK_PIXELS {
+            mask = coverage_mask::<N>(edges, bounds);
+            if mask == 0 {
+                return false;
+            }
+        }
+        self.edge_count = N;
+        self.bounds = bounds;
+        self.narrow = narrow;
+        self.mask = mask;
+        true
+    }
+
+    /// The covered columns of row `py` of a mask coverage, as a half-open span within
+    /// `x0 <= x < x1` (the row's bits are contiguous: the polygon is convex).
+    #[inline]
+    fn mask_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
+        let row = (py - self.bounds.y0) as u32;
+        let bits = (self.mask >> (row * MASK_SIDE as u32)) & ROW_BITS;
+        if bits == 0 {
+            return (0, 0);
+        }
+        let start = self.bounds.x0 + bits.trailing_zeros() as i32;
+        let end = self.bounds.x0 + (64 - bits.leading_zeros()) as i32;
+        (start.max(x0), end.min(x1))
     }
 
     /// Whether any pixel of `rect` may be covered: false only when the rectangle lies in
@@ -107,6 +166,12 @@ impl Coverage {
         let Some(area) = intersect(rect, self.bounds) else {
             return false;
         };
+        if self.mask != 0 {
+            return (area.y0..area.y1).any(|y| {
+                let (x0, x1) = self.mask_span(y, area.x0, area.x1);
+                x0 < x1
+            });
+        }
         if !self.narrow {
             return true;
         }
@@ -133,6 +198,7 @@ impl Coverage {
             edge_count: 0,
             bounds: intersect(rect, clip)?,
             narrow: true,
+            mask: 0,
         })
     }
 
@@ -144,6 +210,9 @@ impl Coverage {
         let mut end = i64::from(x1.min(self.bounds.x1));
         if py < self.bounds.y0 || py >= self.bounds.y1 || start >= end {
             return (0, 0);
+        }
+        if self.mask != 0 {
+            return self.mask_span(py, start as i32, end as i32);
         }
         for edge in &self.edges[..self.edge_count] {
             let limits = if self.narrow {
@@ -261,6 +330,15 @@ impl Coverage {
         let Some(area) = intersect(rect, self.bounds) else {
             return;
         };
+        if self.mask != 0 {
+            for y in area.y0..area.y1 {
+                let (x0, x1) = self.mask_span(y, area.x0, area.x1);
+                if x0 < x1 {
+                    visit(y, x0, x1);
+                }
+            }
+            return;
+        }
         // A few rows are cheaper divided out directly than stepped (the walk costs two
         // divisions per edge to start).
         if !self.narrow || area.y1 - area.y0 < WALK_MIN_ROWS {
@@ -363,6 +441,47 @@ fn wide_limits(edge: &Edge, py: i32) -> Option<(i64, i64)> {
         0 => (row_value > 0).then_some((i64::MIN, i64::MAX)),
         s if s > 0 => Some((i64::MIN, clamp((row_value - 1).div_euclid(s) + 1))),
         s => Some((clamp((-row_value).div_euclid(-s) + 1), i64::MAX)),
+    }
+}
+
+/// The covered pixels of the small narrow `bounds` (at most [`MASK_SIDE`] wide and high) as a
+/// coverage mask: the first `N` edges evaluated at each pixel centre, stepped from pixel to
+/// pixel.
+#[inline]
+fn coverage_mask<const N: usize>(edges: &[Edge; 4], bounds: PixelRect) -> u64 {
+    let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
+    let step_x: [i64; N] = core::array::from_fn(|i| edges[i].step_x);
+    let step_y: [i64; N] = core::array::from_fn(|i| edges[i].step_y);
+    let mut row_start: [i64; N] = core::array::from_fn(|i| {
+        edges[i].c as i64 - step_x[i] * i64::from(bounds.x0) + step_y[i] * i64::from(bounds.y0)
+    });
+    let mut mask = 0u64;
+    for row in 0..height as u32 {
+        let mut value = row_start;
+        for column in 0..width as u32 {
+            let inside = value.iter().all(|&v| v > 0);
+            mask |= u64::from(inside) << (row * MASK_SIDE as u32 + column);
+            for i in 0..N {
+                value[i] -= step_x[i];
+            }
+        }
+        for i in 0..N {
+            row_start[i] += step_y[i];
+        }
+    }
+    mask
+}
+
+/// One edge from `(x0, y0)` to `(x1, y1)` in i128 (coordinates beyond the narrow limit).
+#[cold]
+fn wide_edge(x0: i64, y0: i64, x1: i64, y1: i64) -> Edge {
+    let dcdx = i128::from(y0) - i128::from(y1);
+    let dcdy = i128::from(x0) - i128::from(x1);
+    let c = dcdx * i128::from(x0) - dcdy * i128::from(y0);
+    Edge {
+        c: c + i128::from(dcdx < 0 || (dcdx == 0 && dcdy < 0)),
+        step_x: (dcdx * i128::from(SUBPIXEL_ONE)) as i64,
+        step_y: (dcdy * i128::from(SUBPIXEL_ONE)) as i64,
     }
 }
 
@@ -505,5 +624,98 @@ mod tests {
             rows += walked.len();
         }
         assert!(rows > 10_000, "{rows}");
+    }
+
+    /// The covered pixels (bounds, bit masks of small primitives and the row walks) are
+    /// exactly the pixel centres where every i128 edge is positive, for random small and
+    /// medium polygons at random sub-pixel positions, some of them cut by the clip
+    /// rectangle; primitives rejected at setup cover no centre.
+    #[test]
+    fn covered_pixels_are_the_edge_definition() {
+        let mut state = 11_u64;
+        let mut next = move || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 20) as i64
+        };
+        let clip = PixelRect {
+            x0: -3,
+            y0: -2,
+            x1: 9,
+            y1: 10,
+        };
+        let (mut masked, mut rejected, mut pixels) = (0, 0, 0);
+        for k in 0..30_000 {
+            let n = 3 + k % 2;
+            let size = [
+                2 * SUBPIXEL_ONE,
+                3 * SUBPIXEL_ONE,
+                6 * SUBPIXEL_ONE,
+                12 * SUBPIXEL_ONE,
+            ][k % 4];
+            let (cx, cy) = (
+                next().rem_euclid(8 * SUBPIXEL_ONE),
+                next().rem_euclid(8 * SUBPIXEL_ONE),
+            );
+            let xs: Vec<i64> = (0..n)
+                .map(|_| cx + next().rem_euclid(size) - size / 2)
+                .collect();
+            let mut ys: Vec<i64> = (0..n)
+                .map(|_| cy + next().rem_euclid(size) - size / 2)
+                .collect();
+            if k % 9 == 0 {
+                ys[1] = ys[0];
+            }
+            let area = (xs[0] - xs[1]) as i128 * (ys[2] - ys[0]) as i128
+                - (xs[2] - xs[0]) as i128 * (ys[0] - ys[1]) as i128;
+            if area <= 0 || (n == 4 && !convex(&xs, &ys)) {
+                continue;
+            }
+            let edges = reference_edges(&xs, &ys);
+            let mut expected = Vec::new();
+            for y in clip.y0..clip.y1 {
+                for x in clip.x0..clip.x1 {
+                    let inside = edges.iter().all(|e| {
+                        e.c - i128::from(e.step_x) * i128::from(x)
+                            + i128::from(e.step_y) * i128::from(y)
+                            > 0
+                    });
+                    if inside {
+                        expected.push((x, y));
+                    }
+                }
+            }
+            let mut covered = Vec::new();
+            match Coverage::polygon(&xs, &ys, clip) {
+                Some(cov) => {
+                    masked += usize::from(cov.mask != 0);
+                    cov.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
+                    let mut by_rows = Vec::new();
+                    for y in clip.y0..clip.y1 {
+                        let (a, b) = cov.row_span(y, clip.x0, clip.x1);
+                        by_rows.extend((a..b).map(|x| (x, y)));
+                    }
+                    assert_eq!(by_rows, expected, "k {k}: row_span");
+                }
+                None => rejected += 1,
+            }
+            assert_eq!(covered, expected, "k {k}: xs {xs:?} ys {ys:?}");
+            pixels += expected.len();
+        }
+        assert!(
+            masked > 2_000 && rejected > 1_000 && pixels > 5_000,
+            "{masked} {rejected} {pixels}"
+        );
+    }
+
+    /// Whether the quadrilateral turns the same way at every corner.
+    fn convex(xs: &[i64], ys: &[i64]) -> bool {
+        (0..4).all(|i| {
+            let (a, b, c) = (i, (i + 1) % 4, (i + 2) % 4);
+            let cross = (xs[b] - xs[a]) as i128 * (ys[c] - ys[b]) as i128
+                - (ys[b] - ys[a]) as i128 * (xs[c] - xs[b]) as i128;
+            cross > 0
+        })
     }
 }

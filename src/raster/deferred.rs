@@ -47,7 +47,7 @@ fn parallel_min_work() -> u64 {
 }
 
 /// A set-up primitive and the index of its raster plan.
-#[derive(Debug)]
+#[derive(Debug, Default)]
 struct Binned {
     setup: SetupTriangle,
     plan: u32,
@@ -65,7 +65,10 @@ struct QueuedClear {
 #[derive(Debug, Default)]
 struct Queue {
     plans: Vec<RasterPlan>,
+    /// The recorded primitives are the first `recorded`; the slots after them are kept for
+    /// the next ones to be set up in place.
     primitives: Vec<Binned>,
+    recorded: usize,
     clears: Vec<QueuedClear>,
     /// Per tile (top to bottom), the indices of the primitives that may touch it, ascending.
     bins: Vec<Vec<u32>>,
@@ -79,11 +82,11 @@ struct Queue {
 
 impl Queue {
     fn is_empty(&self) -> bool {
-        self.primitives.is_empty() && self.clears.is_empty()
+        self.recorded == 0 && self.clears.is_empty()
     }
 
     fn full(&self) -> bool {
-        let count = self.primitives.len();
+        let count = self.recorded;
         if count >= MAX_PRIMITIVES
             || self.entries >= MAX_BIN_ENTRIES
             || self.clears.len() >= MAX_CLEARS
@@ -109,7 +112,7 @@ impl Queue {
 
     fn reset(&mut self) {
         self.plans.clear();
-        self.primitives.clear();
+        self.recorded = 0;
         self.clears.clear();
         for bin in &mut self.bins {
             bin.clear();
@@ -120,40 +123,46 @@ impl Queue {
 
     /// The pixels of tile `ty`.
     fn tile(&self, ty: usize) -> PixelRect {
-        let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
-        PixelRect {
-            x0: 0,
-            y0: to_i32(ty * TILE_ROWS),
-            x1: to_i32(self.width),
-            y1: to_i32(((ty + 1) * TILE_ROWS).min(self.height)),
-        }
+        tile_rect(ty, self.width, self.height)
     }
 
-    /// Record `setup` under plan `plan` in the bins of the tiles it may cover.
-    fn push(&mut self, setup: SetupTriangle, plan: u32) {
-        let bounds = setup.coverage.bounds;
+    /// The slot the next primitive is set up in.
+    fn next_slot(&mut self) -> &mut Binned {
+        if self.recorded == self.primitives.len() {
+            self.primitives.push(Binned::default());
+        }
+        &mut self.primitives[self.recorded]
+    }
+
+    /// Record the primitive set up in the next slot under plan `plan`, in the bins of the
+    /// tiles it may cover.
+    fn push_slot(&mut self, plan: u32) {
+        let index = self.recorded;
+        self.primitives[index].plan = plan;
+        let coverage = &self.primitives[index].setup.coverage;
+        let (width, height) = (self.width, self.height);
+        let bounds = coverage.bounds;
         if bounds.y0 < 0 || bounds.x0 >= bounds.x1 || bounds.y0 >= bounds.y1 {
             return;
         }
-        let index = self.primitives.len() as u32;
         let first = bounds.y0 as usize / TILE_ROWS;
         let last = ((bounds.y1 - 1) as usize / TILE_ROWS).min(self.bins.len().saturating_sub(1));
         let mut binned = false;
         for ty in first..=last {
-            let Some(rect) = intersect(self.tile(ty), bounds) else {
+            let Some(rect) = intersect(tile_rect(ty, width, height), bounds) else {
                 continue;
             };
-            if first != last && !setup.coverage.may_cover(rect) {
+            if first != last && !coverage.may_cover(rect) {
                 continue;
             }
-            self.bins[ty].push(index);
+            self.bins[ty].push(index as u32);
             self.entries += 1;
             let pixels = (rect.x1 - rect.x0) as u64 * (rect.y1 - rect.y0) as u64;
             self.work += pixels + ENTRY_COST;
             binned = true;
         }
         if binned {
-            self.primitives.push(Binned { setup, plan });
+            self.recorded += 1;
         }
     }
 
@@ -172,6 +181,17 @@ impl Queue {
         for clear in clears {
             clear_rows(fb, &clear.params, tile);
         }
+    }
+}
+
+/// The pixels of tile `ty` of a `width` x `height` buffer.
+fn tile_rect(ty: usize, width: usize, height: usize) -> PixelRect {
+    let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
+    PixelRect {
+        x0: 0,
+        y0: to_i32(ty * TILE_ROWS),
+        x1: to_i32(width),
+        y1: to_i32(((ty + 1) * TILE_ROWS).min(height)),
     }
 }
 
@@ -230,7 +250,7 @@ impl RenderTarget {
         if self.queue.is_empty() {
             self.queue.fit(self.fb.width, self.fb.height);
         }
-        let after = self.queue.primitives.len() as u32;
+        let after = self.queue.recorded as u32;
         self.queue.clears.push(QueuedClear {
             after,
             params: *params,
@@ -310,42 +330,59 @@ pub struct TargetDraw<'a> {
 }
 
 impl TargetDraw<'_> {
-    fn record(&mut self, setup: Option<SetupTriangle>) {
-        let Some(setup) = setup else {
+    /// Set a primitive up with `setup` in the queue's next slot and record it.
+    #[inline]
+    fn record(&mut self, setup: impl FnOnce(&mut SetupTriangle, &RasterPlan, PixelRect) -> bool) {
+        let (plan, clip) = (self.plan, self.clip);
+        if !setup(&mut self.target.queue.next_slot().setup, plan, clip) {
             return;
-        };
+        }
         let queue = &mut self.target.queue;
-        let plan = match self.plan_index {
+        let index = match self.plan_index {
             Some(index) => index,
             None => {
-                if queue.plans.last() != Some(self.plan) {
-                    queue.plans.push(*self.plan);
+                if queue.plans.last() != Some(plan) {
+                    queue.plans.push(*plan);
                 }
                 let index = (queue.plans.len() - 1) as u32;
                 self.plan_index = Some(index);
                 index
             }
         };
-        queue.push(setup, plan);
+        queue.push_slot(index);
         if queue.full() {
             self.target.flush();
             self.plan_index = None;
         }
     }
 
+    /// Record an already set-up primitive.
+    fn record_setup(&mut self, setup: Option<SetupTriangle>) {
+        if let Some(setup) = setup {
+            self.record(|out, _, _| {
+                *out = setup;
+                true
+            });
+        }
+    }
+
     pub fn triangle(&mut self, v: &[WindowVertex; 3]) {
-        let setup = setup::setup_triangle(self.plan, v, self.clip);
-        self.record(setup);
+        self.triangle_refs([&v[0], &v[1], &v[2]], &v[0]);
+    }
+
+    /// A triangle of borrowed vertices; a flat one takes its colours from `provoking`.
+    pub fn triangle_refs(&mut self, v: [&WindowVertex; 3], provoking: &WindowVertex) {
+        self.record(|out, plan, clip| setup::setup_triangle_into(out, plan, v, provoking, clip));
     }
 
     pub fn line(&mut self, v: &[WindowVertex; 2]) {
         let setup = setup::setup_line(self.plan, v, self.clip);
-        self.record(setup);
+        self.record_setup(setup);
     }
 
     pub fn point(&mut self, v: &WindowVertex) {
         let setup = setup::setup_point(self.plan, v, self.clip);
-        self.record(setup);
+        self.record_setup(setup);
     }
 
     /// A GL_PHONG_WIN triangle: drawn at once on the pixels after the recorded work (its
@@ -607,7 +644,7 @@ mod tests {
         target.draw(&p).point(&v(100.0, 140.0, &mut rng));
         let q = &target.queue;
         assert_eq!(q.plans.len(), 1);
-        assert_eq!(q.primitives.len(), 5);
+        assert_eq!(q.recorded, 5);
         assert_eq!(q.bins.len(), 3);
         assert_eq!(q.bins[0], [0, 2, 3]);
         assert_eq!(q.bins[1], [1, 2, 3]);
@@ -687,7 +724,7 @@ mod tests {
             c.y += 3.0 * rng.unit();
             draw_triangle(&mut fb, &p, &[a, b, c]);
             target.draw(&p).triangle(&[a, b, c]);
-            longest = longest.max(target.queue.primitives.len());
+            longest = longest.max(target.queue.recorded);
         }
         // Tiny triangles are too little work for threads: they run in small batches.
         assert!(longest < MAX_PRIMITIVES);

@@ -38,7 +38,7 @@ impl Plane {
 }
 
 /// What the fragments of one primitive need besides coverage.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Shading {
     /// Window z (linear in window space).
     pub z: Plane,
@@ -61,7 +61,7 @@ pub struct Shading {
 }
 
 /// A primitive ready to rasterize in any pixel rectangle: coverage and attribute planes.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SetupTriangle {
     pub coverage: Coverage,
     pub shading: Shading,
@@ -120,28 +120,70 @@ fn constant_rgba(plan: &RasterPlan, color: [f32; 4], specular: [f32; 4]) -> [u8;
 }
 
 /// Triangle setup. `None` when the triangle is degenerate, culled, non-finite or outside
-/// `clip`.
+/// `clip`. A flat triangle takes its colours from `v[0]` (the primitive stage has given every
+/// vertex the provoking vertex's colours).
 pub fn setup_triangle(
     plan: &RasterPlan,
     v: &[WindowVertex; 3],
     clip: PixelRect,
 ) -> Option<SetupTriangle> {
-    if !v.iter().all(position_ok) {
-        return None;
+    setup_triangle_refs(plan, [&v[0], &v[1], &v[2]], &v[0], clip)
+}
+
+/// [`setup_triangle`] on borrowed vertices, with the colours of a flat triangle taken from
+/// `provoking`.
+pub fn setup_triangle_refs(
+    plan: &RasterPlan,
+    v: [&WindowVertex; 3],
+    provoking: &WindowVertex,
+    clip: PixelRect,
+) -> Option<SetupTriangle> {
+    let mut setup = SetupTriangle::default();
+    setup_triangle_into(&mut setup, plan, v, provoking, clip).then_some(setup)
+}
+
+/// [`setup_triangle_refs`] written into `out` (a slot of the tile queue, so that the few
+/// hundred bytes of a set-up primitive are not copied); false, with `out` unspecified,
+/// when there is nothing to draw.
+#[inline]
+pub fn setup_triangle_into(
+    out: &mut SetupTriangle,
+    plan: &RasterPlan,
+    v: [&WindowVertex; 3],
+    provoking: &WindowVertex,
+    clip: PixelRect,
+) -> bool {
+    if !(position_ok(v[0]) && position_ok(v[1]) && position_ok(v[2])) {
+        return false;
     }
-    let xs = v.map(|p| snap_triangle(p.x));
-    let ys = v.map(|p| snap_triangle(p.y));
-    let wide = |a: i64| i128::from(a);
-    let area = (wide(xs[0]) - wide(xs[1])) * (wide(ys[2]) - wide(ys[0]))
-        - (wide(xs[2]) - wide(xs[0])) * (wide(ys[0]) - wide(ys[1]));
-    if area == 0 {
-        return None;
+    let xs = [
+        snap_triangle(v[0].x),
+        snap_triangle(v[1].x),
+        snap_triangle(v[2].x),
+    ];
+    let ys = [
+        snap_triangle(v[0].y),
+        snap_triangle(v[1].y),
+        snap_triangle(v[2].y),
+    ];
+    // |snapped| <= 2^48, so the differences fit in i64 and the products in i128; below 2^30
+    // the products fit in i64 (the common case, without 128-bit multiplies).
+    let small = xs.iter().chain(&ys).all(|c| c.abs() < 1 << 30);
+    let area_sign = if small {
+        ((xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1])).signum()
+    } else {
+        let wide = |a: i64| i128::from(a);
+        let area = (wide(xs[0]) - wide(xs[1])) * (wide(ys[2]) - wide(ys[0]))
+            - (wide(xs[2]) - wide(xs[0])) * (wide(ys[0]) - wide(ys[1]));
+        area.signum() as i64
+    };
+    if area_sign == 0 {
+        return false;
     }
     // A positive snapped area is counter-clockwise in GL window coordinates (y up). The
     // other winding is set up with v0 and v1 exchanged, as llvmpipe does under the last-vertex
     // convention, so that the edge and plane arithmetic always sees a positive area.
-    let ccw = area > 0;
-    let order = if ccw { [0, 1, 2] } else { [1, 0, 2] };
+    let ccw = area_sign > 0;
     let front = ccw == plan.front_ccw;
     let culled = match plan.cull {
         CullMode::None => false,
@@ -150,22 +192,25 @@ pub fn setup_triangle(
         CullMode::FrontAndBack => true,
     };
     if culled {
-        return None;
+        return false;
     }
-    let coverage = Coverage::polygon(&order.map(|i| xs[i]), &order.map(|i| ys[i]), clip)?;
+    let ordered = if ccw {
+        if !out.coverage.set_convex(xs, ys, clip) {
+            return false;
+        }
+        v
+    } else {
+        let (xs, ys) = ([xs[1], xs[0], xs[2]], [ys[1], ys[0], ys[2]]);
+        if !out.coverage.set_convex(xs, ys, clip) {
+            return false;
+        }
+        [v[1], v[0], v[2]]
+    };
     let side = usize::from(plan.two_side && !front);
-    let shading = triangle_shading(
-        plan,
-        [&v[order[0]], &v[order[1]], &v[order[2]]],
-        &v[0],
-        side,
-    );
-    Some(SetupTriangle {
-        coverage,
-        shading,
-        front_facing: front,
-        is_polygon: true,
-    })
+    set_triangle_shading(&mut out.shading, plan, ordered, provoking, side);
+    out.front_facing = front;
+    out.is_polygon = true;
+    true
 }
 
 /// The float plane arithmetic of llvmpipe's triangle setup, from the unsnapped positions.
@@ -205,47 +250,47 @@ impl TrianglePlanes {
     }
 }
 
-fn triangle_shading(
+/// The attribute planes of a triangle, written field by field into `shading`.
+#[inline]
+fn set_triangle_shading(
+    shading: &mut Shading,
     plan: &RasterPlan,
     v: [&WindowVertex; 3],
     provoking: &WindowVertex,
     side: usize,
-) -> Shading {
+) {
     let planes = TrianglePlanes::new(v);
-    let z = planes.plane(v.map(|p| p.z));
-    let inv_w = planes.plane(v.map(|p| p.inv_w));
-    let mut shading = Shading {
-        z,
-        inv_w,
-        color: [Plane::default(); 4],
-        specular: [Plane::default(); 3],
-        smooth: !plan.flat,
-        rgba: [0; 4],
-        flat_color: [0.0; 4],
-        fog: Plane::default(),
-        z_offset: 0.0,
+    shading.z = planes.plane([v[0].z, v[1].z, v[2].z]);
+    shading.inv_w = planes.plane([v[0].inv_w, v[1].inv_w, v[2].inv_w]);
+    shading.smooth = !plan.flat;
+    shading.z_offset = if plan.offset.fill {
+        polygon_offset(plan, v)
+    } else {
+        0.0
     };
-    if plan.offset.fill {
-        shading.z_offset = polygon_offset(plan, v);
-    }
-    if plan.fragment.fog.is_some() {
-        shading.fog = planes.plane(v.map(|p| p.fog * p.inv_w));
-    }
+    shading.fog = if plan.fragment.fog.is_some() {
+        planes.plane(v.map(|p| p.fog * p.inv_w))
+    } else {
+        Plane::default()
+    };
     if plan.flat {
         let (color, specular) = (provoking.color[side], provoking.specular[side]);
         shading.rgba = constant_rgba(plan, color, specular);
         shading.flat_color = constant_color(plan, color, specular);
+        shading.color = [Plane::default(); 4];
+        shading.specular = [Plane::default(); 3];
     } else {
+        shading.rgba = [0; 4];
+        shading.flat_color = [0.0; 4];
         for ch in 0..4 {
             shading.color[ch] = planes.plane(v.map(|p| p.color[side][ch] * p.inv_w));
         }
-        if plan.color_sum {
-            for ch in 0..3 {
-                shading.specular[ch] = planes.plane(v.map(|p| p.specular[side][ch] * p.inv_w));
-            }
-        }
+        shading.specular = if plan.color_sum {
+            core::array::from_fn(|ch| planes.plane(v.map(|p| p.specular[side][ch] * p.inv_w)))
+        } else {
+            [Plane::default(); 3]
+        };
     }
-    shading
 }
 
 /// llvmpipe's polygon offset of a filled triangle (its setup code): the depth slopes from

@@ -3,12 +3,12 @@
 //! by integer division from absolute pixel coordinates, so coverage does not depend on how the
 //! buffer is cut into rectangles (tiles) for rasterization.
 
-use super::convert::SUBPIXEL_ONE;
+use super::convert::{SUBPIXEL_BITS, SUBPIXEL_ONE};
 use super::plan::PixelRect;
 
 /// Snapped coordinates beyond this magnitude (in 1/256 pixel) make the row arithmetic use
 /// 128-bit integers; below it every intermediate fits comfortably in i64.
-const NARROW_COORD_LIMIT: i64 = 1 << 28;
+pub(super) const NARROW_COORD_LIMIT: i64 = 1 << 28;
 /// Rectangles with fewer rows than this take the per-row division instead of the walk.
 const WALK_MIN_ROWS: i32 = 8;
 /// Pixel coordinates of the clip rectangle allowed on the i64 path.
@@ -143,6 +143,65 @@ impl Coverage {
         self.narrow = narrow;
         self.mask = mask;
         true
+    }
+
+    /// [`Coverage::set_convex`] for a triangle whose snapped coordinates are all below
+    /// [`NARROW_COORD_LIMIT`] in magnitude (the common case, checked by the caller): the same
+    /// coverage, with the bounds tested before any edge is set up.
+    #[inline]
+    pub fn set_narrow_triangle(&mut self, xs: [i64; 3], ys: [i64; 3], clip: PixelRect) -> bool {
+        debug_assert!(xs.iter().chain(&ys).all(|v| v.abs() < NARROW_COORD_LIMIT));
+        let min_x = xs[0].min(xs[1]).min(xs[2]);
+        let max_x = xs[0].max(xs[1]).max(xs[2]);
+        let min_y = ys[0].min(ys[1]).min(ys[2]);
+        let max_y = ys[0].max(ys[1]).max(ys[2]);
+        // The coordinates are below 2^28, so the pixel bounds fit in i32 (see set_convex for
+        // why they are exact).
+        let shift = SUBPIXEL_BITS;
+        let bounds = PixelRect {
+            x0: (((min_x + SUBPIXEL_ONE - 1) >> shift) as i32).max(clip.x0),
+            y0: (((min_y + SUBPIXEL_ONE - 1) >> shift) as i32).max(clip.y0),
+            x1: (((max_x >> shift) + 1) as i32).min(clip.x1),
+            y1: (((max_y >> shift) + 1) as i32).min(clip.y1),
+        };
+        if bounds.x0 >= bounds.x1 || bounds.y0 >= bounds.y1 {
+            return false;
+        }
+        for i in 0..3 {
+            let j = if i == 2 { 0 } else { i + 1 };
+            let dcdx = ys[i] - ys[j];
+            let dcdy = xs[i] - xs[j];
+            let c = dcdx * xs[i] - dcdy * ys[i];
+            self.edges[i] = Edge {
+                c: i128::from(c + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0))),
+                step_x: dcdx * SUBPIXEL_ONE,
+                step_y: dcdy * SUBPIXEL_ONE,
+            };
+        }
+        let pixel_ok = |v: i32| v.abs() < NARROW_PIXEL_LIMIT;
+        let narrow = pixel_ok(bounds.x0)
+            && pixel_ok(bounds.x1)
+            && pixel_ok(bounds.y0)
+            && pixel_ok(bounds.y1);
+        let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
+        let mut mask = 0;
+        if narrow && width <= MASK_SIDE && height <= MASK_SIDE && width * height <= MASK_PIXELS {
+            mask = coverage_mask::<3>(&self.edges, bounds);
+            if mask == 0 {
+                return false;
+            }
+        }
+        self.edge_count = 3;
+        self.bounds = bounds;
+        self.narrow = narrow;
+        self.mask = mask;
+        true
+    }
+
+    /// A small primitive (its covered pixels are a bit mask).
+    #[inline]
+    pub fn is_small(&self) -> bool {
+        self.mask != 0
     }
 
     /// The covered columns of row `py` of a mask coverage, as a half-open span within
@@ -701,6 +760,16 @@ mod tests {
                 None => rejected += 1,
             }
             assert_eq!(covered, expected, "k {k}: xs {xs:?} ys {ys:?}");
+            if n == 3 {
+                // The narrow triangle path of triangle setup: the same pixels.
+                let mut narrow = Coverage::default();
+                let mut by_narrow = Vec::new();
+                let (xs, ys) = ([xs[0], xs[1], xs[2]], [ys[0], ys[1], ys[2]]);
+                if narrow.set_narrow_triangle(xs, ys, clip) {
+                    narrow.for_each_span(clip, |y, a, b| by_narrow.extend((a..b).map(|x| (x, y))));
+                }
+                assert_eq!(by_narrow, expected, "k {k}: narrow triangle path");
+            }
             pixels += expected.len();
         }
         assert!(

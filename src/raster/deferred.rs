@@ -14,7 +14,7 @@ use std::sync::{Mutex, OnceLock};
 
 use super::clear::clear_rows;
 use super::coverage::intersect;
-use super::fragment::rasterize_rows;
+use super::fragment::PreparedPlan;
 use super::framebuffer::{Framebuffer, FramebufferRows};
 use super::plan::{PixelRect, RasterPlan};
 use super::setup::{self, SetupTriangle};
@@ -171,12 +171,23 @@ impl Queue {
     fn run_tile(&self, fb: &mut FramebufferRows, ty: usize) {
         let tile = self.tile(ty);
         let mut clears = self.clears.iter().peekable();
+        // The choices of the plan last drawn under, kept while the primitives share it.
+        let mut prepared: Option<(u32, PreparedPlan)> = None;
         for &index in &self.bins[ty] {
             while let Some(clear) = clears.next_if(|c| c.after <= index) {
                 clear_rows(fb, &clear.params, tile);
             }
             let binned = &self.primitives[index as usize];
-            rasterize_rows(fb, &self.plans[binned.plan as usize], &binned.setup, tile);
+            let smooth = binned.setup.shading.smooth;
+            let reuse =
+                matches!(&prepared, Some((plan, p)) if *plan == binned.plan && p.fits(smooth));
+            if !reuse {
+                let plan = &self.plans[binned.plan as usize];
+                prepared = Some((binned.plan, PreparedPlan::new(fb, plan, smooth, tile)));
+            }
+            if let Some((_, plan)) = &prepared {
+                plan.rasterize(fb, &binned.setup);
+            }
         }
         for clear in clears {
             clear_rows(fb, &clear.params, tile);

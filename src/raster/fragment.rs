@@ -758,17 +758,13 @@ pub(super) fn depth_usable(fb: &FramebufferRows, plan: &RasterPlan) -> bool {
     depth_present(fb, plan) && (plan.depth_write || plan.depth_func != DepthFunc::Always)
 }
 
-/// The span loop for this plan, buffer and primitive, or `None` when fragments can change
-/// nothing (all colour channels masked and no depth write).
-fn choose_span(fb: &FramebufferRows, plan: &RasterPlan, shading: &Shading) -> Option<Spans> {
-    choose_span_with(fb, plan, shading, simd_available())
-}
-
-/// [`choose_span`] with the vector loop allowed or not (the bytes are the same either way).
+/// The span loop for this plan and buffer, vector or not (the bytes are the same either way),
+/// or `None` when fragments can change nothing (all colour channels masked and no depth
+/// write).
 fn choose_span_with(
     fb: &FramebufferRows,
     plan: &RasterPlan,
-    shading: &Shading,
+    smooth: bool,
     simd: bool,
 ) -> Option<Spans> {
     let depth = depth_usable(fb, plan);
@@ -778,7 +774,6 @@ fn choose_span_with(
         return None;
     }
     let masked = !plan.color_mask.iter().all(|&m| m);
-    let smooth = shading.smooth;
     let spec = smooth && plan.color_sum;
     let fused = host_has_fma();
     if plan.fragment.fog.is_some() || plan.fragment.any_ops() {
@@ -799,6 +794,112 @@ fn choose_span_with(
         (true, false) => pick_colour::<true, false>(smooth, spec, masked, fused, simd),
         _ => pick_colour::<false, false>(smooth, spec, masked, fused, simd),
     })
+}
+
+/// What rasterizing under one plan into one rectangle of a buffer needs besides the
+/// primitive: the loops chosen, the writable part of the rectangle, the fragment plan as the
+/// buffer can run it. Made once for a run of primitives under the same plan (a tile replays
+/// hundreds of small primitives per plan).
+pub struct PreparedPlan<'p> {
+    plan: &'p RasterPlan,
+    /// The fragment plan without its stencil test, when the buffer has no stencil plane.
+    without_stencil: Option<FragmentPlan>,
+    depth: bool,
+    smooth: bool,
+    /// The loop for primitives of any size, and the per-span one for those of a few pixels
+    /// (which the vector loop's set-up would cost more than it saves); `None` when fragments
+    /// can change nothing.
+    loops: Option<(Spans, Spans)>,
+    area: Option<PixelRect>,
+}
+
+impl<'p> PreparedPlan<'p> {
+    /// The choices for primitives under `plan` with colours smooth or not, drawn within `rect`.
+    pub fn new(
+        fb: &FramebufferRows,
+        plan: &'p RasterPlan,
+        smooth: bool,
+        rect: PixelRect,
+    ) -> PreparedPlan<'p> {
+        Self::with_simd(fb, plan, smooth, rect, simd_available())
+    }
+
+    fn with_simd(
+        fb: &FramebufferRows,
+        plan: &'p RasterPlan,
+        smooth: bool,
+        rect: PixelRect,
+        simd: bool,
+    ) -> PreparedPlan<'p> {
+        // The fragment plan is large (it holds the stipple pattern): copy it only to drop a
+        // stencil test the buffer cannot run.
+        let without_stencil = if plan.fragment.stencil.is_some() && fb.stencil.len() < fb.pixels() {
+            Some(FragmentPlan {
+                stencil: None,
+                ..plan.fragment
+            })
+        } else {
+            None
+        };
+        let loops = choose_span_with(fb, plan, smooth, simd).and_then(|general| {
+            let small = if simd {
+                choose_span_with(fb, plan, smooth, false)?
+            } else {
+                general
+            };
+            Some((general, small))
+        });
+        PreparedPlan {
+            plan,
+            without_stencil,
+            depth: depth_usable(fb, plan),
+            smooth,
+            loops,
+            area: writable(fb, rect),
+        }
+    }
+
+    /// Whether primitives with colours smooth or not can use these choices.
+    pub fn fits(&self, smooth: bool) -> bool {
+        self.smooth == smooth
+    }
+
+    /// Rasterize `setup` (drawn under this plan, with these colours) in the rectangle.
+    #[inline]
+    pub fn rasterize(&self, fb: &mut FramebufferRows, setup: &SetupTriangle) {
+        let Some((general, small)) = self.loops else {
+            return;
+        };
+        let spans = if setup.coverage.is_small() {
+            small
+        } else {
+            general
+        };
+        self.rasterize_with(fb, setup, spans);
+    }
+
+    fn rasterize_with(&self, fb: &mut FramebufferRows, setup: &SetupTriangle, spans: Spans) {
+        let coverage = &setup.coverage;
+        let Some(area) = self.area.and_then(|r| intersect(r, coverage.bounds)) else {
+            return;
+        };
+        let plan = self.plan;
+        let inputs = SpanInputs {
+            shading: &setup.shading,
+            depth_func: plan.depth_func,
+            depth_write: plan.depth_write,
+            color_mask: plan.color_mask,
+            fragment: self.without_stencil.as_ref().unwrap_or(&plan.fragment),
+            depth: self.depth,
+            stipple: setup.is_polygon,
+        };
+        match spans {
+            Spans::Rows(rows) => rows(fb, &inputs, coverage, area),
+            Spans::Span(span) => {
+                coverage.for_each_span(area, |y, x0, x1| span(fb, &inputs, y as usize, x0, x1));
+            }
+        }
+    }
 }
 
 /// The part of `rect` that is safe to write in `fb` (inside the rows held and their planes).
@@ -832,10 +933,7 @@ pub fn rasterize_rows(
     setup: &SetupTriangle,
     rect: PixelRect,
 ) {
-    let Some(span) = choose_span(fb, plan, &setup.shading) else {
-        return;
-    };
-    rasterize_with(fb, plan, setup, &setup.coverage, rect, span);
+    PreparedPlan::new(fb, plan, setup.shading.smooth, rect).rasterize(fb, setup);
 }
 
 /// [`rasterize`] with the vector span loop allowed or not, for tests that compare the two.
@@ -848,49 +946,23 @@ pub(super) fn rasterize_simd(
     simd: bool,
 ) {
     let fb = &mut fb.all_rows();
-    if let Some(span) = choose_span_with(fb, plan, &setup.shading, simd) {
-        rasterize_with(fb, plan, setup, &setup.coverage, rect, span);
+    let prepared = PreparedPlan::with_simd(fb, plan, setup.shading.smooth, rect, simd);
+    if let Some((general, _)) = prepared.loops {
+        prepared.rasterize_with(fb, setup, general);
     }
 }
 
+/// [`rasterize`] with the given loop, for tests.
+#[cfg(test)]
 fn rasterize_with(
     fb: &mut FramebufferRows,
     plan: &RasterPlan,
     setup: &SetupTriangle,
-    coverage: &Coverage,
     rect: PixelRect,
     spans: Spans,
 ) {
-    let Some(area) = writable(fb, rect).and_then(|r| intersect(r, coverage.bounds)) else {
-        return;
-    };
-    // The fragment plan is large (it holds the stipple pattern): copy it only to drop a
-    // stencil test the buffer cannot run.
-    let without_stencil;
-    let fragment = if plan.fragment.stencil.is_some() && fb.stencil.len() < fb.pixels() {
-        without_stencil = FragmentPlan {
-            stencil: None,
-            ..plan.fragment
-        };
-        &without_stencil
-    } else {
-        &plan.fragment
-    };
-    let inputs = SpanInputs {
-        shading: &setup.shading,
-        depth_func: plan.depth_func,
-        depth_write: plan.depth_write,
-        color_mask: plan.color_mask,
-        fragment,
-        depth: depth_usable(fb, plan),
-        stipple: setup.is_polygon,
-    };
-    match spans {
-        Spans::Rows(rows) => rows(fb, &inputs, coverage, area),
-        Spans::Span(span) => {
-            coverage.for_each_span(area, |y, x0, x1| span(fb, &inputs, y as usize, x0, x1));
-        }
-    }
+    PreparedPlan::with_simd(fb, plan, setup.shading.smooth, rect, false)
+        .rasterize_with(fb, setup, spans);
 }
 
 /// Call `visit(x, y)` for every pixel of `rect` that `setup` covers, in row order; for tests
@@ -1293,7 +1365,6 @@ mod tests {
                     &mut unfused.all_rows(),
                     &plan,
                     &setup,
-                    &setup.coverage,
                     clip,
                     Spans::Rows(rows),
                 );

@@ -7,7 +7,7 @@ use super::WindowVertex;
 use super::convert::{
     SUBPIXEL_ONE, round_half_away, snap_half_away, snap_triangle, unorm8, unorm8x4,
 };
-use super::coverage::Coverage;
+use super::coverage::{Coverage, NARROW_COORD_LIMIT};
 use super::plan::{CullMode, PixelRect, RasterPlan};
 
 /// Window coordinates beyond this many pixels are rejected: Mesa itself cannot represent them
@@ -83,11 +83,10 @@ pub fn clip_rect(plan: &RasterPlan, width: usize, height: usize) -> PixelRect {
     }
 }
 
+/// A position setup can take: finite and not enormous (NaN fails the comparisons).
+#[inline]
 fn position_ok(v: &WindowVertex) -> bool {
-    v.x.is_finite()
-        && v.y.is_finite()
-        && v.x.abs() <= MAX_WINDOW_COORD
-        && v.y.abs() <= MAX_WINDOW_COORD
+    v.x.abs() <= MAX_WINDOW_COORD && v.y.abs() <= MAX_WINDOW_COORD
 }
 
 /// The constant colour of a flat primitive before conversion (the sum is not clamped: fog
@@ -166,9 +165,15 @@ pub fn setup_triangle_into(
         snap_triangle(v[1].y),
         snap_triangle(v[2].y),
     ];
-    // |snapped| <= 2^48, so the differences fit in i64 and the products in i128; below 2^30
-    // the products fit in i64 (the common case, without 128-bit multiplies).
-    let small = xs.iter().chain(&ys).all(|c| c.abs() < 1 << 30);
+    // |snapped| <= 2^48, so the differences fit in i64 and the products in i128; below 2^28
+    // the products fit in i64 (the common case, without 128-bit multiplies) and the coverage
+    // takes its narrow triangle path. (An OR of magnitudes is below a power of two exactly
+    // when each one is.)
+    let magnitudes = xs
+        .iter()
+        .chain(&ys)
+        .fold(0, |any, c| any | c.unsigned_abs());
+    let small = magnitudes < NARROW_COORD_LIMIT as u64;
     let area_sign = if small {
         ((xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1])).signum()
     } else {
@@ -194,18 +199,23 @@ pub fn setup_triangle_into(
     if culled {
         return false;
     }
-    let ordered = if ccw {
-        if !out.coverage.set_convex(xs, ys, clip) {
-            return false;
-        }
-        v
+    let (ordered, xs, ys) = if ccw {
+        (v, xs, ys)
     } else {
-        let (xs, ys) = ([xs[1], xs[0], xs[2]], [ys[1], ys[0], ys[2]]);
-        if !out.coverage.set_convex(xs, ys, clip) {
-            return false;
-        }
-        [v[1], v[0], v[2]]
+        (
+            [v[1], v[0], v[2]],
+            [xs[1], xs[0], xs[2]],
+            [ys[1], ys[0], ys[2]],
+        )
     };
+    let covered = if small {
+        out.coverage.set_narrow_triangle(xs, ys, clip)
+    } else {
+        out.coverage.set_convex(xs, ys, clip)
+    };
+    if !covered {
+        return false;
+    }
     let side = usize::from(plan.two_side && !front);
     set_triangle_shading(&mut out.shading, plan, ordered, provoking, side);
     out.front_facing = front;

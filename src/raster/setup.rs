@@ -169,10 +169,12 @@ pub fn setup_triangle_into(
     // the products fit in i64 (the common case, without 128-bit multiplies) and the coverage
     // takes its narrow triangle path. (An OR of magnitudes is below a power of two exactly
     // when each one is.)
-    let magnitudes = xs
-        .iter()
-        .chain(&ys)
-        .fold(0, |any, c| any | c.unsigned_abs());
+    let magnitudes = xs[0].unsigned_abs()
+        | xs[1].unsigned_abs()
+        | xs[2].unsigned_abs()
+        | ys[0].unsigned_abs()
+        | ys[1].unsigned_abs()
+        | ys[2].unsigned_abs();
     let small = magnitudes < NARROW_COORD_LIMIT as u64;
     let area_sign = if small {
         ((xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1])).signum()

@@ -3,7 +3,8 @@
 //! the error. Commands are grouped by topic in `impl Context` blocks across `state/` and here.
 
 use crate::pipeline::{self, ObjVertex, Primitive};
-use crate::raster::{Framebuffer, RenderTarget};
+use crate::raster::Framebuffer;
+use crate::raster::framebuffer::TrackedTarget;
 use crate::state::State;
 use crate::state::arrays::{ClientArrays, ClientAttribEntry};
 use crate::state::attrib_stack::AttribEntry;
@@ -47,9 +48,10 @@ pub type GlResult<T = ()> = Result<T, GlError>;
 #[derive(Debug)]
 pub struct Context {
     pub state: State,
-    /// The drawing buffer and the rasterization recorded for it: read its pixels through
-    /// [`RenderTarget::pixels`], which runs what is recorded first.
-    pub framebuffer: RenderTarget,
+    /// The drawing buffer, the rasterization recorded for it and what is known of its
+    /// contents: read its pixels through [`TrackedTarget::pixels`], which runs what is
+    /// recorded first.
+    pub framebuffer: TrackedTarget,
     /// The first error since the last glGetError (GL_NO_ERROR = none).
     error: Option<GlError>,
     /// The mode of the open glBegin as Mesa records it, if any.
@@ -83,7 +85,7 @@ impl Context {
     pub fn new(width: usize, height: usize, depth_bits: u32, stencil_bits: u32) -> Context {
         Context {
             state: State::new(width as i32, height as i32),
-            framebuffer: RenderTarget::new(Framebuffer::new(
+            framebuffer: TrackedTarget::new(Framebuffer::new(
                 width,
                 height,
                 depth_bits,
@@ -398,5 +400,97 @@ mod tests {
         ctx.rect(0.0, -1.0, 1.0, 1.0).unwrap();
         assert_eq!(ctx.pending.vertices.len(), 8);
         assert_eq!(lit_pixels(&mut ctx), 0);
+    }
+
+    /// Every pixel outside the marked chunks of a plane with a known value holds it.
+    fn assert_known_contents_hold(ctx: &mut Context, what: &str) {
+        let (fb, known) = ctx.framebuffer.pixels_and_known();
+        let width = fb.width;
+        for y in 0..fb.height {
+            let marks = [
+                known.color.dirty().row(y),
+                known.depth.dirty().row(y),
+                known.stencil.dirty().row(y),
+            ];
+            for x in 0..width {
+                let bit = 1u64 << (x / known.color.dirty().chunk);
+                let i = y * width + x;
+                if let Some(v) = known.color.value
+                    && marks[0] & bit == 0
+                {
+                    assert_eq!(fb.color[i], v, "{what}: colour at ({x}, {y})");
+                }
+                if let Some(v) = known.depth.value
+                    && marks[1] & bit == 0
+                {
+                    assert_eq!(fb.depth[i], v, "{what}: depth at ({x}, {y})");
+                }
+                if let Some(v) = known.stencil.value
+                    && marks[2] & bit == 0
+                {
+                    assert_eq!(fb.stencil[i], v, "{what}: stencil at ({x}, {y})");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn what_is_known_of_the_planes_holds_after_draws_and_clears() {
+        // 150 columns: chunks of 3, the last one cut short.
+        let (w, h) = (150, 97);
+        let mut ctx = Context::new(w, h, 24, 8);
+        ctx.set_enabled(GL_DEPTH_TEST, true).unwrap();
+        ctx.depth_func(GL_ALWAYS).unwrap();
+        ctx.set_enabled(GL_STENCIL_TEST, true).unwrap();
+        ctx.stencil_func(GL_ALWAYS, 0x35, 0xff).unwrap();
+        ctx.stencil_op(GL_KEEP, GL_KEEP, GL_REPLACE).unwrap();
+        let mut seed = 7u32;
+        let mut unit = move || {
+            seed = seed.wrapping_mul(1664525).wrapping_add(1013904223);
+            (seed >> 8) as f32 / 16777216.0
+        };
+        for round in 0..40 {
+            ctx.clear_color(0.25, 0.5, 0.75, 1.0).unwrap();
+            ctx.clear_depth(if round % 7 == 3 { 0.5 } else { 1.0 })
+                .unwrap();
+            ctx.clear_stencil(round % 2).unwrap();
+            // Now and then a scissored clear or one through a colour mask.
+            let scissored = round % 5 == 4;
+            ctx.set_enabled(GL_SCISSOR_TEST, scissored).unwrap();
+            ctx.scissor(10, 20, 60, 30).unwrap();
+            ctx.color_mask([true, round % 9 != 8, true, true]).unwrap();
+            ctx.clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT)
+                .unwrap();
+            ctx.set_enabled(GL_SCISSOR_TEST, false).unwrap();
+            ctx.color_mask([true; 4]).unwrap();
+            assert_known_contents_hold(&mut ctx, &format!("round {round} cleared"));
+            // Points and lines of several sizes, small and huge triangles, some reaching
+            // outside the buffer.
+            // Draws without depth or stencil writes leave those planes as known.
+            ctx.set_enabled(GL_DEPTH_TEST, round % 4 != 1).unwrap();
+            ctx.set_enabled(GL_STENCIL_TEST, round % 4 != 2).unwrap();
+            let size = [1.0, 2.5, 7.0, 13.0][round as usize % 4];
+            ctx.point_size(size).unwrap();
+            ctx.line_width(size).unwrap();
+            for mode in [GL_POINTS, GL_LINES, GL_TRIANGLES] {
+                ctx.begin(mode).unwrap();
+                // Enough primitives now and then to overflow the pending rectangles.
+                for _ in 0..(if round % 2 == 0 { 40 } else { 6 }) {
+                    let spread = if round % 3 == 0 { 2.6 } else { 1.2 };
+                    ctx.color([unit(), unit(), unit(), 1.0]);
+                    ctx.vertex(
+                        (unit() - 0.5) * spread * 2.0,
+                        (unit() - 0.5) * spread * 2.0,
+                        unit() - 0.5,
+                        1.0,
+                    );
+                }
+                ctx.end().unwrap();
+            }
+            ctx.finish().unwrap();
+            assert_known_contents_hold(&mut ctx, &format!("round {round} drawn"));
+        }
+        let known = ctx.framebuffer.pixels_and_known().1;
+        assert!(known.color.value.is_some() && known.depth.value.is_some());
     }
 }

@@ -533,8 +533,18 @@ pub fn flush_current() {
     }
 }
 
+/// The user's pixel of framebuffer pixel `rgba` in `format`, as 4 bytes (RGB uses the
+/// first 3).
+fn user_pixel(format: GLenum, [r, g, b, a]: [u8; 4]) -> [u8; 4] {
+    match format {
+        OSMESA_BGRA => [b, g, r, a],
+        OSMESA_ARGB => [a, r, g, b],
+        _ => [r, g, b, a],
+    }
+}
+
 fn copy_to_user(context: &mut OsMesaContext) {
-    let fb = context.gl.framebuffer.pixels();
+    let (fb, known) = context.gl.framebuffer.pixels_and_known();
     let (width, height) = (fb.width, fb.height);
     let pixel_bytes = if context.format == OSMESA_RGB { 3 } else { 4 };
     let row_pixels = if context.row_length > 0 {
@@ -543,35 +553,50 @@ fn copy_to_user(context: &mut OsMesaContext) {
         width
     };
     let stride = row_pixels * pixel_bytes;
+    // Rows no draw has marked since the last clear hold the clear colour: they are filled
+    // with it rather than copied (a store stream instead of a load and a store).
+    let uniform = known
+        .color
+        .value
+        .map(|rgba| user_pixel(context.format, rgba));
     for mem_row in 0..height {
         let user_row = if context.y_up {
             height - 1 - mem_row
         } else {
             mem_row
         };
-        let source = &fb.color[mem_row * width..(mem_row + 1) * width];
         // SAFETY: MakeCurrent's contract: the buffer holds `height` rows of `stride` bytes.
-        let dest = unsafe {
-            core::slice::from_raw_parts_mut(
-                context.buffer.add(user_row * stride),
-                width * pixel_bytes,
-            )
-        };
+        let dest_row = unsafe { context.buffer.add(user_row * stride) };
+        if let Some(pixel) = uniform
+            && known.color.dirty().row(mem_row) == 0
+        {
+            if pixel_bytes == 4 {
+                // SAFETY: as above; [u8; 4] has alignment 1, so any address is aligned.
+                let dest =
+                    unsafe { core::slice::from_raw_parts_mut(dest_row.cast::<[u8; 4]>(), width) };
+                dest.fill(pixel);
+            } else {
+                // SAFETY: as above.
+                let dest = unsafe { core::slice::from_raw_parts_mut(dest_row, width * 3) };
+                for d in dest.chunks_exact_mut(3) {
+                    d.copy_from_slice(&pixel[..3]);
+                }
+            }
+            continue;
+        }
+        let source = &fb.color[mem_row * width..(mem_row + 1) * width];
+        // SAFETY: as above.
+        let dest = unsafe { core::slice::from_raw_parts_mut(dest_row, width * pixel_bytes) };
         match context.format {
             OSMESA_RGBA => dest.copy_from_slice(source.as_flattened()),
-            OSMESA_BGRA => {
-                for (d, &[r, g, b, a]) in dest.chunks_exact_mut(4).zip(source) {
-                    d.copy_from_slice(&[b, g, r, a]);
-                }
-            }
-            OSMESA_ARGB => {
-                for (d, &[r, g, b, a]) in dest.chunks_exact_mut(4).zip(source) {
-                    d.copy_from_slice(&[a, r, g, b]);
-                }
-            }
-            _ => {
+            OSMESA_RGB => {
                 for (d, &[r, g, b, _]) in dest.chunks_exact_mut(3).zip(source) {
                     d.copy_from_slice(&[r, g, b]);
+                }
+            }
+            format => {
+                for (d, &rgba) in dest.chunks_exact_mut(4).zip(source) {
+                    d.copy_from_slice(&user_pixel(format, rgba));
                 }
             }
         }

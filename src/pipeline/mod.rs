@@ -12,7 +12,8 @@ mod viewport;
 
 use std::cell::RefCell;
 
-use crate::raster::RenderTarget;
+use crate::raster::framebuffer::{KnownContents, PlanesWritten, TrackedTarget};
+use crate::raster::{RasterPlan, WindowVertex};
 use crate::state::State;
 use crate::state::lighting::MaterialChange;
 use stage::{PrimitiveStage, RasterSink, StageConfig, TargetSink};
@@ -82,7 +83,7 @@ thread_local! {
 /// are set up and recorded in `fb`, which rasterizes them when flushed.
 pub fn draw(
     state: &State,
-    fb: &mut RenderTarget,
+    fb: &mut TrackedTarget,
     primitive: Primitive,
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
@@ -112,7 +113,7 @@ pub fn draw(
 pub fn draw_with_scratch(
     scratch: &mut Scratch,
     state: &State,
-    fb: &mut RenderTarget,
+    fb: &mut TrackedTarget,
     primitive: Primitive,
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
@@ -126,10 +127,15 @@ pub fn draw_with_scratch(
     let phong = state
         .per_pixel_lighting()
         .then(|| lighting::PixelLighting::new(state, material_changes));
-    let mut sink = TargetSink {
-        draw: fb.draw(&plan),
-        phong: phong.as_ref(),
-    };
+    let (draw, known) = fb.draw(&plan);
+    let mut sink = MarkingSink::new(
+        TargetSink {
+            draw,
+            phong: phong.as_ref(),
+        },
+        known,
+        &plan,
+    );
     run(
         scratch,
         state,
@@ -140,6 +146,70 @@ pub fn draw_with_scratch(
         material_changes,
         &mut sink,
     );
+}
+
+/// A raster sink that marks the pixels each primitive may write in the target's
+/// [`KnownContents`] before passing it on (what lets a repeated clear skip the rest).
+struct MarkingSink<'a, S> {
+    inner: S,
+    known: &'a mut KnownContents,
+    /// The planes the draw may write that have a known value (none: nothing to mark).
+    planes: PlanesWritten,
+    /// Pixels beyond its endpoints' bounding box a line may reach.
+    line_margin: f32,
+    /// Pixels beyond its centre a point may reach.
+    point_margin: f32,
+}
+
+/// Pixels beyond its vertices' bounding box a filled triangle may reach: it covers the pixels
+/// whose centres lie inside it after its vertices snap to 1/256 pixel (together with the one
+/// pixel of slack `mark_around` adds on each side, a whole pixel more than that can reach).
+const TRIANGLE_MARGIN: f32 = 1.0;
+/// Beyond half its width (rounded to whole pixels) or half its size (rounded up), what a
+/// line's half-pixel end extension and the rounding can add, with slack.
+const WIDE_SLACK: f32 = 1.5;
+
+impl<'a, S: RasterSink> MarkingSink<'a, S> {
+    fn new(inner: S, known: &'a mut KnownContents, plan: &RasterPlan) -> MarkingSink<'a, S> {
+        // A NaN size gives a NaN margin, which marks the whole buffer.
+        let half = |size: f32| size.max(1.0) * 0.5 + WIDE_SLACK;
+        let half = |size: f32| if size.is_nan() { f32::NAN } else { half(size) };
+        MarkingSink {
+            inner,
+            planes: known.tracked(PlanesWritten::of(plan)),
+            known,
+            line_margin: half(plan.line_width),
+            point_margin: half(plan.point_size),
+        }
+    }
+}
+
+impl<S: RasterSink> RasterSink for MarkingSink<'_, S> {
+    #[inline]
+    fn triangle(&mut self, v: &[WindowVertex; 3]) {
+        if self.planes.any() {
+            self.known.mark_around(v, TRIANGLE_MARGIN, self.planes);
+        }
+        self.inner.triangle(v);
+    }
+    #[inline]
+    fn line(&mut self, v: &[WindowVertex; 2]) {
+        if self.planes.any() {
+            self.known.mark_around(v, self.line_margin, self.planes);
+        }
+        self.inner.line(v);
+    }
+    #[inline]
+    fn point(&mut self, v: &WindowVertex) {
+        if self.planes.any() {
+            let v = core::slice::from_ref(v);
+            self.known.mark_around(v, self.point_margin, self.planes);
+        }
+        self.inner.point(v);
+    }
+    fn per_pixel_lighting(&self) -> Option<&lighting::PixelLighting> {
+        self.inner.per_pixel_lighting()
+    }
 }
 
 /// The whole pipeline for one batch into any raster sink.
@@ -564,7 +634,7 @@ mod tests {
     #[test]
     fn draw_runs_on_a_framebuffer() {
         let state = State::new(8, 8);
-        let mut fb = RenderTarget::new(crate::raster::Framebuffer::new(8, 8, 0, 0));
+        let mut fb = TrackedTarget::new(crate::raster::Framebuffer::new(8, 8, 0, 0));
         draw(&state, &mut fb, Primitive::Triangles, &ring(3), &[]);
         draw(&state, &mut fb, Primitive::Quads, &[], &[]);
     }

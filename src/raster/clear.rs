@@ -1,11 +1,13 @@
 //! glClear on the framebuffer: colour, depth and stencil within the clip rectangle, with the
 //! conversions Mesa uses on each of its two clear paths (a driver clear of the whole buffer,
-//! or a drawn quad when the scissor limits it).
+//! or a drawn quad when the scissor limits it). Also the values a clear stores, for the
+//! bookkeeping of what the planes hold ([`super::framebuffer::KnownContents`]), and the fill
+//! of only the parts a draw may have changed when a clear repeats the known value.
 
 use super::ClearParams;
 use super::convert::{clear_depth_direct, clear_depth_quad, unorm8x4};
 use super::coverage::intersect;
-use super::framebuffer::{Framebuffer, FramebufferRows};
+use super::framebuffer::{DirtyChunks, Framebuffer, FramebufferRows};
 use super::plan::PixelRect;
 
 /// Clear the requested planes of `fb` inside `params.clip_rect`.
@@ -23,16 +25,9 @@ pub fn clear(fb: &mut Framebuffer, params: &ClearParams) {
 /// those of the whole clear, whatever part of it this is.
 pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRect) {
     let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
-    let full = PixelRect {
-        x0: 0,
-        y0: 0,
-        x1: to_i32(fb.width),
-        y1: to_i32(fb.height),
-    };
-    let Some(whole) = intersect(params.clip_rect, full) else {
+    let Some((whole, whole_buffer)) = clear_rect(params, fb.width, fb.height) else {
         return;
     };
-    let whole_buffer = whole == full;
     let held = PixelRect {
         x0: 0,
         y0: to_i32(fb.y0),
@@ -49,12 +44,9 @@ pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRe
         row + rect.x0 as usize..row + rect.x1 as usize
     };
 
-    if let Some(color) = params.color
-        && params.color_mask.iter().any(|&m| m)
+    if let Some((rgba, mask)) = color_value(params)
         && fb.color.len() >= pixels
     {
-        let rgba = unorm8x4(color);
-        let mask = params.color_mask;
         for y in rect.y0 as usize..rect.y1 as usize {
             let range = span(y);
             if mask.iter().all(|&m| m) {
@@ -71,31 +63,78 @@ pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRe
         }
     }
 
-    if let Some(depth) = params.depth
-        && params.depth_write
-        && fb.depth_bits > 0
+    if let Some(value) = depth_value(params, fb.depth_bits, whole_buffer)
         && fb.depth.len() >= pixels
     {
-        // A full clear packs the double value; a scissored one goes through a drawn quad.
-        let value = if whole_buffer {
-            clear_depth_direct(depth, fb.depth_bits)
-        } else {
-            clear_depth_quad(depth, fb.depth_bits)
-        };
         for y in rect.y0 as usize..rect.y1 as usize {
             fb.depth[span(y)].fill(value);
         }
     }
 
-    if let Some((value, write_mask)) = params.stencil
-        && write_mask != 0
-        && fb.stencil_bits > 0
+    if let Some((value, write_mask)) = stencil_value(params, fb.stencil_bits)
         && fb.stencil.len() >= pixels
     {
         for y in rect.y0 as usize..rect.y1 as usize {
             for s in &mut fb.stencil[span(y)] {
                 *s = (*s & !write_mask) | (value & write_mask);
             }
+        }
+    }
+}
+
+/// The pixels of a `width` x `height` buffer a clear covers, and whether that is the whole
+/// buffer; None when it covers none.
+pub fn clear_rect(params: &ClearParams, width: usize, height: usize) -> Option<(PixelRect, bool)> {
+    let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
+    let full = PixelRect {
+        x0: 0,
+        y0: 0,
+        x1: to_i32(width),
+        y1: to_i32(height),
+    };
+    let rect = intersect(params.clip_rect, full)?;
+    Some((rect, rect == full))
+}
+
+/// The colour a clear writes and its channel mask; None when it writes no colour.
+pub fn color_value(params: &ClearParams) -> Option<([u8; 4], [bool; 4])> {
+    let color = params.color?;
+    let mask = params.color_mask;
+    mask.iter().any(|&m| m).then(|| (unorm8x4(color), mask))
+}
+
+/// The depth value a clear writes into a buffer of `depth_bits` (`whole_buffer`: its clip
+/// rectangle is the whole buffer); None when it writes no depth.
+pub fn depth_value(params: &ClearParams, depth_bits: u32, whole_buffer: bool) -> Option<u32> {
+    let depth = params.depth?;
+    if !params.depth_write || depth_bits == 0 {
+        return None;
+    }
+    // A full clear packs the double value; a scissored one goes through a drawn quad.
+    Some(if whole_buffer {
+        clear_depth_direct(depth, depth_bits)
+    } else {
+        clear_depth_quad(depth, depth_bits)
+    })
+}
+
+/// The stencil value a clear writes and its write mask; None when it writes no stencil.
+pub fn stencil_value(params: &ClearParams, stencil_bits: u32) -> Option<(u8, u8)> {
+    let (value, write_mask) = params.stencil?;
+    (write_mask != 0 && stencil_bits > 0).then_some((value, write_mask))
+}
+
+/// Store `value` in the chunks of `plane` (rows of `width` pixels) that `dirty` marks: what a
+/// clear to the value every other pixel already holds has left to do. Each row is filled in
+/// one piece from its first marked chunk to its last (the chunks between hold the value
+/// already, so rewriting them is harmless and cheaper than a fill per run).
+pub fn fill_dirty<T: Copy>(plane: &mut [T], width: usize, dirty: &DirtyChunks, value: T) {
+    for y in dirty.marked_rows() {
+        let Some((x0, x1)) = dirty.row_extent(y) else {
+            continue;
+        };
+        if let Some(run) = plane.get_mut(y * width + x0..y * width + x1) {
+            run.fill(value);
         }
     }
 }

@@ -1,6 +1,14 @@
 //! The render target: colour (RGBA8), depth (Z16 or Z24 stored in u32) and stencil (S8),
 //! in memory orientation (row 0 = top), like llvmpipe's internal texture that OSMesa copies
-//! to the user's buffer at glFinish.
+//! to the user's buffer at glFinish. Also what is known of the planes' contents without
+//! reading them ([`KnownContents`], kept by [`TrackedTarget`]): after a clear a plane holds
+//! one value except where draws may have written since, so the next clear to that value only
+//! rewrites those parts, and the copy to the user's buffer fills the untouched rows.
+
+use super::clear;
+use super::deferred::{RenderTarget, TargetDraw};
+use super::plan::{PixelRect, RasterPlan};
+use super::{ClearParams, WindowVertex};
 
 /// Colour, depth and stencil planes of one context's drawing buffer.
 #[derive(Clone, Debug, Default)]
@@ -130,5 +138,529 @@ impl Framebuffer {
             });
         }
         out
+    }
+}
+
+/// Columns are tracked in this many chunks per row (one bit each of a u64).
+const CHUNKS_PER_ROW: usize = 64;
+
+/// Per row of a buffer, one bit per chunk of `chunk` columns: the parts of a plane that may
+/// differ from its known value.
+#[derive(Clone, Debug, Default)]
+pub struct DirtyChunks {
+    /// Columns per chunk (the last chunk of a row may be cut short by the width).
+    pub chunk: usize,
+    width: usize,
+    bits: Vec<u64>,
+    /// Every marked row lies in `first..end` (empty when nothing is marked).
+    first: usize,
+    end: usize,
+}
+
+impl DirtyChunks {
+    fn new(width: usize, height: usize) -> DirtyChunks {
+        DirtyChunks {
+            chunk: width.div_ceil(CHUNKS_PER_ROW).max(1),
+            width,
+            bits: vec![0; height],
+            first: height,
+            end: 0,
+        }
+    }
+
+    /// Nothing is marked.
+    pub fn is_empty(&self) -> bool {
+        self.first >= self.end
+    }
+
+    /// The marks of row `y` (bit `i`: columns `i * chunk..(i + 1) * chunk`).
+    #[inline]
+    pub fn row(&self, y: usize) -> u64 {
+        self.bits.get(y).copied().unwrap_or(0)
+    }
+
+    /// The rows that may hold marks.
+    pub fn marked_rows(&self) -> core::ops::Range<usize> {
+        self.first..self.end.max(self.first)
+    }
+
+    /// The columns from the first marked chunk of row `y` to the end of its last one; None
+    /// when the row has no marks.
+    #[inline]
+    pub fn row_extent(&self, y: usize) -> Option<(usize, usize)> {
+        let bits = self.row(y);
+        if bits == 0 {
+            return None;
+        }
+        let first = bits.trailing_zeros() as usize;
+        let last = 63 - bits.leading_zeros() as usize;
+        let x0 = (first * self.chunk).min(self.width);
+        let x1 = ((last + 1) * self.chunk).min(self.width);
+        Some((x0, x1))
+    }
+
+    /// The pixels the row extents ([`DirtyChunks::row_extent`]) cover.
+    pub fn extent_pixels(&self) -> usize {
+        let extent = |y| self.row_extent(y).map_or(0, |(x0, x1)| x1 - x0);
+        self.marked_rows().map(extent).sum()
+    }
+
+    /// Mark the chunks `rect` (inside the buffer, not empty) reaches into.
+    fn mark(&mut self, rect: PixelRect) {
+        let (y0, y1) = (rect.y0 as usize, rect.y1 as usize);
+        let bits = chunk_bits(
+            rect.x0 as usize / self.chunk,
+            (rect.x1 as usize - 1) / self.chunk,
+        );
+        for row in &mut self.bits[y0..y1] {
+            *row |= bits;
+        }
+        self.first = self.first.min(y0);
+        self.end = self.end.max(y1);
+    }
+
+    fn reset(&mut self) {
+        if !self.is_empty() {
+            self.bits[self.first..self.end].fill(0);
+        }
+        self.first = self.bits.len();
+        self.end = 0;
+    }
+}
+
+/// Bits `first..=last` of a u64.
+fn chunk_bits(first: usize, last: usize) -> u64 {
+    let ones = u64::MAX >> (63 - (last - first));
+    ones << first
+}
+
+/// Marked rectangles kept as they come before they are folded into the chunk marks (once,
+/// when a clear or the copy to the user's buffer needs them); beyond this many the whole
+/// plane counts as marked and further primitives are not looked at, so a draw of thousands
+/// of triangles costs a flag test each (it leaves too little unchanged to be worth more).
+const PENDING_RECTS: usize = 64;
+
+/// What one plane holds: `value` everywhere outside the marked parts, or nothing known
+/// (`None`). The marks are the chunk marks plus the pending rectangles.
+#[derive(Clone, Debug, Default)]
+pub struct KnownPlane<T> {
+    pub value: Option<T>,
+    dirty: DirtyChunks,
+    /// Bounds `[x0, y0, x1, y1]` in window pixels, not yet folded into `dirty`.
+    pending: Vec<[f32; 4]>,
+    /// More than [`PENDING_RECTS`] came: the whole plane is marked.
+    everywhere: bool,
+}
+
+impl<T: Copy + PartialEq> KnownPlane<T> {
+    fn new(width: usize, height: usize) -> KnownPlane<T> {
+        KnownPlane {
+            value: None,
+            dirty: DirtyChunks::new(width, height),
+            pending: Vec::with_capacity(PENDING_RECTS),
+            everywhere: false,
+        }
+    }
+
+    /// Marking this plane can still keep some of it known.
+    #[inline]
+    fn marking(&self) -> bool {
+        self.value.is_some() && !self.everywhere
+    }
+
+    /// Mark the pixels inside `bounds` (`[x0, y0, x1, y1]`, window pixels, not NaN).
+    #[inline]
+    fn mark(&mut self, bounds: [f32; 4]) {
+        if !self.marking() {
+            return;
+        }
+        if self.pending.len() < PENDING_RECTS {
+            self.pending.push(bounds);
+        } else {
+            self.everywhere = true;
+            self.pending.clear();
+        }
+    }
+
+    /// Mark the chunks of `rect` (pixels).
+    fn mark_rect(&mut self, rect: PixelRect) {
+        let to_f32 = |v: i32| v as f32;
+        self.mark([
+            to_f32(rect.x0),
+            to_f32(rect.y0),
+            to_f32(rect.x1),
+            to_f32(rect.y1),
+        ]);
+    }
+
+    /// Fold the pending rectangles into the chunk marks.
+    fn settle(&mut self) {
+        let (w, h) = (self.dirty.width as i64, self.dirty.bits.len() as i64);
+        if self.everywhere {
+            self.pending.clear();
+            self.pending.push([
+                f32::NEG_INFINITY,
+                f32::NEG_INFINITY,
+                f32::INFINITY,
+                f32::INFINITY,
+            ]);
+            self.everywhere = false;
+        }
+        for [x0, y0, x1, y1] in self.pending.drain(..) {
+            // `as i64` truncates towards zero and saturates: one pixel more on each side
+            // than floor and ceil, and huge (or infinite) bounds clamp to the buffer.
+            let x0 = (x0 as i64).saturating_sub(1).clamp(0, w);
+            let y0 = (y0 as i64).saturating_sub(1).clamp(0, h);
+            let x1 = (x1 as i64).saturating_add(2).clamp(0, w);
+            let y1 = (y1 as i64).saturating_add(2).clamp(0, h);
+            if x0 < x1 && y0 < y1 {
+                self.dirty.mark(PixelRect {
+                    x0: x0 as i32,
+                    y0: y0 as i32,
+                    x1: x1 as i32,
+                    y1: y1 as i32,
+                });
+            }
+        }
+    }
+
+    /// The marks, once settled ([`TrackedTarget::pixels_and_known`] settles them).
+    pub fn dirty(&self) -> &DirtyChunks {
+        debug_assert!(
+            self.pending.is_empty(),
+            "marks read before they were settled"
+        );
+        &self.dirty
+    }
+
+    fn reset(&mut self) {
+        self.pending.clear();
+        self.everywhere = false;
+        self.dirty.reset();
+    }
+
+    /// A clear stored `value` in `rect`, through all channels (`full_mask`) or not; it
+    /// covers the whole buffer when `whole`.
+    fn cleared(&mut self, value: T, rect: PixelRect, whole: bool, full_mask: bool) {
+        if whole && full_mask {
+            self.value = Some(value);
+            self.reset();
+        } else if !(full_mask && self.value == Some(value)) {
+            self.mark_rect(rect);
+        }
+    }
+
+    /// A clear to `value` of the whole buffer through all channels has only the dirty parts
+    /// left to do, and those are at most half the plane (more, and the clear is cheaper
+    /// done whole in the recorded work, tile by tile before the tile's primitives).
+    fn repeats(&mut self, value: T, whole: bool, full_mask: bool) -> bool {
+        if !(whole && full_mask && self.value == Some(value)) {
+            return false;
+        }
+        self.settle();
+        let plane = self.dirty.width * self.dirty.bits.len();
+        2 * self.dirty.extent_pixels() <= plane
+    }
+}
+
+/// What is known of the colour, depth and stencil planes of a buffer.
+#[derive(Clone, Debug, Default)]
+pub struct KnownContents {
+    pub color: KnownPlane<[u8; 4]>,
+    pub depth: KnownPlane<u32>,
+    pub stencil: KnownPlane<u8>,
+}
+
+impl KnownContents {
+    /// Nothing known of a `width` x `height` buffer.
+    pub fn unknown(width: usize, height: usize) -> KnownContents {
+        KnownContents {
+            color: KnownPlane::new(width, height),
+            depth: KnownPlane::new(width, height),
+            stencil: KnownPlane::new(width, height),
+        }
+    }
+
+    /// The planes of `written` that have a known value and are not yet marked everywhere:
+    /// what a draw writing those must mark.
+    pub fn tracked(&self, written: PlanesWritten) -> PlanesWritten {
+        PlanesWritten {
+            color: written.color && self.color.marking(),
+            depth: written.depth && self.depth.marking(),
+            stencil: written.stencil && self.stencil.marking(),
+        }
+    }
+
+    /// A primitive with these window vertices is about to be drawn into `planes`: mark every
+    /// pixel it may write, the vertices' bounding box grown by `margin` pixels. Non-finite
+    /// positions mark the whole buffer.
+    #[inline]
+    pub fn mark_around(&mut self, vertices: &[WindowVertex], margin: f32, planes: PlanesWritten) {
+        let planes = self.tracked(planes);
+        if !planes.any() {
+            return;
+        }
+        let (mut x0, mut y0) = (f32::INFINITY, f32::INFINITY);
+        let (mut x1, mut y1) = (f32::NEG_INFINITY, f32::NEG_INFINITY);
+        let mut finite = !margin.is_nan();
+        // Plain comparisons (not f32::min, which handles NaN): NaN fails `finite` anyway.
+        for v in vertices {
+            finite &= v.x.is_finite() && v.y.is_finite();
+            x0 = if v.x < x0 { v.x } else { x0 };
+            y0 = if v.y < y0 { v.y } else { y0 };
+            x1 = if v.x > x1 { v.x } else { x1 };
+            y1 = if v.y > y1 { v.y } else { y1 };
+        }
+        let bounds = if finite {
+            [x0 - margin, y0 - margin, x1 + margin, y1 + margin]
+        } else {
+            [
+                f32::NEG_INFINITY,
+                f32::NEG_INFINITY,
+                f32::INFINITY,
+                f32::INFINITY,
+            ]
+        };
+        if planes.color {
+            self.color.mark(bounds);
+        }
+        if planes.depth {
+            self.depth.mark(bounds);
+        }
+        if planes.stencil {
+            self.stencil.mark(bounds);
+        }
+    }
+}
+
+/// The planes a draw may write.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PlanesWritten {
+    pub color: bool,
+    pub depth: bool,
+    pub stencil: bool,
+}
+
+impl PlanesWritten {
+    /// Those of a draw under `plan`: depth only with depth writes on (the plan has them off
+    /// without the depth test), stencil only with the stencil test.
+    pub fn of(plan: &RasterPlan) -> PlanesWritten {
+        PlanesWritten {
+            color: true,
+            depth: plan.depth_write,
+            stencil: plan.fragment.stencil.is_some(),
+        }
+    }
+
+    pub fn any(self) -> bool {
+        self.color || self.depth || self.stencil
+    }
+}
+
+/// A context's drawing buffer: the [`RenderTarget`] and what is known of its contents. Pixels
+/// change only through [`TrackedTarget::clear`] and [`TrackedTarget::draw`], which keep the
+/// knowledge true.
+#[derive(Debug, Default)]
+pub struct TrackedTarget {
+    target: RenderTarget,
+    known: KnownContents,
+}
+
+impl core::ops::Deref for TrackedTarget {
+    type Target = Framebuffer;
+    /// The buffer's layout; its pixels may be behind the recorded work.
+    fn deref(&self) -> &Framebuffer {
+        &self.target
+    }
+}
+
+impl From<Framebuffer> for TrackedTarget {
+    fn from(fb: Framebuffer) -> TrackedTarget {
+        TrackedTarget::new(fb)
+    }
+}
+
+impl TrackedTarget {
+    /// `fb`, whose contents are taken as unknown.
+    pub fn new(fb: Framebuffer) -> TrackedTarget {
+        let known = KnownContents::unknown(fb.width, fb.height);
+        TrackedTarget {
+            target: RenderTarget::new(fb),
+            known,
+        }
+    }
+
+    /// The pixels, with all recorded work done.
+    pub fn pixels(&mut self) -> &Framebuffer {
+        self.target.pixels()
+    }
+
+    /// The pixels with all recorded work done, and what is known of them (marks settled).
+    pub fn pixels_and_known(&mut self) -> (&Framebuffer, &KnownContents) {
+        self.known.color.settle();
+        self.known.depth.settle();
+        self.known.stencil.settle();
+        (self.target.pixels(), &self.known)
+    }
+
+    /// Nothing recorded is waiting.
+    pub fn is_flushed(&self) -> bool {
+        self.target.is_flushed()
+    }
+
+    /// Run all recorded work on the pixels.
+    pub fn flush(&mut self) {
+        self.target.flush();
+    }
+
+    /// Start recording the primitives of one draw under `plan`; each must be marked in the
+    /// returned contents (with [`KnownContents::mark_around`]) as it is recorded.
+    pub fn draw<'a>(&'a mut self, plan: &'a RasterPlan) -> (TargetDraw<'a>, &'a mut KnownContents) {
+        (self.target.draw(plan), &mut self.known)
+    }
+
+    /// glClear. A plane cleared to the value it is known to hold (the usual clear at the
+    /// start of a frame) is only rewritten where draws may have changed it, at once when no
+    /// recorded work is waiting; the rest is recorded among the draws as before.
+    pub fn clear(&mut self, params: &ClearParams) {
+        let (width, height) = (self.target.width, self.target.height);
+        let Some((rect, whole)) = clear::clear_rect(params, width, height) else {
+            return;
+        };
+        let flushed = self.target.is_flushed();
+        let known = &mut self.known;
+        let mut recorded = *params;
+        let mut fill_color = None;
+        let mut fill_depth = None;
+        let mut fill_stencil = None;
+        if let Some((rgba, mask)) = clear::color_value(params) {
+            let full_mask = mask == [true; 4];
+            if flushed && known.color.repeats(rgba, whole, full_mask) {
+                recorded.color = None;
+                fill_color = Some(rgba);
+            } else {
+                known.color.cleared(rgba, rect, whole, full_mask);
+            }
+        }
+        if let Some(value) = clear::depth_value(params, self.target.depth_bits, whole) {
+            if flushed && known.depth.repeats(value, whole, true) {
+                recorded.depth = None;
+                fill_depth = Some(value);
+            } else {
+                known.depth.cleared(value, rect, whole, true);
+            }
+        }
+        if let Some((value, write_mask)) = clear::stencil_value(params, self.target.stencil_bits) {
+            let full_mask = write_mask == u8::MAX;
+            if flushed && known.stencil.repeats(value, whole, full_mask) {
+                recorded.stencil = None;
+                fill_stencil = Some(value);
+            } else {
+                known.stencil.cleared(value, rect, whole, full_mask);
+            }
+        }
+        if fill_color.is_some() || fill_depth.is_some() || fill_stencil.is_some() {
+            // Nothing is recorded, so this runs no work: the fills come in order.
+            let fb = self.target.pixels_mut();
+            if let Some(rgba) = fill_color {
+                known.color.settle();
+                clear::fill_dirty(&mut fb.color, width, known.color.dirty(), rgba);
+                known.color.reset();
+            }
+            if let Some(value) = fill_depth {
+                known.depth.settle();
+                clear::fill_dirty(&mut fb.depth, width, known.depth.dirty(), value);
+                known.depth.reset();
+            }
+            if let Some(value) = fill_stencil {
+                known.stencil.settle();
+                clear::fill_dirty(&mut fb.stencil, width, known.stencil.dirty(), value);
+                known.stencil.reset();
+            }
+        }
+        let depth_bits = self.target.depth_bits;
+        let stencil_bits = self.target.stencil_bits;
+        if clear::color_value(&recorded).is_some()
+            || clear::depth_value(&recorded, depth_bits, whole).is_some()
+            || clear::stencil_value(&recorded, stencil_bits).is_some()
+        {
+            self.target.clear(&recorded);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn vertex(x: f32, y: f32) -> WindowVertex {
+        WindowVertex {
+            x,
+            y,
+            ..WindowVertex::default()
+        }
+    }
+
+    fn known_all(width: usize, height: usize) -> KnownContents {
+        let mut known = KnownContents::unknown(width, height);
+        known.color.value = Some([1, 2, 3, 4]);
+        known.depth.value = Some(7);
+        known
+    }
+
+    const COLOUR_AND_DEPTH: PlanesWritten = PlanesWritten {
+        color: true,
+        depth: true,
+        stencil: false,
+    };
+
+    #[test]
+    fn a_primitive_marks_its_bounds_with_slack_and_nothing_far_away() {
+        // 640 columns: chunks of 10.
+        let mut known = known_all(640, 100);
+        known.mark_around(&[vertex(100.0, 50.0)], 2.0, COLOUR_AND_DEPTH);
+        known.color.settle();
+        let dirty = known.color.dirty();
+        assert_eq!(dirty.chunk, 10);
+        // 100 - 2 - 1 = 97 .. 100 + 2 + 2 = 104 (exclusive): chunks 9 and 10.
+        assert_eq!(dirty.row_extent(50), Some((90, 110)));
+        assert_eq!(dirty.marked_rows(), 47..54);
+        assert_eq!(dirty.row(46), 0);
+        assert_eq!(dirty.row(54), 0);
+        assert!(
+            known.stencil.dirty().is_empty(),
+            "stencil is neither known nor written"
+        );
+    }
+
+    #[test]
+    fn non_finite_positions_or_margins_mark_the_whole_plane() {
+        for (v, margin) in [
+            (vertex(f32::NAN, 3.0), 1.0),
+            (vertex(3.0, f32::INFINITY), 1.0),
+            (vertex(3.0, 3.0), f32::NAN),
+            // Huge but finite: the bounds clamp to the buffer.
+            (vertex(-1.0e30, -1.0e30), 2.0e30),
+        ] {
+            let mut known = known_all(50, 40);
+            known.mark_around(&[v, vertex(10.0, 10.0)], margin, COLOUR_AND_DEPTH);
+            known.depth.settle();
+            let dirty = known.depth.dirty();
+            assert_eq!(dirty.marked_rows(), 0..40, "{v:?} {margin}");
+            assert!((0..40).all(|y| dirty.row_extent(y) == Some((0, 50))));
+        }
+    }
+
+    #[test]
+    fn many_primitives_mark_the_whole_plane() {
+        let mut known = known_all(64, 64);
+        for i in 0..=PENDING_RECTS {
+            known.mark_around(&[vertex(1.0, i as f32 * 0.1)], 1.0, COLOUR_AND_DEPTH);
+        }
+        assert!(
+            known.color.everywhere && known.tracked(COLOUR_AND_DEPTH) == PlanesWritten::default()
+        );
+        known.color.settle();
+        assert_eq!(known.color.dirty().extent_pixels(), 64 * 64);
     }
 }

@@ -4,7 +4,7 @@
 
 use crate::context::{Context, GlError, GlResult};
 use crate::enums::*;
-use crate::raster::{self, ClearParams, DepthFunc};
+use crate::raster::{ClearParams, DepthFunc};
 use crate::state::matrix::{self, MatrixMode};
 use crate::types::{GLbitfield, GLenum};
 use glam::Mat4;
@@ -552,7 +552,7 @@ impl Context {
             depth_write: self.state.depth_mask,
             clip_rect: self.state.clip_rect(fb),
         };
-        raster::clear(&mut self.framebuffer, &params);
+        self.framebuffer.clear(&params);
         self.rendered = true;
         Ok(())
     }

@@ -602,3 +602,85 @@ fn copy_to_user(context: &mut OsMesaContext) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::gl::{glClear, glClearColor, glFinish};
+    use crate::ffi::vertex::glVertex2f;
+
+    /// The user's buffer after a frame with a clear (filled rows) and one point (copied rows),
+    /// for every format, both row orders and a padded row length: each pixel is the
+    /// framebuffer's in the format's byte order, and the padding is left alone.
+    #[test]
+    fn the_copy_to_the_user_buffer_fills_and_copies_every_format() {
+        let (w, h) = (10usize, 24usize);
+        for format in [OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB] {
+            for y_up in [true, false] {
+                for row_length in [0, 13] {
+                    let bytes = if format == OSMESA_RGB { 3 } else { 4 };
+                    let stride = if row_length > 0 { row_length } else { w } * bytes;
+                    let mut buffer = vec![0xa5u8; stride * h];
+                    let ctx = OSMesaCreateContextExt(format, 16, 0, 0, core::ptr::null_mut());
+                    // SAFETY: a live context and a buffer of `h` rows of `stride` bytes.
+                    let bound = unsafe {
+                        OSMesaMakeCurrent(
+                            ctx,
+                            buffer.as_mut_ptr().cast(),
+                            GL_UNSIGNED_BYTE,
+                            w as GLsizei,
+                            h as GLsizei,
+                        )
+                    };
+                    assert_eq!(bound, GL_TRUE);
+                    OSMesaPixelStore(OSMESA_ROW_LENGTH, row_length as GLint);
+                    OSMesaPixelStore(OSMESA_Y_UP, GLint::from(y_up));
+                    // Twice: the second clear repeats the known colour.
+                    for _ in 0..2 {
+                        glClearColor(0.2, 0.4, 0.6, 0.8);
+                        glClear(GL_COLOR_BUFFER_BIT);
+                        crate::ffi::gl::glBegin(GL_POINTS);
+                        crate::ffi::vertex::glColor3f(1.0, 0.5, 0.0);
+                        glVertex2f(0.1, 0.1);
+                        crate::ffi::gl::glEnd();
+                        glFinish();
+                    }
+                    // SAFETY: `ctx` is live and current on this thread.
+                    let context = unsafe { &mut *ctx };
+                    let (fb, known) = context.gl.framebuffer.pixels_and_known();
+                    let lit = fb.color.iter().filter(|&&p| p != fb.color[0]).count();
+                    assert!(lit > 0, "the point is drawn");
+                    let marked = (0..h).filter(|&y| known.color.dirty().row(y) != 0).count();
+                    assert!(marked > 0 && marked < h, "rows both filled and copied");
+                    for mem_row in 0..h {
+                        let user_row = if y_up { h - 1 - mem_row } else { mem_row };
+                        let row = &buffer[user_row * stride..(user_row + 1) * stride];
+                        for x in 0..w {
+                            let [r, g, b, a] = fb.color[mem_row * w + x];
+                            let want: &[u8] = match format {
+                                OSMESA_RGBA => &[r, g, b, a],
+                                OSMESA_BGRA => &[b, g, r, a],
+                                OSMESA_ARGB => &[a, r, g, b],
+                                _ => &[r, g, b],
+                            };
+                            let got = &row[x * bytes..(x + 1) * bytes];
+                            assert_eq!(got, want, "format {format} y_up {y_up} ({x}, {mem_row})");
+                        }
+                        assert!(row[w * bytes..].iter().all(|&b| b == 0xa5), "padding");
+                    }
+                    // SAFETY: unbinding, then destroying the context made above.
+                    unsafe {
+                        OSMesaMakeCurrent(
+                            core::ptr::null_mut(),
+                            core::ptr::null_mut(),
+                            GL_UNSIGNED_BYTE,
+                            0,
+                            0,
+                        );
+                        OSMesaDestroyContext(ctx);
+                    }
+                }
+            }
+        }
+    }
+}

@@ -126,15 +126,16 @@ pub fn stencil_value(params: &ClearParams, stencil_bits: u32) -> Option<(u8, u8)
 
 /// Store `value` in the chunks of `plane` (rows of `width` pixels) that `dirty` marks: what a
 /// clear to the value every other pixel already holds has left to do. Each row is filled in
-/// one piece from its first marked chunk to its last (the chunks between hold the value
-/// already, so rewriting them is harmless and cheaper than a fill per run).
+/// one piece from its first marked chunk to the end of its last (the chunks between hold the
+/// value already: rewriting them is harmless, and one vectorised fill costs fewer
+/// instructions than a fill per run of chunks).
 pub fn fill_dirty<T: Copy>(plane: &mut [T], width: usize, dirty: &DirtyChunks, value: T) {
     for y in dirty.marked_rows() {
         let Some((x0, x1)) = dirty.row_extent(y) else {
             continue;
         };
-        if let Some(run) = plane.get_mut(y * width + x0..y * width + x1) {
-            run.fill(value);
+        if let Some(pixels) = plane.get_mut(y * width + x0..y * width + x1) {
+            pixels.fill(value);
         }
     }
 }

@@ -155,6 +155,9 @@ pub struct DirtyChunks {
     /// Every marked row lies in `first..end` (empty when nothing is marked).
     first: usize,
     end: usize,
+    /// Every chunk counts as marked, whatever `bits` holds (marking everything without a
+    /// pass over the rows).
+    all: bool,
 }
 
 impl DirtyChunks {
@@ -165,23 +168,36 @@ impl DirtyChunks {
             bits: vec![0; height],
             first: height,
             end: 0,
+            all: false,
         }
     }
 
     /// Nothing is marked.
     pub fn is_empty(&self) -> bool {
-        self.first >= self.end
+        !self.all && self.first >= self.end
     }
 
     /// The marks of row `y` (bit `i`: columns `i * chunk..(i + 1) * chunk`).
     #[inline]
     pub fn row(&self, y: usize) -> u64 {
-        self.bits.get(y).copied().unwrap_or(0)
+        match self.bits.get(y) {
+            Some(_) if self.all && self.width > 0 => chunk_bits(0, (self.width - 1) / self.chunk),
+            Some(&bits) => bits,
+            None => 0,
+        }
     }
 
     /// The rows that may hold marks.
     pub fn marked_rows(&self) -> core::ops::Range<usize> {
+        if self.all {
+            return 0..self.bits.len();
+        }
         self.first..self.end.max(self.first)
+    }
+
+    /// Mark every chunk.
+    fn mark_all(&mut self) {
+        self.all = true;
     }
 
     /// The columns from the first marked chunk of row `y` to the end of its last one; None
@@ -199,14 +215,20 @@ impl DirtyChunks {
         Some((x0, x1))
     }
 
-    /// The pixels the row extents ([`DirtyChunks::row_extent`]) cover.
+    /// The pixels [`super::clear::fill_dirty`] rewrites: those of the row extents.
     pub fn extent_pixels(&self) -> usize {
+        if self.all {
+            return self.width * self.bits.len();
+        }
         let extent = |y| self.row_extent(y).map_or(0, |(x0, x1)| x1 - x0);
         self.marked_rows().map(extent).sum()
     }
 
     /// Mark the chunks `rect` (inside the buffer, not empty) reaches into.
     fn mark(&mut self, rect: PixelRect) {
+        if self.all {
+            return;
+        }
         let (y0, y1) = (rect.y0 as usize, rect.y1 as usize);
         let bits = chunk_bits(
             rect.x0 as usize / self.chunk,
@@ -220,11 +242,12 @@ impl DirtyChunks {
     }
 
     fn reset(&mut self) {
-        if !self.is_empty() {
+        if self.first < self.end {
             self.bits[self.first..self.end].fill(0);
         }
         self.first = self.bits.len();
         self.end = 0;
+        self.all = false;
     }
 }
 
@@ -297,31 +320,47 @@ impl<T: Copy + PartialEq> KnownPlane<T> {
     fn settle(&mut self) {
         let (w, h) = (self.dirty.width as i64, self.dirty.bits.len() as i64);
         if self.everywhere {
-            self.pending.clear();
-            self.pending.push([
-                f32::NEG_INFINITY,
-                f32::NEG_INFINITY,
-                f32::INFINITY,
-                f32::INFINITY,
-            ]);
             self.everywhere = false;
+            self.pending.clear();
+            self.dirty.mark_all();
+            return;
         }
-        for [x0, y0, x1, y1] in self.pending.drain(..) {
-            // `as i64` truncates towards zero and saturates: one pixel more on each side
-            // than floor and ceil, and huge (or infinite) bounds clamp to the buffer.
-            let x0 = (x0 as i64).saturating_sub(1).clamp(0, w);
-            let y0 = (y0 as i64).saturating_sub(1).clamp(0, h);
-            let x1 = (x1 as i64).saturating_add(2).clamp(0, w);
-            let y1 = (y1 as i64).saturating_add(2).clamp(0, h);
-            if x0 < x1 && y0 < y1 {
-                self.dirty.mark(PixelRect {
-                    x0: x0 as i32,
-                    y0: y0 as i32,
-                    x1: x1 as i32,
-                    y1: y1 as i32,
-                });
+        // Rectangles adding up to more than the plane mark it whole: one pass over the rows
+        // instead of one per rectangle, for a plane that will be rewritten whole anyway.
+        if self.pending_area() > w * h {
+            self.dirty.mark_all();
+        } else {
+            for &bounds in &self.pending {
+                if let Some(rect) = self.pixels_of(bounds) {
+                    self.dirty.mark(rect);
+                }
             }
         }
+        self.pending.clear();
+    }
+
+    /// The pixels of pending `bounds` in the buffer, with the slack of a pixel on each side;
+    /// None when none. `as i64` truncates towards zero and saturates: one pixel more on
+    /// each side than floor and ceil, and huge (or infinite) bounds clamp to the buffer.
+    fn pixels_of(&self, [x0, y0, x1, y1]: [f32; 4]) -> Option<PixelRect> {
+        let (w, h) = (self.dirty.width as i64, self.dirty.bits.len() as i64);
+        let x0 = (x0 as i64).saturating_sub(1).clamp(0, w);
+        let y0 = (y0 as i64).saturating_sub(1).clamp(0, h);
+        let x1 = (x1 as i64).saturating_add(2).clamp(0, w);
+        let y1 = (y1 as i64).saturating_add(2).clamp(0, h);
+        (x0 < x1 && y0 < y1).then_some(PixelRect {
+            x0: x0 as i32,
+            y0: y0 as i32,
+            x1: x1 as i32,
+            y1: y1 as i32,
+        })
+    }
+
+    /// The pixels of the pending rectangles, overlaps counted again.
+    fn pending_area(&self) -> i64 {
+        let area = |r: PixelRect| i64::from(r.x1 - r.x0) * i64::from(r.y1 - r.y0);
+        let rects = self.pending.iter().filter_map(|&b| self.pixels_of(b));
+        rects.map(area).sum()
     }
 
     /// The marks, once settled ([`TrackedTarget::pixels_and_known`] settles them).
@@ -357,8 +396,12 @@ impl<T: Copy + PartialEq> KnownPlane<T> {
         if !(whole && full_mask && self.value == Some(value)) {
             return false;
         }
-        self.settle();
         let plane = self.dirty.width * self.dirty.bits.len();
+        // Before settling (which costs a pass over each rectangle's rows), the cheap tests.
+        if self.everywhere || 2 * self.pending_area() > plane as i64 {
+            return false;
+        }
+        self.settle();
         2 * self.dirty.extent_pixels() <= plane
     }
 }

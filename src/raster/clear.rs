@@ -39,16 +39,23 @@ pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRe
     };
     let pixels = fb.pixels();
     let (width, y0) = (fb.width, fb.y0);
-    let span = |y: usize| {
-        let row = (y - y0) * width;
-        row + rect.x0 as usize..row + rect.x1 as usize
+    // The plane index ranges of `rect`: one range when it spans whole rows (the usual clear
+    // without a scissor: one fill at memory bandwidth), else one per row.
+    let rows = (rect.y0 as usize - y0)..(rect.y1 as usize - y0);
+    let (x0, x1) = (rect.x0 as usize, rect.x1 as usize);
+    let spans = || {
+        let (step, rows) = if x0 == 0 && x1 == width {
+            (rows.len(), rows.start..rows.start + 1)
+        } else {
+            (1, rows.clone())
+        };
+        rows.map(move |row| row * width + x0..(row + step - 1) * width + x1)
     };
 
     if let Some((rgba, mask)) = color_value(params)
         && fb.color.len() >= pixels
     {
-        for y in rect.y0 as usize..rect.y1 as usize {
-            let range = span(y);
+        for range in spans() {
             if mask.iter().all(|&m| m) {
                 fb.color[range].fill(rgba);
             } else {
@@ -66,17 +73,21 @@ pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRe
     if let Some(value) = depth_value(params, fb.depth_bits, whole_buffer)
         && fb.depth.len() >= pixels
     {
-        for y in rect.y0 as usize..rect.y1 as usize {
-            fb.depth[span(y)].fill(value);
+        for range in spans() {
+            fb.depth[range].fill(value);
         }
     }
 
     if let Some((value, write_mask)) = stencil_value(params, fb.stencil_bits)
         && fb.stencil.len() >= pixels
     {
-        for y in rect.y0 as usize..rect.y1 as usize {
-            for s in &mut fb.stencil[span(y)] {
-                *s = (*s & !write_mask) | (value & write_mask);
+        for range in spans() {
+            if write_mask == u8::MAX {
+                fb.stencil[range].fill(value);
+            } else {
+                for s in &mut fb.stencil[range] {
+                    *s = (*s & !write_mask) | (value & write_mask);
+                }
             }
         }
     }

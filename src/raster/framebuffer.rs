@@ -143,16 +143,21 @@ impl Framebuffer {
 
 /// Columns are tracked in this many chunks per row (one bit each of a u64).
 const CHUNKS_PER_ROW: usize = 64;
+/// Rows are tracked in bands of this many: marking a primitive costs a word per band it
+/// spans, and fills and copies work on whole rows anyway.
+const BAND_ROWS: usize = 4;
 
-/// Per row of a buffer, one bit per chunk of `chunk` columns: the parts of a plane that may
-/// differ from its known value.
+/// Per band of [`BAND_ROWS`] rows of a buffer, one bit per chunk of `chunk` columns: the
+/// parts of a plane that may differ from its known value.
 #[derive(Clone, Debug, Default)]
 pub struct DirtyChunks {
     /// Columns per chunk (the last chunk of a row may be cut short by the width).
     pub chunk: usize,
     width: usize,
+    height: usize,
+    /// Per band, top first.
     bits: Vec<u64>,
-    /// Every marked row lies in `first..end` (empty when nothing is marked).
+    /// Every marked band lies in `first..end` (empty when nothing is marked).
     first: usize,
     end: usize,
     /// Every chunk counts as marked, whatever `bits` holds (marking everything without a
@@ -165,8 +170,9 @@ impl DirtyChunks {
         DirtyChunks {
             chunk: width.div_ceil(CHUNKS_PER_ROW).max(1),
             width,
-            bits: vec![0; height],
-            first: height,
+            height,
+            bits: vec![0; height.div_ceil(BAND_ROWS)],
+            first: height.div_ceil(BAND_ROWS),
             end: 0,
             all: false,
         }
@@ -180,7 +186,10 @@ impl DirtyChunks {
     /// The marks of row `y` (bit `i`: columns `i * chunk..(i + 1) * chunk`).
     #[inline]
     pub fn row(&self, y: usize) -> u64 {
-        match self.bits.get(y) {
+        if y >= self.height {
+            return 0;
+        }
+        match self.bits.get(y / BAND_ROWS) {
             Some(_) if self.all && self.width > 0 => chunk_bits(0, (self.width - 1) / self.chunk),
             Some(&bits) => bits,
             None => 0,
@@ -190,9 +199,10 @@ impl DirtyChunks {
     /// The rows that may hold marks.
     pub fn marked_rows(&self) -> core::ops::Range<usize> {
         if self.all {
-            return 0..self.bits.len();
+            return 0..self.height;
         }
-        self.first..self.end.max(self.first)
+        let end = (self.end * BAND_ROWS).min(self.height);
+        (self.first * BAND_ROWS).min(end)..end
     }
 
     /// Mark every chunk.
@@ -218,10 +228,15 @@ impl DirtyChunks {
     /// The pixels [`super::clear::fill_dirty`] rewrites: those of the row extents.
     pub fn extent_pixels(&self) -> usize {
         if self.all {
-            return self.width * self.bits.len();
+            return self.width * self.height;
         }
-        let extent = |y| self.row_extent(y).map_or(0, |(x0, x1)| x1 - x0);
-        self.marked_rows().map(extent).sum()
+        // A band at a time: its rows share their marks.
+        let band = |b: usize| {
+            let y = b * BAND_ROWS;
+            let rows = BAND_ROWS.min(self.height - y);
+            self.row_extent(y).map_or(0, |(x0, x1)| (x1 - x0) * rows)
+        };
+        (self.first..self.end.max(self.first)).map(band).sum()
     }
 
     /// Mark the chunks `rect` (inside the buffer, not empty) reaches into.
@@ -229,16 +244,19 @@ impl DirtyChunks {
         if self.all {
             return;
         }
-        let (y0, y1) = (rect.y0 as usize, rect.y1 as usize);
+        let (b0, b1) = (
+            rect.y0 as usize / BAND_ROWS,
+            (rect.y1 as usize - 1) / BAND_ROWS + 1,
+        );
         let bits = chunk_bits(
             rect.x0 as usize / self.chunk,
             (rect.x1 as usize - 1) / self.chunk,
         );
-        for row in &mut self.bits[y0..y1] {
-            *row |= bits;
+        for band in &mut self.bits[b0..b1] {
+            *band |= bits;
         }
-        self.first = self.first.min(y0);
-        self.end = self.end.max(y1);
+        self.first = self.first.min(b0);
+        self.end = self.end.max(b1);
     }
 
     fn reset(&mut self) {
@@ -318,7 +336,7 @@ impl<T: Copy + PartialEq> KnownPlane<T> {
 
     /// Fold the pending rectangles into the chunk marks.
     fn settle(&mut self) {
-        let (w, h) = (self.dirty.width as i64, self.dirty.bits.len() as i64);
+        let (w, h) = (self.dirty.width as i64, self.dirty.height as i64);
         if self.everywhere {
             self.everywhere = false;
             self.pending.clear();
@@ -343,7 +361,7 @@ impl<T: Copy + PartialEq> KnownPlane<T> {
     /// None when none. `as i64` truncates towards zero and saturates: one pixel more on
     /// each side than floor and ceil, and huge (or infinite) bounds clamp to the buffer.
     fn pixels_of(&self, [x0, y0, x1, y1]: [f32; 4]) -> Option<PixelRect> {
-        let (w, h) = (self.dirty.width as i64, self.dirty.bits.len() as i64);
+        let (w, h) = (self.dirty.width as i64, self.dirty.height as i64);
         let x0 = (x0 as i64).saturating_sub(1).clamp(0, w);
         let y0 = (y0 as i64).saturating_sub(1).clamp(0, h);
         let x1 = (x1 as i64).saturating_add(2).clamp(0, w);
@@ -396,7 +414,7 @@ impl<T: Copy + PartialEq> KnownPlane<T> {
         if !(whole && full_mask && self.value == Some(value)) {
             return false;
         }
-        let plane = self.dirty.width * self.dirty.bits.len();
+        let plane = self.dirty.width * self.dirty.height;
         // Before settling (which costs a pass over each rectangle's rows), the cheap tests.
         if self.everywhere || 2 * self.pending_area() > plane as i64 {
             return false;
@@ -667,9 +685,11 @@ mod tests {
         assert_eq!(dirty.chunk, 10);
         // 100 - 2 - 1 = 97 .. 100 + 2 + 2 = 104 (exclusive): chunks 9 and 10.
         assert_eq!(dirty.row_extent(50), Some((90, 110)));
-        assert_eq!(dirty.marked_rows(), 47..54);
-        assert_eq!(dirty.row(46), 0);
-        assert_eq!(dirty.row(54), 0);
+        // Rows 47..54, in bands of 4: 44..56.
+        assert_eq!(dirty.marked_rows(), 44..56);
+        assert_eq!(dirty.row(43), 0);
+        assert_eq!(dirty.row(56), 0);
+        assert_eq!(dirty.extent_pixels(), 20 * 12);
         assert!(
             known.stencil.dirty().is_empty(),
             "stencil is neither known nor written"

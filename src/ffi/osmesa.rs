@@ -543,26 +543,28 @@ fn user_pixel(format: GLenum, [r, g, b, a]: [u8; 4]) -> [u8; 4] {
     }
 }
 
-/// `row.fill(pixel)`, with 32-byte stores where AVX2 is there (the baseline build stores 16
-/// bytes at a time, and a fill of the user's buffer is bound by the store rate).
-fn fill_pixels(row: &mut [[u8; 4]], pixel: [u8; 4]) {
+/// `dest.fill(value)`, with 32-byte stores where AVX2 is there: the baseline build stores 16
+/// bytes at a time, and fills of whole planes or rows are bound by the store rate. Used for
+/// the user's buffer here and for glClear (src/raster/clear.rs; this crate keeps `unsafe`,
+/// which calling an AVX2 function needs, under src/ffi).
+pub(crate) fn fill<T: Copy>(dest: &mut [T], value: T) {
     #[cfg(target_arch = "x86_64")]
     if crate::simd::avx2() {
         // SAFETY: AVX2 is present (checked just above).
-        unsafe { fill_pixels_avx2(row, pixel) };
+        unsafe { fill_avx2(dest, value) };
         return;
     }
-    row.fill(pixel);
+    dest.fill(value);
 }
 
-/// [`fill_pixels`] compiled for AVX2.
+/// [`fill`] compiled for AVX2.
 ///
 /// # Safety
 /// The CPU must support AVX2.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn fill_pixels_avx2(row: &mut [[u8; 4]], pixel: [u8; 4]) {
-    row.fill(pixel);
+unsafe fn fill_avx2<T: Copy>(dest: &mut [T], value: T) {
+    dest.fill(value);
 }
 
 fn copy_to_user(context: &mut OsMesaContext) {
@@ -596,7 +598,7 @@ fn copy_to_user(context: &mut OsMesaContext) {
                 // SAFETY: as above; [u8; 4] has alignment 1, so any address is aligned.
                 let dest =
                     unsafe { core::slice::from_raw_parts_mut(dest_row.cast::<[u8; 4]>(), width) };
-                fill_pixels(dest, pixel);
+                fill(dest, pixel);
             } else {
                 // SAFETY: as above.
                 let dest = unsafe { core::slice::from_raw_parts_mut(dest_row, width * 3) };

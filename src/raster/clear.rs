@@ -9,6 +9,7 @@ use super::convert::{clear_depth_direct, clear_depth_quad, unorm8x4};
 use super::coverage::intersect;
 use super::framebuffer::{DirtyChunks, Framebuffer, FramebufferRows};
 use super::plan::PixelRect;
+use crate::ffi::osmesa::fill;
 
 /// Clear the requested planes of `fb` inside `params.clip_rect`.
 pub fn clear(fb: &mut Framebuffer, params: &ClearParams) {
@@ -57,7 +58,7 @@ pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRe
     {
         for range in spans() {
             if mask.iter().all(|&m| m) {
-                fb.color[range].fill(rgba);
+                fill(&mut fb.color[range], rgba);
             } else {
                 for dst in &mut fb.color[range] {
                     for ch in 0..4 {
@@ -74,7 +75,7 @@ pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRe
         && fb.depth.len() >= pixels
     {
         for range in spans() {
-            fb.depth[range].fill(value);
+            fill(&mut fb.depth[range], value);
         }
     }
 
@@ -146,7 +147,7 @@ pub fn fill_dirty<T: Copy>(plane: &mut [T], width: usize, dirty: &DirtyChunks, v
             continue;
         };
         if let Some(pixels) = plane.get_mut(y * width + x0..y * width + x1) {
-            pixels.fill(value);
+            fill(pixels, value);
         }
     }
 }

@@ -56,16 +56,15 @@ pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRe
     if let Some((rgba, mask)) = color_value(params)
         && fb.color.len() >= pixels
     {
+        // The channels written, as a byte mask over the pixel's four bytes.
+        let written = u32::from_ne_bytes(mask.map(|m| if m { 0xff } else { 0 }));
+        let value = u32::from_ne_bytes(rgba) & written;
         for range in spans() {
-            if mask.iter().all(|&m| m) {
+            if written == u32::MAX {
                 fill(&mut fb.color[range], rgba);
             } else {
                 for dst in &mut fb.color[range] {
-                    for ch in 0..4 {
-                        if mask[ch] {
-                            dst[ch] = rgba[ch];
-                        }
-                    }
+                    *dst = ((u32::from_ne_bytes(*dst) & !written) | value).to_ne_bytes();
                 }
             }
         }

@@ -533,8 +533,42 @@ pub fn flush_current() {
     }
 }
 
+/// The user's pixel of framebuffer pixel `rgba` in `format`, as 4 bytes (RGB uses the
+/// first 3).
+fn user_pixel(format: GLenum, [r, g, b, a]: [u8; 4]) -> [u8; 4] {
+    match format {
+        OSMESA_BGRA => [b, g, r, a],
+        OSMESA_ARGB => [a, r, g, b],
+        _ => [r, g, b, a],
+    }
+}
+
+/// `dest.fill(value)`, with 32-byte stores where AVX2 is there: the baseline build stores 16
+/// bytes at a time, and fills of whole planes or rows are bound by the store rate. Used for
+/// the user's buffer here and for glClear (src/raster/clear.rs; this crate keeps `unsafe`,
+/// which calling an AVX2 function needs, under src/ffi).
+pub(crate) fn fill<T: Copy>(dest: &mut [T], value: T) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::simd::avx2() {
+        // SAFETY: AVX2 is present (checked just above).
+        unsafe { fill_avx2(dest, value) };
+        return;
+    }
+    dest.fill(value);
+}
+
+/// [`fill`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn fill_avx2<T: Copy>(dest: &mut [T], value: T) {
+    dest.fill(value);
+}
+
 fn copy_to_user(context: &mut OsMesaContext) {
-    let fb = context.gl.framebuffer.pixels();
+    let (fb, known) = context.gl.framebuffer.pixels_and_known();
     let (width, height) = (fb.width, fb.height);
     let pixel_bytes = if context.format == OSMESA_RGB { 3 } else { 4 };
     let row_pixels = if context.row_length > 0 {
@@ -543,35 +577,132 @@ fn copy_to_user(context: &mut OsMesaContext) {
         width
     };
     let stride = row_pixels * pixel_bytes;
+    // Rows no draw has marked since the last clear hold the clear colour: they are filled
+    // with it rather than copied (a store stream instead of a load and a store).
+    let uniform = known
+        .color
+        .value
+        .map(|rgba| user_pixel(context.format, rgba));
     for mem_row in 0..height {
         let user_row = if context.y_up {
             height - 1 - mem_row
         } else {
             mem_row
         };
-        let source = &fb.color[mem_row * width..(mem_row + 1) * width];
         // SAFETY: MakeCurrent's contract: the buffer holds `height` rows of `stride` bytes.
-        let dest = unsafe {
-            core::slice::from_raw_parts_mut(
-                context.buffer.add(user_row * stride),
-                width * pixel_bytes,
-            )
-        };
+        let dest_row = unsafe { context.buffer.add(user_row * stride) };
+        if let Some(pixel) = uniform
+            && known.color.dirty().row(mem_row) == 0
+        {
+            if pixel_bytes == 4 {
+                // SAFETY: as above; [u8; 4] has alignment 1, so any address is aligned.
+                let dest =
+                    unsafe { core::slice::from_raw_parts_mut(dest_row.cast::<[u8; 4]>(), width) };
+                fill(dest, pixel);
+            } else {
+                // SAFETY: as above.
+                let dest = unsafe { core::slice::from_raw_parts_mut(dest_row, width * 3) };
+                for d in dest.chunks_exact_mut(3) {
+                    d.copy_from_slice(&pixel[..3]);
+                }
+            }
+            continue;
+        }
+        let source = &fb.color[mem_row * width..(mem_row + 1) * width];
+        // SAFETY: as above.
+        let dest = unsafe { core::slice::from_raw_parts_mut(dest_row, width * pixel_bytes) };
         match context.format {
             OSMESA_RGBA => dest.copy_from_slice(source.as_flattened()),
-            OSMESA_BGRA => {
-                for (d, &[r, g, b, a]) in dest.chunks_exact_mut(4).zip(source) {
-                    d.copy_from_slice(&[b, g, r, a]);
-                }
-            }
-            OSMESA_ARGB => {
-                for (d, &[r, g, b, a]) in dest.chunks_exact_mut(4).zip(source) {
-                    d.copy_from_slice(&[a, r, g, b]);
-                }
-            }
-            _ => {
+            OSMESA_RGB => {
                 for (d, &[r, g, b, _]) in dest.chunks_exact_mut(3).zip(source) {
                     d.copy_from_slice(&[r, g, b]);
+                }
+            }
+            format => {
+                for (d, &rgba) in dest.chunks_exact_mut(4).zip(source) {
+                    d.copy_from_slice(&user_pixel(format, rgba));
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ffi::gl::{glClear, glClearColor, glFinish};
+    use crate::ffi::vertex::glVertex2f;
+
+    /// The user's buffer after a frame with a clear (filled rows) and one point (copied rows),
+    /// for every format, both row orders and a padded row length: each pixel is the
+    /// framebuffer's in the format's byte order, and the padding is left alone.
+    #[test]
+    fn the_copy_to_the_user_buffer_fills_and_copies_every_format() {
+        let (w, h) = (10usize, 24usize);
+        for format in [OSMESA_RGBA, OSMESA_BGRA, OSMESA_ARGB, OSMESA_RGB] {
+            for y_up in [true, false] {
+                for row_length in [0, 13] {
+                    let bytes = if format == OSMESA_RGB { 3 } else { 4 };
+                    let stride = if row_length > 0 { row_length } else { w } * bytes;
+                    let mut buffer = vec![0xa5u8; stride * h];
+                    let ctx = OSMesaCreateContextExt(format, 16, 0, 0, core::ptr::null_mut());
+                    // SAFETY: a live context and a buffer of `h` rows of `stride` bytes.
+                    let bound = unsafe {
+                        OSMesaMakeCurrent(
+                            ctx,
+                            buffer.as_mut_ptr().cast(),
+                            GL_UNSIGNED_BYTE,
+                            w as GLsizei,
+                            h as GLsizei,
+                        )
+                    };
+                    assert_eq!(bound, GL_TRUE);
+                    OSMesaPixelStore(OSMESA_ROW_LENGTH, row_length as GLint);
+                    OSMesaPixelStore(OSMESA_Y_UP, GLint::from(y_up));
+                    // Twice: the second clear repeats the known colour.
+                    for _ in 0..2 {
+                        glClearColor(0.2, 0.4, 0.6, 0.8);
+                        glClear(GL_COLOR_BUFFER_BIT);
+                        crate::ffi::gl::glBegin(GL_POINTS);
+                        crate::ffi::vertex::glColor3f(1.0, 0.5, 0.0);
+                        glVertex2f(0.1, 0.1);
+                        crate::ffi::gl::glEnd();
+                        glFinish();
+                    }
+                    // SAFETY: `ctx` is live and current on this thread.
+                    let context = unsafe { &mut *ctx };
+                    let (fb, known) = context.gl.framebuffer.pixels_and_known();
+                    let lit = fb.color.iter().filter(|&&p| p != fb.color[0]).count();
+                    assert!(lit > 0, "the point is drawn");
+                    let marked = (0..h).filter(|&y| known.color.dirty().row(y) != 0).count();
+                    assert!(marked > 0 && marked < h, "rows both filled and copied");
+                    for mem_row in 0..h {
+                        let user_row = if y_up { h - 1 - mem_row } else { mem_row };
+                        let row = &buffer[user_row * stride..(user_row + 1) * stride];
+                        for x in 0..w {
+                            let [r, g, b, a] = fb.color[mem_row * w + x];
+                            let want: &[u8] = match format {
+                                OSMESA_RGBA => &[r, g, b, a],
+                                OSMESA_BGRA => &[b, g, r, a],
+                                OSMESA_ARGB => &[a, r, g, b],
+                                _ => &[r, g, b],
+                            };
+                            let got = &row[x * bytes..(x + 1) * bytes];
+                            assert_eq!(got, want, "format {format} y_up {y_up} ({x}, {mem_row})");
+                        }
+                        assert!(row[w * bytes..].iter().all(|&b| b == 0xa5), "padding");
+                    }
+                    // SAFETY: unbinding, then destroying the context made above.
+                    unsafe {
+                        OSMesaMakeCurrent(
+                            core::ptr::null_mut(),
+                            core::ptr::null_mut(),
+                            GL_UNSIGNED_BYTE,
+                            0,
+                            0,
+                        );
+                        OSMesaDestroyContext(ctx);
+                    }
                 }
             }
         }

@@ -95,7 +95,11 @@ pub(super) fn span_body<
             }
         }
         let rgba = if SMOOTH {
-            let oow = 1.0 / s.inv_w.at::<FUSED>(xf, yf);
+            let oow = if s.unit_w() {
+                1.0
+            } else {
+                1.0 / s.inv_w.at::<FUSED>(xf, yf)
+            };
             let mut c = [0.0f32; 4];
             for (ch, plane) in s.color.iter().enumerate() {
                 c[ch] = plane.at::<FUSED>(xf, yf) * oow;
@@ -152,7 +156,11 @@ fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FU
             continue;
         }
         let rgba = if SMOOTH || FOG {
-            let oow = 1.0 / s.inv_w.at::<FUSED>(xf, yf);
+            let oow = if s.unit_w() {
+                1.0
+            } else {
+                1.0 / s.inv_w.at::<FUSED>(xf, yf)
+            };
             let mut c = s.flat_color;
             if SMOOTH {
                 for (ch, plane) in s.color.iter().enumerate() {
@@ -272,7 +280,11 @@ fn colours_body<const SMOOTH: bool, const SPEC: bool, const FOG: u8, const FUSED
     for (i, rgba) in out.iter_mut().enumerate().take(n) {
         let xf = (x0 + i as i32) as f32;
         *rgba = if SMOOTH || FOG != 0 {
-            let oow = 1.0 / s.inv_w.at::<FUSED>(xf, yf);
+            let oow = if s.unit_w() {
+                1.0
+            } else {
+                1.0 / s.inv_w.at::<FUSED>(xf, yf)
+            };
             let mut c = s.flat_color;
             if SMOOTH {
                 for (ch, plane) in s.color.iter().enumerate() {
@@ -1336,7 +1348,11 @@ mod tests {
                     vert.x = rng.unit() * 130.0 - 15.0;
                     vert.y = rng.unit() * 95.0 - 12.0;
                     vert.z = rng.unit() * 1.2 - 0.1;
-                    vert.inv_w = if rng.chance(97) {
+                    // k == 1: w = 1 throughout (orthographic), where the loops leave out
+                    // the divide.
+                    vert.inv_w = if k == 1 {
+                        1.0
+                    } else if rng.chance(97) {
                         0.0
                     } else {
                         0.1 + rng.unit() * 2.0
@@ -1420,7 +1436,12 @@ mod tests {
         for round in 0..3000 {
             let mut s = Shading {
                 z: plane(&mut rng, 1.0),
-                inv_w: plane(&mut rng, 1.0),
+                // Every fifth round 1/w is exactly 1 (the loops leave out the divide).
+                inv_w: if round % 5 == 0 {
+                    Plane::constant(1.0)
+                } else {
+                    plane(&mut rng, 1.0)
+                },
                 color: [Plane::default(); 4],
                 specular: [Plane::default(); 3],
                 smooth: round % 3 != 0,

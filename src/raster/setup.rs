@@ -60,6 +60,15 @@ pub struct Shading {
     pub z_offset: f32,
 }
 
+impl Shading {
+    /// 1/w is exactly 1 everywhere (orthographic drawing with w = 1): dividing by it gives
+    /// the value itself, so the span loops leave the divide out.
+    #[inline(always)]
+    pub fn unit_w(&self) -> bool {
+        self.inv_w.a0 == 1.0 && self.inv_w.dadx == 0.0 && self.inv_w.dady == 0.0
+    }
+}
+
 /// A primitive ready to rasterize in any pixel rectangle: coverage and attribute planes.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SetupTriangle {

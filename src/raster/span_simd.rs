@@ -47,6 +47,9 @@ pub(super) fn rows_avx2<
         VPlane::new(&s.specular[1]),
         VPlane::new(&s.specular[2]),
     ];
+    // 1/w is exactly 1 everywhere (orthographic drawing with w = 1): the divide gives 1 and
+    // the products are the colour planes themselves, bit for bit, so both are left out.
+    let unit_w = s.unit_w();
     let ones = _mm256_set1_epi32(-1);
     let flat = _mm256_set1_epi32(u32::from_le_bytes(s.rgba) as i32);
     let keep_mask = {
@@ -114,15 +117,28 @@ pub(super) fn rows_avx2<
                     }
                 }
                 let rgba = if SMOOTH {
-                    let oow = _mm256_div_ps(_mm256_set1_ps(1.0), inv_w.at(xv, yv));
                     let mut c = [_mm256_setzero_ps(); 4];
-                    for ch in 0..4 {
-                        c[ch] = _mm256_mul_ps(color[ch].at(xv, yv), oow);
-                    }
-                    if SPEC {
-                        for ch in 0..3 {
-                            c[ch] =
-                                _mm256_add_ps(c[ch], _mm256_mul_ps(specular[ch].at(xv, yv), oow));
+                    if unit_w {
+                        for ch in 0..4 {
+                            c[ch] = color[ch].at(xv, yv);
+                        }
+                        if SPEC {
+                            for ch in 0..3 {
+                                c[ch] = _mm256_add_ps(c[ch], specular[ch].at(xv, yv));
+                            }
+                        }
+                    } else {
+                        let oow = _mm256_div_ps(_mm256_set1_ps(1.0), inv_w.at(xv, yv));
+                        for ch in 0..4 {
+                            c[ch] = _mm256_mul_ps(color[ch].at(xv, yv), oow);
+                        }
+                        if SPEC {
+                            for ch in 0..3 {
+                                c[ch] = _mm256_add_ps(
+                                    c[ch],
+                                    _mm256_mul_ps(specular[ch].at(xv, yv), oow),
+                                );
+                            }
                         }
                     }
                     let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];

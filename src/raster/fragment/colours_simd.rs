@@ -78,26 +78,34 @@ pub(super) fn colours_avx2<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
     let fog_color = fog.color.map(|v| _mm256_set1_ps(v));
     let (fog_scale, fog_bias) = (_mm256_set1_ps(fog.params[0]), _mm256_set1_ps(fog.params[1]));
     let one = _mm256_set1_ps(1.0);
+    // 1/w exactly 1 everywhere: the divide gives 1 and each product is its plane, bit for
+    // bit, so both are left out.
+    let unit_w = s.unit_w();
     for (step, chunk) in out.chunks_exact_mut(LANES).enumerate() {
         let start = step * LANES;
         if start >= n {
             break;
         }
         let xv = lanes_x(x0 + start as i32);
-        let oow = _mm256_div_ps(one, inv_w.at(xv, yv));
+        let oow = if unit_w {
+            one
+        } else {
+            _mm256_div_ps(one, inv_w.at(xv, yv))
+        };
+        let divided = |v: __m256| if unit_w { v } else { _mm256_mul_ps(v, oow) };
         let mut c = flat;
         if SMOOTH {
             for ch in 0..4 {
-                c[ch] = _mm256_mul_ps(color[ch].at(xv, yv), oow);
+                c[ch] = divided(color[ch].at(xv, yv));
             }
             if SPEC {
                 for ch in 0..3 {
-                    c[ch] = _mm256_add_ps(c[ch], _mm256_mul_ps(specular[ch].at(xv, yv), oow));
+                    c[ch] = _mm256_add_ps(c[ch], divided(specular[ch].at(xv, yv)));
                 }
             }
         }
         if FOG != 0 {
-            let coord = _mm256_mul_ps(fog_plane.at(xv, yv), oow);
+            let coord = divided(fog_plane.at(xv, yv));
             let f = if FOG == FOG_LINEAR {
                 // saturate(c·scale + bias), unfused as in `fog_factor_of`.
                 clamp_unit(_mm256_add_ps(_mm256_mul_ps(coord, fog_scale), fog_bias))

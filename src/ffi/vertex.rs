@@ -12,7 +12,7 @@ use crate::types::*;
 /// glVertex2s.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2s(x: GLshort, y: GLshort) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, 0.0, 1.0])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, 0.0, 1.0]))
 }
 
 /// glVertex2sv.
@@ -24,14 +24,14 @@ pub unsafe extern "C" fn glVertex2sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 2 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, 0.0, 1.0])
     })
 }
 
 /// glVertex2i.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2i(x: GLint, y: GLint) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, 0.0, 1.0])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, 0.0, 1.0]))
 }
 
 /// glVertex2iv.
@@ -43,14 +43,14 @@ pub unsafe extern "C" fn glVertex2iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 2 values.
         let v: [GLint; 4] = unsafe { read_params(v, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, 0.0, 1.0])
     })
 }
 
 /// glVertex2f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2f(x: GLfloat, y: GLfloat) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x, y, 0.0, 1.0])))
+    with_context(|ctx| ctx.submit_vertex([x, y, 0.0, 1.0]))
 }
 
 /// glVertex2fv.
@@ -62,14 +62,14 @@ pub unsafe extern "C" fn glVertex2fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 2 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([v[0], v[1], 0.0, 1.0]))
+        ctx.submit_vertex([v[0], v[1], 0.0, 1.0])
     })
 }
 
 /// glVertex2d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex2d(x: GLdouble, y: GLdouble) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, 0.0, 1.0])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, 0.0, 1.0]))
 }
 
 /// glVertex2dv.
@@ -81,14 +81,14 @@ pub unsafe extern "C" fn glVertex2dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 2 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 2) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([v[0] as f32, v[1] as f32, 0.0, 1.0]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, 0.0, 1.0])
     })
 }
 
 /// glVertex3s.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3s(x: GLshort, y: GLshort, z: GLshort) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, 1.0])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, z as f32, 1.0]))
 }
 
 /// glVertex3sv.
@@ -100,19 +100,14 @@ pub unsafe extern "C" fn glVertex3sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            1.0,
-        ]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, v[2] as f32, 1.0])
     })
 }
 
 /// glVertex3i.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3i(x: GLint, y: GLint, z: GLint) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, 1.0])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, z as f32, 1.0]))
 }
 
 /// glVertex3iv.
@@ -124,19 +119,14 @@ pub unsafe extern "C" fn glVertex3iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLint; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            1.0,
-        ]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, v[2] as f32, 1.0])
     })
 }
 
 /// glVertex3f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3f(x: GLfloat, y: GLfloat, z: GLfloat) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x, y, z, 1.0])))
+    with_context(|ctx| ctx.submit_vertex([x, y, z, 1.0]))
 }
 
 /// glVertex3fv.
@@ -148,14 +138,14 @@ pub unsafe extern "C" fn glVertex3fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([v[0], v[1], v[2], 1.0]))
+        ctx.submit_vertex([v[0], v[1], v[2], 1.0])
     })
 }
 
 /// glVertex3d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex3d(x: GLdouble, y: GLdouble, z: GLdouble) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, 1.0])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, z as f32, 1.0]))
 }
 
 /// glVertex3dv.
@@ -167,19 +157,14 @@ pub unsafe extern "C" fn glVertex3dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            1.0,
-        ]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, v[2] as f32, 1.0])
     })
 }
 
 /// glVertex4s.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4s(x: GLshort, y: GLshort, z: GLshort, w: GLshort) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, w as f32])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, z as f32, w as f32]))
 }
 
 /// glVertex4sv.
@@ -191,19 +176,14 @@ pub unsafe extern "C" fn glVertex4sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            v[3] as f32,
-        ]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32])
     })
 }
 
 /// glVertex4i.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4i(x: GLint, y: GLint, z: GLint, w: GLint) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, w as f32])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, z as f32, w as f32]))
 }
 
 /// glVertex4iv.
@@ -215,19 +195,14 @@ pub unsafe extern "C" fn glVertex4iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLint; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            v[3] as f32,
-        ]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32])
     })
 }
 
 /// glVertex4f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4f(x: GLfloat, y: GLfloat, z: GLfloat, w: GLfloat) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x, y, z, w])))
+    with_context(|ctx| ctx.submit_vertex([x, y, z, w]))
 }
 
 /// glVertex4fv.
@@ -239,14 +214,14 @@ pub unsafe extern "C" fn glVertex4fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([v[0], v[1], v[2], v[3]]))
+        ctx.submit_vertex([v[0], v[1], v[2], v[3]])
     })
 }
 
 /// glVertex4d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glVertex4d(x: GLdouble, y: GLdouble, z: GLdouble, w: GLdouble) {
-    with_context(|ctx| ctx.submit(Command::Vertex([x as f32, y as f32, z as f32, w as f32])))
+    with_context(|ctx| ctx.submit_vertex([x as f32, y as f32, z as f32, w as f32]))
 }
 
 /// glVertex4dv.
@@ -258,12 +233,7 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Vertex([
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            v[3] as f32,
-        ]))
+        ctx.submit_vertex([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32])
     })
 }
 
@@ -271,12 +241,12 @@ pub unsafe extern "C" fn glVertex4dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3b(red: GLbyte, green: GLbyte, blue: GLbyte) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::byte_to_float(red),
             convert::byte_to_float(green),
             convert::byte_to_float(blue),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -289,12 +259,12 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLbyte; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::byte_to_float(v[0]),
             convert::byte_to_float(v[1]),
             convert::byte_to_float(v[2]),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -302,12 +272,12 @@ pub unsafe extern "C" fn glColor3bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3s(red: GLshort, green: GLshort, blue: GLshort) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::short_to_float(red),
             convert::short_to_float(green),
             convert::short_to_float(blue),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -320,12 +290,12 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::short_to_float(v[0]),
             convert::short_to_float(v[1]),
             convert::short_to_float(v[2]),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -333,12 +303,12 @@ pub unsafe extern "C" fn glColor3sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3i(red: GLint, green: GLint, blue: GLint) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::int_to_float(red),
             convert::int_to_float(green),
             convert::int_to_float(blue),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -351,19 +321,19 @@ pub unsafe extern "C" fn glColor3iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLint; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::int_to_float(v[0]),
             convert::int_to_float(v[1]),
             convert::int_to_float(v[2]),
             1.0,
-        ]))
+        ])
     })
 }
 
 /// glColor3f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3f(red: GLfloat, green: GLfloat, blue: GLfloat) {
-    with_context(|ctx| ctx.submit(Command::Color3([red, green, blue])))
+    with_context(|ctx| ctx.submit_color3([red, green, blue]))
 }
 
 /// glColor3fv.
@@ -375,21 +345,14 @@ pub unsafe extern "C" fn glColor3fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color3([v[0], v[1], v[2]]))
+        ctx.submit_color3([v[0], v[1], v[2]])
     })
 }
 
 /// glColor3d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3d(red: GLdouble, green: GLdouble, blue: GLdouble) {
-    with_context(|ctx| {
-        ctx.submit(Command::Color4([
-            red as f32,
-            green as f32,
-            blue as f32,
-            1.0,
-        ]))
-    })
+    with_context(|ctx| ctx.submit_color4([red as f32, green as f32, blue as f32, 1.0]))
 }
 
 /// glColor3dv.
@@ -401,12 +364,7 @@ pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            1.0,
-        ]))
+        ctx.submit_color4([v[0] as f32, v[1] as f32, v[2] as f32, 1.0])
     })
 }
 
@@ -414,12 +372,12 @@ pub unsafe extern "C" fn glColor3dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ub(red: GLubyte, green: GLubyte, blue: GLubyte) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::ubyte_to_float(red),
             convert::ubyte_to_float(green),
             convert::ubyte_to_float(blue),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -432,12 +390,12 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLubyte; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::ubyte_to_float(v[0]),
             convert::ubyte_to_float(v[1]),
             convert::ubyte_to_float(v[2]),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -445,12 +403,12 @@ pub unsafe extern "C" fn glColor3ubv(v: *const GLubyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3us(red: GLushort, green: GLushort, blue: GLushort) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::ushort_to_float(red),
             convert::ushort_to_float(green),
             convert::ushort_to_float(blue),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -463,12 +421,12 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLushort; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::ushort_to_float(v[0]),
             convert::ushort_to_float(v[1]),
             convert::ushort_to_float(v[2]),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -476,12 +434,12 @@ pub unsafe extern "C" fn glColor3usv(v: *const GLushort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor3ui(red: GLuint, green: GLuint, blue: GLuint) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::uint_to_float(red),
             convert::uint_to_float(green),
             convert::uint_to_float(blue),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -494,12 +452,12 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLuint; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::uint_to_float(v[0]),
             convert::uint_to_float(v[1]),
             convert::uint_to_float(v[2]),
             1.0,
-        ]))
+        ])
     })
 }
 
@@ -507,12 +465,12 @@ pub unsafe extern "C" fn glColor3uiv(v: *const GLuint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4b(red: GLbyte, green: GLbyte, blue: GLbyte, alpha: GLbyte) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::byte_to_float(red),
             convert::byte_to_float(green),
             convert::byte_to_float(blue),
             convert::byte_to_float(alpha),
-        ]))
+        ])
     })
 }
 
@@ -525,12 +483,12 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLbyte; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::byte_to_float(v[0]),
             convert::byte_to_float(v[1]),
             convert::byte_to_float(v[2]),
             convert::byte_to_float(v[3]),
-        ]))
+        ])
     })
 }
 
@@ -538,12 +496,12 @@ pub unsafe extern "C" fn glColor4bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4s(red: GLshort, green: GLshort, blue: GLshort, alpha: GLshort) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::short_to_float(red),
             convert::short_to_float(green),
             convert::short_to_float(blue),
             convert::short_to_float(alpha),
-        ]))
+        ])
     })
 }
 
@@ -556,12 +514,12 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::short_to_float(v[0]),
             convert::short_to_float(v[1]),
             convert::short_to_float(v[2]),
             convert::short_to_float(v[3]),
-        ]))
+        ])
     })
 }
 
@@ -569,12 +527,12 @@ pub unsafe extern "C" fn glColor4sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4i(red: GLint, green: GLint, blue: GLint, alpha: GLint) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::int_to_float(red),
             convert::int_to_float(green),
             convert::int_to_float(blue),
             convert::int_to_float(alpha),
-        ]))
+        ])
     })
 }
 
@@ -587,19 +545,19 @@ pub unsafe extern "C" fn glColor4iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLint; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::int_to_float(v[0]),
             convert::int_to_float(v[1]),
             convert::int_to_float(v[2]),
             convert::int_to_float(v[3]),
-        ]))
+        ])
     })
 }
 
 /// glColor4f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4f(red: GLfloat, green: GLfloat, blue: GLfloat, alpha: GLfloat) {
-    with_context(|ctx| ctx.submit(Command::Color4([red, green, blue, alpha])))
+    with_context(|ctx| ctx.submit_color4([red, green, blue, alpha]))
 }
 
 /// glColor4fv.
@@ -611,21 +569,14 @@ pub unsafe extern "C" fn glColor4fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([v[0], v[1], v[2], v[3]]))
+        ctx.submit_color4([v[0], v[1], v[2], v[3]])
     })
 }
 
 /// glColor4d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4d(red: GLdouble, green: GLdouble, blue: GLdouble, alpha: GLdouble) {
-    with_context(|ctx| {
-        ctx.submit(Command::Color4([
-            red as f32,
-            green as f32,
-            blue as f32,
-            alpha as f32,
-        ]))
-    })
+    with_context(|ctx| ctx.submit_color4([red as f32, green as f32, blue as f32, alpha as f32]))
 }
 
 /// glColor4dv.
@@ -637,12 +588,7 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
-            v[0] as f32,
-            v[1] as f32,
-            v[2] as f32,
-            v[3] as f32,
-        ]))
+        ctx.submit_color4([v[0] as f32, v[1] as f32, v[2] as f32, v[3] as f32])
     })
 }
 
@@ -650,12 +596,12 @@ pub unsafe extern "C" fn glColor4dv(v: *const GLdouble) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ub(red: GLubyte, green: GLubyte, blue: GLubyte, alpha: GLubyte) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::ubyte_to_float(red),
             convert::ubyte_to_float(green),
             convert::ubyte_to_float(blue),
             convert::ubyte_to_float(alpha),
-        ]))
+        ])
     })
 }
 
@@ -668,12 +614,12 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLubyte; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::ubyte_to_float(v[0]),
             convert::ubyte_to_float(v[1]),
             convert::ubyte_to_float(v[2]),
             convert::ubyte_to_float(v[3]),
-        ]))
+        ])
     })
 }
 
@@ -681,12 +627,12 @@ pub unsafe extern "C" fn glColor4ubv(v: *const GLubyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4us(red: GLushort, green: GLushort, blue: GLushort, alpha: GLushort) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::ushort_to_float(red),
             convert::ushort_to_float(green),
             convert::ushort_to_float(blue),
             convert::ushort_to_float(alpha),
-        ]))
+        ])
     })
 }
 
@@ -699,12 +645,12 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLushort; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::ushort_to_float(v[0]),
             convert::ushort_to_float(v[1]),
             convert::ushort_to_float(v[2]),
             convert::ushort_to_float(v[3]),
-        ]))
+        ])
     })
 }
 
@@ -712,12 +658,12 @@ pub unsafe extern "C" fn glColor4usv(v: *const GLushort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glColor4ui(red: GLuint, green: GLuint, blue: GLuint, alpha: GLuint) {
     with_context(|ctx| {
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::uint_to_float(red),
             convert::uint_to_float(green),
             convert::uint_to_float(blue),
             convert::uint_to_float(alpha),
-        ]))
+        ])
     })
 }
 
@@ -730,12 +676,12 @@ pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 4 values.
         let v: [GLuint; 4] = unsafe { read_params(v, 4) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Color4([
+        ctx.submit_color4([
             convert::uint_to_float(v[0]),
             convert::uint_to_float(v[1]),
             convert::uint_to_float(v[2]),
             convert::uint_to_float(v[3]),
-        ]))
+        ])
     })
 }
 
@@ -743,11 +689,11 @@ pub unsafe extern "C" fn glColor4uiv(v: *const GLuint) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3b(nx: GLbyte, ny: GLbyte, nz: GLbyte) {
     with_context(|ctx| {
-        ctx.submit(Command::Normal([
+        ctx.submit_normal([
             convert::byte_to_float(nx),
             convert::byte_to_float(ny),
             convert::byte_to_float(nz),
-        ]))
+        ])
     })
 }
 
@@ -760,11 +706,11 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLbyte; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Normal([
+        ctx.submit_normal([
             convert::byte_to_float(v[0]),
             convert::byte_to_float(v[1]),
             convert::byte_to_float(v[2]),
-        ]))
+        ])
     })
 }
 
@@ -772,11 +718,11 @@ pub unsafe extern "C" fn glNormal3bv(v: *const GLbyte) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3s(nx: GLshort, ny: GLshort, nz: GLshort) {
     with_context(|ctx| {
-        ctx.submit(Command::Normal([
+        ctx.submit_normal([
             convert::short_to_float(nx),
             convert::short_to_float(ny),
             convert::short_to_float(nz),
-        ]))
+        ])
     })
 }
 
@@ -789,11 +735,11 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLshort; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Normal([
+        ctx.submit_normal([
             convert::short_to_float(v[0]),
             convert::short_to_float(v[1]),
             convert::short_to_float(v[2]),
-        ]))
+        ])
     })
 }
 
@@ -801,11 +747,11 @@ pub unsafe extern "C" fn glNormal3sv(v: *const GLshort) {
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3i(nx: GLint, ny: GLint, nz: GLint) {
     with_context(|ctx| {
-        ctx.submit(Command::Normal([
+        ctx.submit_normal([
             convert::int_to_float(nx),
             convert::int_to_float(ny),
             convert::int_to_float(nz),
-        ]))
+        ])
     })
 }
 
@@ -818,18 +764,18 @@ pub unsafe extern "C" fn glNormal3iv(v: *const GLint) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLint; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Normal([
+        ctx.submit_normal([
             convert::int_to_float(v[0]),
             convert::int_to_float(v[1]),
             convert::int_to_float(v[2]),
-        ]))
+        ])
     })
 }
 
 /// glNormal3f.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3f(nx: GLfloat, ny: GLfloat, nz: GLfloat) {
-    with_context(|ctx| ctx.submit(Command::Normal([nx, ny, nz])))
+    with_context(|ctx| ctx.submit_normal([nx, ny, nz]))
 }
 
 /// glNormal3fv.
@@ -841,14 +787,14 @@ pub unsafe extern "C" fn glNormal3fv(v: *const GLfloat) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLfloat; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Normal([v[0], v[1], v[2]]))
+        ctx.submit_normal([v[0], v[1], v[2]])
     })
 }
 
 /// glNormal3d.
 #[unsafe(no_mangle)]
 pub extern "C" fn glNormal3d(nx: GLdouble, ny: GLdouble, nz: GLdouble) {
-    with_context(|ctx| ctx.submit(Command::Normal([nx as f32, ny as f32, nz as f32])))
+    with_context(|ctx| ctx.submit_normal([nx as f32, ny as f32, nz as f32]))
 }
 
 /// glNormal3dv.
@@ -860,7 +806,7 @@ pub unsafe extern "C" fn glNormal3dv(v: *const GLdouble) {
     with_context(|ctx| {
         // SAFETY: the caller passes 3 values.
         let v: [GLdouble; 4] = unsafe { read_params(v, 3) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Normal([v[0] as f32, v[1] as f32, v[2] as f32]))
+        ctx.submit_normal([v[0] as f32, v[1] as f32, v[2] as f32])
     })
 }
 

@@ -220,6 +220,48 @@ impl Context {
         self.execute(command)
     }
 
+    /// glVertex (every form): [`Context::submit`] with the command built only when it is
+    /// recorded, so that the immediate path keeps the values in registers.
+    #[inline(always)]
+    pub fn submit_vertex(&mut self, xyzw: [f32; 4]) -> GlResult {
+        if self.lists.compiling() {
+            return self.compile(Command::Vertex(xyzw));
+        }
+        let [x, y, z, w] = xyzw;
+        self.vertex(x, y, z, w);
+        Ok(())
+    }
+
+    /// glNormal3 (every form), as [`Context::submit_vertex`].
+    #[inline(always)]
+    pub fn submit_normal(&mut self, xyz: [f32; 3]) -> GlResult {
+        if self.lists.compiling() {
+            return self.compile(Command::Normal(xyz));
+        }
+        self.normal(xyz);
+        Ok(())
+    }
+
+    /// glColor3f/glColor3fv, as [`Context::submit_vertex`].
+    #[inline(always)]
+    pub fn submit_color3(&mut self, rgb: [f32; 3]) -> GlResult {
+        if self.lists.compiling() {
+            return self.compile(Command::Color3(rgb));
+        }
+        self.color3(rgb);
+        Ok(())
+    }
+
+    /// Every other glColor form, as [`Context::submit_vertex`].
+    #[inline(always)]
+    pub fn submit_color4(&mut self, rgba: [f32; 4]) -> GlResult {
+        if self.lists.compiling() {
+            return self.compile(Command::Color4(rgba));
+        }
+        self.color(rgba);
+        Ok(())
+    }
+
     /// While compiling: record `command` without running it (array draws record their
     /// dereferenced vertices, and run as array draws in GL_COMPILE_AND_EXECUTE).
     pub fn record_only(&mut self, command: Command) {
@@ -256,8 +298,10 @@ impl Context {
         }
     }
 
-    /// Run one command.
-    #[inline]
+    /// Run one command. Always inlined: the per-vertex commands then never exist as an enum
+    /// in memory on the immediate-mode path (storing a vertex's four floats one by one and
+    /// loading them back as one vector stalled store forwarding).
+    #[inline(always)]
     pub fn execute(&mut self, command: Command) -> GlResult {
         match command {
             Command::Vertex([x, y, z, w]) => {

@@ -802,7 +802,10 @@ impl Context {
     }
 
     /// What a glMaterial call sets, validated: the attributes per face (without those colour
-    /// material tracks, which Mesa leaves alone) and the values.
+    /// material tracks, which Mesa leaves alone) and the values. Always inlined: returned
+    /// through memory, the small fields written one by one and read back as a vector stalled
+    /// store forwarding on every glMaterial inside glBegin/glEnd.
+    #[inline(always)]
     pub fn material_update(
         &self,
         face: GLenum,

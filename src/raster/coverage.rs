@@ -83,20 +83,8 @@ impl Coverage {
         let edges = &mut self.edges;
         for i in 0..N {
             let j = if i + 1 == N { 0 } else { i + 1 };
-            // Centres exactly on an edge belong to the primitive for which it is a left edge
-            // (dcdx < 0), or, for horizontal edges, a bottom edge in GL terms (the edge runs
-            // leftwards in the y-down buffer): OSMesa's bottom_edge_rule.
             edges[i] = if narrow_coords {
-                // |coordinates| < 2^28: every product below fits in i64, so this is the
-                // i128 arithmetic of the other branch, exactly.
-                let dcdx = ys[i] - ys[j];
-                let dcdy = xs[i] - xs[j];
-                let c = dcdx * xs[i] - dcdy * ys[i];
-                Edge {
-                    c: i128::from(c + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0))),
-                    step_x: dcdx * SUBPIXEL_ONE,
-                    step_y: dcdy * SUBPIXEL_ONE,
-                }
+                narrow_edge(xs[i], ys[i], xs[j], ys[j])
             } else {
                 wide_edge(xs[i], ys[i], xs[j], ys[j])
             };
@@ -125,15 +113,24 @@ impl Coverage {
         ) else {
             return false;
         };
+        self.finish::<N>(bounds, narrow_coords)
+    }
+
+    /// The end of setting up the coverage of the first `N` edges within `bounds` (not
+    /// empty): whether the rows fit in i64, and a small primitive's mask; false when the mask
+    /// shows nothing covered.
+    #[inline(always)]
+    fn finish<const N: usize>(&mut self, bounds: PixelRect, narrow_coords: bool) -> bool {
         let pixel_ok = |v: i32| v.abs() < NARROW_PIXEL_LIMIT;
         let narrow = narrow_coords
-            && [bounds.x0, bounds.x1, bounds.y0, bounds.y1]
-                .into_iter()
-                .all(pixel_ok);
+            && pixel_ok(bounds.x0)
+            && pixel_ok(bounds.x1)
+            && pixel_ok(bounds.y0)
+            && pixel_ok(bounds.y1);
         let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
         let mut mask = 0;
         if narrow && width <= MASK_SIDE && height <= MASK_SIDE && width * height <= MASK_PIXELS {
-            mask = coverage_mask::<N>(edges, bounds);
+            mask = coverage_mask::<N>(&self.edges, bounds);
             if mask == 0 {
                 return false;
             }
@@ -169,33 +166,9 @@ impl Coverage {
         }
         for i in 0..3 {
             let j = if i == 2 { 0 } else { i + 1 };
-            let dcdx = ys[i] - ys[j];
-            let dcdy = xs[i] - xs[j];
-            let c = dcdx * xs[i] - dcdy * ys[i];
-            self.edges[i] = Edge {
-                c: i128::from(c + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0))),
-                step_x: dcdx * SUBPIXEL_ONE,
-                step_y: dcdy * SUBPIXEL_ONE,
-            };
+            self.edges[i] = narrow_edge(xs[i], ys[i], xs[j], ys[j]);
         }
-        let pixel_ok = |v: i32| v.abs() < NARROW_PIXEL_LIMIT;
-        let narrow = pixel_ok(bounds.x0)
-            && pixel_ok(bounds.x1)
-            && pixel_ok(bounds.y0)
-            && pixel_ok(bounds.y1);
-        let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
-        let mut mask = 0;
-        if narrow && width <= MASK_SIDE && height <= MASK_SIDE && width * height <= MASK_PIXELS {
-            mask = coverage_mask::<3>(&self.edges, bounds);
-            if mask == 0 {
-                return false;
-            }
-        }
-        self.edge_count = 3;
-        self.bounds = bounds;
-        self.narrow = narrow;
-        self.mask = mask;
-        true
+        self.finish::<3>(bounds, true)
     }
 
     /// A small primitive (its covered pixels are a bit mask).
@@ -529,6 +502,23 @@ fn coverage_mask<const N: usize>(edges: &[Edge; 4], bounds: PixelRect) -> u64 {
         }
     }
     mask
+}
+
+/// One edge from `(x0, y0)` to `(x1, y1)`, coordinates below [`NARROW_COORD_LIMIT`] in
+/// magnitude: every product fits in i64, so this is [`wide_edge`]'s arithmetic, exactly.
+/// Centres exactly on an edge belong to the primitive for which it is a left edge
+/// (dcdx < 0), or, for horizontal edges, a bottom edge in GL terms (the edge runs leftwards
+/// in the y-down buffer): OSMesa's bottom_edge_rule.
+#[inline(always)]
+fn narrow_edge(x0: i64, y0: i64, x1: i64, y1: i64) -> Edge {
+    let dcdx = y0 - y1;
+    let dcdy = x0 - x1;
+    let c = dcdx * x0 - dcdy * y0;
+    Edge {
+        c: i128::from(c + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0))),
+        step_x: dcdx * SUBPIXEL_ONE,
+        step_y: dcdy * SUBPIXEL_ONE,
+    }
 }
 
 /// One edge from `(x0, y0)` to `(x1, y1)` in i128 (coordinates beyond the narrow limit).

@@ -147,21 +147,17 @@ impl Queue {
         }
         let first = bounds.y0 as usize / TILE_ROWS;
         let last = ((bounds.y1 - 1) as usize / TILE_ROWS).min(self.bins.len().saturating_sub(1));
-        if first == last && first < self.bins.len() {
-            // The common case of a small primitive: one tile, whose rows hold all its bounds
-            // (they lie inside the buffer).
-            self.bins[first].push(index as u32);
-            self.entries += 1;
-            let pixels = (bounds.x1 - bounds.x0) as u64 * (bounds.y1 - bounds.y0) as u64;
-            self.work += pixels + ENTRY_COST;
-            self.recorded += 1;
-            return;
-        }
         let mut binned = false;
         #[allow(clippy::range_plus_one)] // (an inclusive range iterates more slowly)
         for ty in first..last + 1 {
-            let Some(rect) = intersect(tile_rect(ty, width, height), bounds) else {
-                continue;
+            // A primitive in one tile lies in its rows (its bounds are inside the buffer).
+            let rect = if first == last {
+                bounds
+            } else {
+                let Some(rect) = intersect(tile_rect(ty, width, height), bounds) else {
+                    continue;
+                };
+                rect
             };
             if first != last && !coverage.may_cover(rect) {
                 continue;

@@ -47,6 +47,40 @@ impl Plane {
     }
 }
 
+impl Shading {
+    /// The perspective divisor at pixel `(x, y)`: 1 / the 1/w plane (exactly 1 without the
+    /// divide when 1/w is 1 everywhere).
+    #[inline(always)]
+    fn one_over_w<const FUSED: bool>(&self, x: f32, y: f32) -> f32 {
+        if self.unit_w() {
+            1.0
+        } else {
+            1.0 / self.inv_w.at::<FUSED>(x, y)
+        }
+    }
+
+    /// The smooth colour at pixel `(x, y)`: each channel's plane times `oow`, the secondary
+    /// colour added when `SPEC`.
+    #[inline(always)]
+    fn smooth_color<const SPEC: bool, const FUSED: bool>(
+        &self,
+        x: f32,
+        y: f32,
+        oow: f32,
+    ) -> [f32; 4] {
+        let mut c = [0.0f32; 4];
+        for (ch, plane) in self.color.iter().enumerate() {
+            c[ch] = plane.at::<FUSED>(x, y) * oow;
+        }
+        if SPEC {
+            for (ch, plane) in self.specular.iter().enumerate() {
+                c[ch] += plane.at::<FUSED>(x, y) * oow;
+            }
+        }
+        c
+    }
+}
+
 #[inline(always)]
 pub(super) fn depth_passes(func: DepthFunc, fragment: u32, stored: u32) -> bool {
     match func {
@@ -95,20 +129,8 @@ pub(super) fn span_body<
             }
         }
         let rgba = if SMOOTH {
-            let oow = if s.unit_w() {
-                1.0
-            } else {
-                1.0 / s.inv_w.at::<FUSED>(xf, yf)
-            };
-            let mut c = [0.0f32; 4];
-            for (ch, plane) in s.color.iter().enumerate() {
-                c[ch] = plane.at::<FUSED>(xf, yf) * oow;
-            }
-            if SPEC {
-                for (ch, plane) in s.specular.iter().enumerate() {
-                    c[ch] += plane.at::<FUSED>(xf, yf) * oow;
-                }
-            }
+            let oow = s.one_over_w::<FUSED>(xf, yf);
+            let c = s.smooth_color::<SPEC, FUSED>(xf, yf, oow);
             [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
         } else {
             s.rgba
@@ -156,21 +178,10 @@ fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FU
             continue;
         }
         let rgba = if SMOOTH || FOG {
-            let oow = if s.unit_w() {
-                1.0
-            } else {
-                1.0 / s.inv_w.at::<FUSED>(xf, yf)
-            };
+            let oow = s.one_over_w::<FUSED>(xf, yf);
             let mut c = s.flat_color;
             if SMOOTH {
-                for (ch, plane) in s.color.iter().enumerate() {
-                    c[ch] = plane.at::<FUSED>(xf, yf) * oow;
-                }
-                if SPEC {
-                    for (ch, plane) in s.specular.iter().enumerate() {
-                        c[ch] += plane.at::<FUSED>(xf, yf) * oow;
-                    }
-                }
+                c = s.smooth_color::<SPEC, FUSED>(xf, yf, oow);
             }
             if FOG && let Some(fog) = &ops.fog {
                 let f = ops::fog_factor(fog, s.fog.at::<FUSED>(xf, yf) * oow);
@@ -280,21 +291,10 @@ fn colours_body<const SMOOTH: bool, const SPEC: bool, const FOG: u8, const FUSED
     for (i, rgba) in out.iter_mut().enumerate().take(n) {
         let xf = (x0 + i as i32) as f32;
         *rgba = if SMOOTH || FOG != 0 {
-            let oow = if s.unit_w() {
-                1.0
-            } else {
-                1.0 / s.inv_w.at::<FUSED>(xf, yf)
-            };
+            let oow = s.one_over_w::<FUSED>(xf, yf);
             let mut c = s.flat_color;
             if SMOOTH {
-                for (ch, plane) in s.color.iter().enumerate() {
-                    c[ch] = plane.at::<FUSED>(xf, yf) * oow;
-                }
-                if SPEC {
-                    for (ch, plane) in s.specular.iter().enumerate() {
-                        c[ch] += plane.at::<FUSED>(xf, yf) * oow;
-                    }
-                }
+                c = s.smooth_color::<SPEC, FUSED>(xf, yf, oow);
             }
             if FOG != 0 {
                 let f = ops::fog_factor_of::<FOG>(fog, s.fog.at::<FUSED>(xf, yf) * oow);

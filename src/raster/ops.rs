@@ -187,30 +187,13 @@ pub fn blend(b: &BlendPlan, src: [u8; 4], dst: [u8; 4]) -> [u8; 4] {
     out
 }
 
-/// glLogicOp on one byte.
+/// glLogicOp on one byte: [`logic32`]'s low byte (every op is bitwise).
 #[inline(always)]
 pub fn logic(op: LogicOp, s: u8, d: u8) -> u8 {
-    match op {
-        LogicOp::Clear => 0,
-        LogicOp::And => s & d,
-        LogicOp::AndReverse => s & !d,
-        LogicOp::Copy => s,
-        LogicOp::AndInverted => !s & d,
-        LogicOp::Noop => d,
-        LogicOp::Xor => s ^ d,
-        LogicOp::Or => s | d,
-        LogicOp::Nor => !(s | d),
-        LogicOp::Equiv => !(s ^ d),
-        LogicOp::Invert => !d,
-        LogicOp::OrReverse => s | !d,
-        LogicOp::CopyInverted => !s,
-        LogicOp::OrInverted => !s | d,
-        LogicOp::Nand => !(s & d),
-        LogicOp::Set => 255,
-    }
+    logic32(op, u32::from(s), u32::from(d)) as u8
 }
 
-/// glLogicOp on four bytes at once (every op is bitwise, so the bytes are those of [`logic`]).
+/// glLogicOp on four bytes at once.
 #[inline(always)]
 pub fn logic32(op: LogicOp, s: u32, d: u32) -> u32 {
     match op {

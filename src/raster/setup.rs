@@ -135,24 +135,14 @@ pub fn setup_triangle(
     v: &[WindowVertex; 3],
     clip: PixelRect,
 ) -> Option<SetupTriangle> {
-    setup_triangle_refs(plan, [&v[0], &v[1], &v[2]], &v[0], clip)
-}
-
-/// [`setup_triangle`] on borrowed vertices, with the colours of a flat triangle taken from
-/// `provoking`.
-pub fn setup_triangle_refs(
-    plan: &RasterPlan,
-    v: [&WindowVertex; 3],
-    provoking: &WindowVertex,
-    clip: PixelRect,
-) -> Option<SetupTriangle> {
     let mut setup = SetupTriangle::default();
-    setup_triangle_into(&mut setup, plan, v, provoking, clip).then_some(setup)
+    setup_triangle_into(&mut setup, plan, [&v[0], &v[1], &v[2]], &v[0], clip).then_some(setup)
 }
 
-/// [`setup_triangle_refs`] written into `out` (a slot of the tile queue, so that the few
-/// hundred bytes of a set-up primitive are not copied); false, with `out` unspecified,
-/// when there is nothing to draw.
+/// [`setup_triangle`] on borrowed vertices, the colours of a flat triangle taken from
+/// `provoking`, written into `out` (a slot of the tile queue, so that the few hundred bytes
+/// of a set-up primitive are not copied); false, with `out` unspecified, when there is
+/// nothing to draw.
 #[inline]
 pub fn setup_triangle_into(
     out: &mut SetupTriangle,

@@ -117,28 +117,19 @@ pub(super) fn rows_avx2<
                     }
                 }
                 let rgba = if SMOOTH {
-                    let mut c = [_mm256_setzero_ps(); 4];
-                    if unit_w {
-                        for ch in 0..4 {
-                            c[ch] = color[ch].at(xv, yv);
-                        }
-                        if SPEC {
-                            for ch in 0..3 {
-                                c[ch] = _mm256_add_ps(c[ch], specular[ch].at(xv, yv));
-                            }
-                        }
+                    let oow = if unit_w {
+                        _mm256_set1_ps(1.0)
                     } else {
-                        let oow = _mm256_div_ps(_mm256_set1_ps(1.0), inv_w.at(xv, yv));
-                        for ch in 0..4 {
-                            c[ch] = _mm256_mul_ps(color[ch].at(xv, yv), oow);
-                        }
-                        if SPEC {
-                            for ch in 0..3 {
-                                c[ch] = _mm256_add_ps(
-                                    c[ch],
-                                    _mm256_mul_ps(specular[ch].at(xv, yv), oow),
-                                );
-                            }
+                        _mm256_div_ps(_mm256_set1_ps(1.0), inv_w.at(xv, yv))
+                    };
+                    let divided = |v: __m256| if unit_w { v } else { _mm256_mul_ps(v, oow) };
+                    let mut c = [_mm256_setzero_ps(); 4];
+                    for ch in 0..4 {
+                        c[ch] = divided(color[ch].at(xv, yv));
+                    }
+                    if SPEC {
+                        for ch in 0..3 {
+                            c[ch] = _mm256_add_ps(c[ch], divided(specular[ch].at(xv, yv)));
                         }
                     }
                     let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];

@@ -13,14 +13,18 @@ pub(super) const NARROW_COORD_LIMIT: i64 = 1 << 28;
 const WALK_MIN_ROWS: i32 = 8;
 /// Pixel coordinates of the clip rectangle allowed on the i64 path.
 const NARROW_PIXEL_LIMIT: i32 = 1 << 24;
-/// Primitives whose bounds are at most this many pixels wide and high, and at most
-/// [`MASK_PIXELS`] in all, get their coverage decided at setup as a bit mask: small
-/// triangles then cost no divisions, and those that cover no pixel centre are dropped
-/// before their attributes are set up.
-const MASK_SIDE: i32 = 8;
-const MASK_PIXELS: i32 = 16;
-/// One row of a coverage mask.
-const ROW_BITS: u64 = (1 << MASK_SIDE) - 1;
+/// Primitives whose bounds are at most this many pixels wide and high get their coverage
+/// decided at setup as a table of row spans: evaluated on whole rows of pixel centres at once
+/// (no divisions), and those that cover no pixel centre are dropped before their attributes
+/// are set up.
+const TABLE_SIDE: i32 = 16;
+/// Table primitives of at most this many pixels take the per-span loops (too few pixels per
+/// row to pay for starting a vector loop).
+const SMALL_PIXELS: i32 = 16;
+/// The table's values (edge values at the bounds' corner and 16 steps of each kind) fit in
+/// i32 when the corner value is below this and each step below it over [`TABLE_SIDE`]:
+/// every value in the table is then below 2^29 in magnitude.
+const TABLE_VALUE_LIMIT: u64 = 1 << 28;
 
 /// One edge: its value at pixel `(px, py)` is `c - step_x * px + step_y * py`, and the pixel
 /// centre is inside when the value is positive. The fill-rule bias is folded into `c`.
@@ -35,15 +39,18 @@ pub struct Edge {
 /// points none) and the pixel rectangle, already clipped, outside which nothing is covered.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Coverage {
+    /// Unused (not written) when `table` is set.
     edges: [Edge; 4],
-    edge_count: usize,
-    /// Covered pixels lie in `x0 <= x < x1`, `y0 <= y < y1`.
-    pub bounds: PixelRect,
+    edge_count: u8,
     /// All row arithmetic fits in i64.
     narrow: bool,
-    /// Non-zero for a small primitive: the covered pixels themselves, bit
-    /// `MASK_SIDE * row + column` for pixel `(bounds.x0 + column, bounds.y0 + row)`.
-    mask: u64,
+    /// A small primitive: its covered pixels are the row spans `starts`/`ends`.
+    table: bool,
+    /// Row `r` of a table primitive covers `bounds.x0 + starts[r] <= x < bounds.x0 +
+    /// ends[r]` (an empty row has `starts[r] == ends[r]`).
+    spans: SpanTable,
+    /// Covered pixels lie in `x0 <= x < x1`, `y0 <= y < y1`.
+    pub bounds: PixelRect,
 }
 
 impl Coverage {
@@ -80,15 +87,14 @@ impl Coverage {
     ) -> bool {
         let coord_ok = |v: i64| v.abs() < NARROW_COORD_LIMIT;
         let narrow_coords = xs.into_iter().all(coord_ok) && ys.into_iter().all(coord_ok);
-        let edges = &mut self.edges;
-        for i in 0..N {
+        let edges: [Edge; N] = core::array::from_fn(|i| {
             let j = if i + 1 == N { 0 } else { i + 1 };
-            edges[i] = if narrow_coords {
+            if narrow_coords {
                 narrow_edge(xs[i], ys[i], xs[j], ys[j])
             } else {
                 wide_edge(xs[i], ys[i], xs[j], ys[j])
-            };
-        }
+            }
+        });
         // Pixel centres sit at whole multiples of SUBPIXEL_ONE. A centre outside the
         // vertices' range lies strictly outside the polygon, so some edge is negative there
         // (at most -1, which the fill-rule bias cannot lift above 0): the bounds hold exactly
@@ -113,14 +119,19 @@ impl Coverage {
         ) else {
             return false;
         };
-        self.finish::<N>(bounds, narrow_coords)
+        self.finish(&edges, bounds, narrow_coords)
     }
 
-    /// The end of setting up the coverage of the first `N` edges within `bounds` (not
-    /// empty): whether the rows fit in i64, and a small primitive's mask; false when the mask
-    /// shows nothing covered.
+    /// The end of setting up the coverage of `edges` within `bounds` (not empty): whether
+    /// the rows fit in i64, and a small primitive's span table; false when the table shows
+    /// nothing covered.
     #[inline(always)]
-    fn finish<const N: usize>(&mut self, bounds: PixelRect, narrow_coords: bool) -> bool {
+    fn finish<const N: usize>(
+        &mut self,
+        edges: &[Edge; N],
+        bounds: PixelRect,
+        narrow_coords: bool,
+    ) -> bool {
         let pixel_ok = |v: i32| v.abs() < NARROW_PIXEL_LIMIT;
         let narrow = narrow_coords
             && pixel_ok(bounds.x0)
@@ -128,17 +139,17 @@ impl Coverage {
             && pixel_ok(bounds.y0)
             && pixel_ok(bounds.y1);
         let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
-        let mut mask = 0;
-        if narrow && width <= MASK_SIDE && height <= MASK_SIDE && width * height <= MASK_PIXELS {
-            mask = coverage_mask::<N>(&self.edges, bounds);
-            if mask == 0 {
-                return false;
-            }
-        }
-        self.edge_count = N;
         self.bounds = bounds;
         self.narrow = narrow;
-        self.mask = mask;
+        if narrow && width <= TABLE_SIDE && height <= TABLE_SIDE {
+            if let Some(table) = TableEdges::new(edges, bounds) {
+                self.table = true;
+                return table.spans(width as usize, height as usize, &mut self.spans);
+            }
+        }
+        self.table = false;
+        self.edges[..N].copy_from_slice(edges);
+        self.edge_count = N as u8;
         true
     }
 
@@ -164,30 +175,63 @@ impl Coverage {
         if bounds.x0 >= bounds.x1 || bounds.y0 >= bounds.y1 {
             return false;
         }
-        for i in 0..3 {
-            let j = if i == 2 { 0 } else { i + 1 };
-            self.edges[i] = narrow_edge(xs[i], ys[i], xs[j], ys[j]);
+        let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
+        if width <= TABLE_SIDE && height <= TABLE_SIDE {
+            // The table's edges straight from the coordinates relative to the bounds' corner
+            // (narrow_edge's value there, without the absolute constant).
+            let (ox, oy) = (
+                i64::from(bounds.x0) * SUBPIXEL_ONE,
+                i64::from(bounds.y0) * SUBPIXEL_ONE,
+            );
+            let mut magnitude = 0;
+            let mut table = TableEdges {
+                corner: [0; 3],
+                step_x: [0; 3],
+                step_y: [0; 3],
+            };
+            for i in 0..3 {
+                let j = if i == 2 { 0 } else { i + 1 };
+                let dcdx = ys[i] - ys[j];
+                let dcdy = xs[i] - xs[j];
+                let corner = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy)
+                    + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0));
+                let step = (dcdx.unsigned_abs() | dcdy.unsigned_abs()) * SUBPIXEL_ONE as u64;
+                magnitude |= corner.unsigned_abs() | (step * TABLE_SIDE as u64);
+                table.corner[i] = corner as i32;
+                table.step_x[i] = (dcdx * SUBPIXEL_ONE) as i32;
+                table.step_y[i] = (dcdy * SUBPIXEL_ONE) as i32;
+            }
+            if magnitude < TABLE_VALUE_LIMIT {
+                self.bounds = bounds;
+                self.narrow = true;
+                self.table = true;
+                return table.spans(width as usize, height as usize, &mut self.spans);
+            }
         }
-        self.finish::<3>(bounds, true)
+        let edges: [Edge; 3] = core::array::from_fn(|i| {
+            let j = if i == 2 { 0 } else { i + 1 };
+            narrow_edge(xs[i], ys[i], xs[j], ys[j])
+        });
+        self.finish(&edges, bounds, true)
     }
 
-    /// A small primitive (its covered pixels are a bit mask).
+    /// A small primitive (few pixels, given by its span table).
     #[inline]
     pub fn is_small(&self) -> bool {
-        self.mask != 0
+        let (width, height) = (
+            self.bounds.x1 - self.bounds.x0,
+            self.bounds.y1 - self.bounds.y0,
+        );
+        self.table && width * height <= SMALL_PIXELS
     }
 
-    /// The covered columns of row `py` of a mask coverage, as a half-open span within
-    /// `x0 <= x < x1` (the row's bits are contiguous: the polygon is convex).
+    /// The covered columns of row `py` (inside the bounds) of a table coverage, as a
+    /// half-open span within `x0 <= x < x1`.
     #[inline]
-    fn mask_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
-        let row = (py - self.bounds.y0) as u32;
-        let bits = (self.mask >> (row * MASK_SIDE as u32)) & ROW_BITS;
-        if bits == 0 {
-            return (0, 0);
-        }
-        let start = self.bounds.x0 + bits.trailing_zeros() as i32;
-        let end = self.bounds.x0 + (64 - bits.leading_zeros()) as i32;
+    fn table_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
+        let row = (py - self.bounds.y0) as usize & (TABLE_SIDE as usize - 1);
+        let start = self.bounds.x0 + i32::from(self.spans.starts[row]);
+        let end = self.bounds.x0 + i32::from(self.spans.ends[row]);
         (start.max(x0), end.min(x1))
     }
 
@@ -198,39 +242,39 @@ impl Coverage {
         let Some(area) = intersect(rect, self.bounds) else {
             return false;
         };
-        if self.mask != 0 {
+        if self.table {
             return (area.y0..area.y1).any(|y| {
-                let (x0, x1) = self.mask_span(y, area.x0, area.x1);
+                let (x0, x1) = self.table_span(y, area.x0, area.x1);
                 x0 < x1
             });
         }
         if !self.narrow {
             return true;
         }
-        self.edges[..self.edge_count].iter().all(|edge| {
-            // value(px, py) = c - step_x * px + step_y * py
-            let px = if edge.step_x > 0 {
-                area.x0
-            } else {
-                area.x1 - 1
-            };
-            let py = if edge.step_y > 0 {
-                area.y1 - 1
-            } else {
-                area.y0
-            };
-            edge.c as i64 - edge.step_x * i64::from(px) + edge.step_y * i64::from(py) > 0
-        })
+        self.edges[..usize::from(self.edge_count)]
+            .iter()
+            .all(|edge| {
+                // value(px, py) = c - step_x * px + step_y * py
+                let px = if edge.step_x > 0 {
+                    area.x0
+                } else {
+                    area.x1 - 1
+                };
+                let py = if edge.step_y > 0 {
+                    area.y1 - 1
+                } else {
+                    area.y0
+                };
+                edge.c as i64 - edge.step_x * i64::from(px) + edge.step_y * i64::from(py) > 0
+            })
     }
 
     /// Every pixel of `rect` (clipped to `clip`): points.
     pub fn rect(rect: PixelRect, clip: PixelRect) -> Option<Coverage> {
         Some(Coverage {
-            edges: [Edge::default(); 4],
-            edge_count: 0,
             bounds: intersect(rect, clip)?,
             narrow: true,
-            mask: 0,
+            ..Coverage::default()
         })
     }
 
@@ -243,10 +287,10 @@ impl Coverage {
         if py < self.bounds.y0 || py >= self.bounds.y1 || start >= end {
             return (0, 0);
         }
-        if self.mask != 0 {
-            return self.mask_span(py, start as i32, end as i32);
+        if self.table {
+            return self.table_span(py, start as i32, end as i32);
         }
-        for edge in &self.edges[..self.edge_count] {
+        for edge in &self.edges[..usize::from(self.edge_count)] {
             let limits = if self.narrow {
                 narrow_limits(edge, py)
             } else {
@@ -362,9 +406,9 @@ impl Coverage {
         let Some(area) = intersect(rect, self.bounds) else {
             return;
         };
-        if self.mask != 0 {
+        if self.table {
             for y in area.y0..area.y1 {
-                let (x0, x1) = self.mask_span(y, area.x0, area.x1);
+                let (x0, x1) = self.table_span(y, area.x0, area.x1);
                 if x0 < x1 {
                     visit(y, x0, x1);
                 }
@@ -385,7 +429,7 @@ impl Coverage {
         let (mut y0, mut y1) = (area.y0, area.y1);
         let mut sloped = [Edge::default(); 4];
         let mut count = 0;
-        for edge in &self.edges[..self.edge_count] {
+        for edge in &self.edges[..usize::from(self.edge_count)] {
             if edge.step_x == 0 {
                 (y0, y1) = horizontal_rows(edge, y0, y1);
             } else {
@@ -476,32 +520,145 @@ fn wide_limits(edge: &Edge, py: i32) -> Option<(i64, i64)> {
     }
 }
 
-/// The covered pixels of the small narrow `bounds` (at most [`MASK_SIDE`] wide and high) as a
-/// coverage mask: the first `N` edges evaluated at each pixel centre, stepped from pixel to
-/// pixel.
-#[inline]
-fn coverage_mask<const N: usize>(edges: &[Edge; 4], bounds: PixelRect) -> u64 {
-    let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
-    let step_x: [i64; N] = core::array::from_fn(|i| edges[i].step_x);
-    let step_y: [i64; N] = core::array::from_fn(|i| edges[i].step_y);
-    let mut row_start: [i64; N] = core::array::from_fn(|i| {
-        edges[i].c as i64 - step_x[i] * i64::from(bounds.x0) + step_y[i] * i64::from(bounds.y0)
-    });
-    let mut mask = 0u64;
-    for row in 0..height as u32 {
-        let mut value = row_start;
-        for column in 0..width as u32 {
-            let inside = value.iter().all(|&v| v > 0);
-            mask |= u64::from(inside) << (row * MASK_SIDE as u32 + column);
-            for i in 0..N {
-                value[i] -= step_x[i];
+/// A small primitive's edges relative to the corner `(x0, y0)` of its bounds, in i32: edge
+/// `i`'s value at pixel `(x0 + column, y0 + row)` is `corner[i] - step_x[i] * column +
+/// step_y[i] * row`, the value of [`Edge`] exactly.
+struct TableEdges<const N: usize> {
+    corner: [i32; N],
+    step_x: [i32; N],
+    step_y: [i32; N],
+}
+
+impl<const N: usize> TableEdges<N> {
+    /// The narrow `edges` at the corner of `bounds` (at most [`TABLE_SIDE`] pixels a side);
+    /// `None` when some value of the table would not fit in i32.
+    #[inline(always)]
+    fn new(edges: &[Edge; N], bounds: PixelRect) -> Option<TableEdges<N>> {
+        let (x0, y0) = (i64::from(bounds.x0), i64::from(bounds.y0));
+        let corner: [i64; N] = core::array::from_fn(|i| {
+            edges[i].c as i64 - edges[i].step_x * x0 + edges[i].step_y * y0
+        });
+        let mut magnitude = 0;
+        for i in 0..N {
+            let step = edges[i].step_x.unsigned_abs() | edges[i].step_y.unsigned_abs();
+            magnitude |= corner[i].unsigned_abs() | (step * TABLE_SIDE as u64);
+        }
+        (magnitude < TABLE_VALUE_LIMIT).then(|| TableEdges {
+            corner: core::array::from_fn(|i| corner[i] as i32),
+            step_x: core::array::from_fn(|i| edges[i].step_x as i32),
+            step_y: core::array::from_fn(|i| edges[i].step_y as i32),
+        })
+    }
+
+    /// The covered columns of the first `height` rows, at most `width` wide (both at most
+    /// [`TABLE_SIDE`]), into `starts`/`ends`; false when no pixel is covered.
+    #[inline(always)]
+    fn spans(&self, width: usize, height: usize, table: &mut SpanTable) -> bool {
+        #[cfg(target_arch = "x86_64")]
+        {
+            // SAFETY: SSE2 is part of the x86_64 baseline every build targets.
+            unsafe {
+                match width.div_ceil(4) {
+                    1 => self.spans_sse2::<1>(width, height, table),
+                    2 => self.spans_sse2::<2>(width, height, table),
+                    3 => self.spans_sse2::<3>(width, height, table),
+                    _ => self.spans_sse2::<4>(width, height, table),
+                }
             }
         }
-        for i in 0..N {
-            row_start[i] += step_y[i];
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            self.spans_scalar(width, height, table)
         }
     }
-    mask
+
+    /// [`TableEdges::spans`] one pixel at a time (the definition).
+    #[cfg_attr(all(target_arch = "x86_64", not(test)), allow(dead_code))]
+    fn spans_scalar(&self, width: usize, height: usize, table: &mut SpanTable) -> bool {
+        let mut any = 0;
+        let mut row_values = self.corner;
+        for row in 0..height {
+            let mut bits = 0;
+            for column in 0..width {
+                // No overflow: see TABLE_VALUE_LIMIT.
+                let inside = (0..N).all(|i| row_values[i] - self.step_x[i] * column as i32 > 0);
+                bits |= u32::from(inside) << column;
+            }
+            any |= bits;
+            table.set_row(row, bits);
+            for i in 0..N {
+                row_values[i] += self.step_y[i];
+            }
+        }
+        any != 0
+    }
+
+    /// [`TableEdges::spans`] four pixels at a time with SSE2, `CHUNKS` fours a row.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "sse2")]
+    #[inline]
+    fn spans_sse2<const CHUNKS: usize>(
+        &self,
+        width: usize,
+        height: usize,
+        table: &mut SpanTable,
+    ) -> bool {
+        use core::arch::x86_64::*;
+        // A pixel is inside edge i when its row's value at column 0 exceeds step_x * column
+        // (no overflow: see TABLE_VALUE_LIMIT).
+        let mut limits = [[_mm_setzero_si128(); CHUNKS]; N];
+        let mut row_values = [_mm_setzero_si128(); N];
+        let mut row_steps = [_mm_setzero_si128(); N];
+        for i in 0..N {
+            let step = self.step_x[i];
+            let mut limit = _mm_setr_epi32(0, step, 2 * step, 3 * step);
+            let four = _mm_set1_epi32(4 * step);
+            for chunk_limit in &mut limits[i] {
+                *chunk_limit = limit;
+                limit = _mm_add_epi32(limit, four);
+            }
+            row_values[i] = _mm_set1_epi32(self.corner[i]);
+            row_steps[i] = _mm_set1_epi32(self.step_y[i]);
+        }
+        let columns = (1u32 << width) - 1;
+        let mut any = 0;
+        for row in 0..height {
+            let mut bits = 0;
+            for chunk in 0..CHUNKS {
+                let mut inside = _mm_cmpgt_epi32(row_values[0], limits[0][chunk]);
+                for i in 1..N {
+                    let edge_inside = _mm_cmpgt_epi32(row_values[i], limits[i][chunk]);
+                    inside = _mm_and_si128(inside, edge_inside);
+                }
+                bits |= (_mm_movemask_ps(_mm_castsi128_ps(inside)) as u32) << (4 * chunk);
+            }
+            bits &= columns;
+            any |= bits;
+            table.set_row(row, bits);
+            for i in 0..N {
+                row_values[i] = _mm_add_epi32(row_values[i], row_steps[i]);
+            }
+        }
+        any != 0
+    }
+}
+
+/// The row spans of a table primitive (see [`Coverage`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+struct SpanTable {
+    starts: [u8; TABLE_SIDE as usize],
+    ends: [u8; TABLE_SIDE as usize],
+}
+
+impl SpanTable {
+    /// Row `row` from the bits of its covered columns (one run: the polygon is convex).
+    #[inline(always)]
+    fn set_row(&mut self, row: usize, bits: u32) {
+        // An empty row gets 0..0.
+        let end = 32 - bits.leading_zeros();
+        self.starts[row] = bits.trailing_zeros().min(end) as u8;
+        self.ends[row] = end as u8;
+    }
 }
 
 /// One edge from `(x0, y0)` to `(x1, y1)`, coordinates below [`NARROW_COORD_LIMIT`] in
@@ -604,12 +761,17 @@ mod tests {
             if k % 5 == 0 {
                 ys[1] = ys[0];
             }
-            if let Some(cov) = Coverage::polygon(&xs, &ys, big) {
-                assert_eq!(cov.edges[..n], reference_edges(&xs, &ys)[..], "k {k}");
-                checked += 1;
+            // Span-table primitives keep no edges (their rows are checked against the
+            // reference edges in covered_pixels_are_the_edge_definition).
+            match Coverage::polygon(&xs, &ys, big) {
+                Some(cov) if !cov.table => {
+                    assert_eq!(cov.edges[..n], reference_edges(&xs, &ys)[..], "k {k}");
+                    checked += 1;
+                }
+                _ => {}
             }
         }
-        assert!(checked > 10_000);
+        assert!(checked > 7_000, "{checked}");
     }
 
     /// The incremental spans equal the per-row division spans on every row of random
@@ -691,18 +853,21 @@ mod tests {
         let clip = PixelRect {
             x0: -3,
             y0: -2,
-            x1: 9,
-            y1: 10,
+            x1: 19,
+            y1: 20,
         };
         let (mut masked, mut rejected, mut pixels) = (0, 0, 0);
         for k in 0..30_000 {
             let n = 3 + k % 2;
+            // Sizes on both sides of the span table's 16 pixels, some clipped.
             let size = [
                 2 * SUBPIXEL_ONE,
                 3 * SUBPIXEL_ONE,
                 6 * SUBPIXEL_ONE,
                 12 * SUBPIXEL_ONE,
-            ][k % 4];
+                17 * SUBPIXEL_ONE,
+                24 * SUBPIXEL_ONE,
+            ][k % 6];
             let (cx, cy) = (
                 next().rem_euclid(8 * SUBPIXEL_ONE),
                 next().rem_euclid(8 * SUBPIXEL_ONE),
@@ -738,7 +903,7 @@ mod tests {
             let mut covered = Vec::new();
             match Coverage::polygon(&xs, &ys, clip) {
                 Some(cov) => {
-                    masked += usize::from(cov.mask != 0);
+                    masked += usize::from(cov.table);
                     cov.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
                     let mut by_rows = Vec::new();
                     for y in clip.y0..clip.y1 {
@@ -766,6 +931,42 @@ mod tests {
             masked > 2_000 && rejected > 1_000 && pixels > 5_000,
             "{masked} {rejected} {pixels}"
         );
+    }
+
+    /// The SSE2 span table equals the one computed pixel by pixel, for random edges up to
+    /// the value limit and every table size.
+    #[test]
+    fn span_table_rows_equal_the_scalar_definition() {
+        let mut state = 5_u64;
+        let mut next = move |range: i64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 24) as i64).rem_euclid(2 * range + 1) - range
+        };
+        let limit = TABLE_VALUE_LIMIT as i64;
+        let mut covered = 0;
+        for k in 0..20_000 {
+            // Mostly small values (typical triangles), some near the limit.
+            let (corner_range, step_range) = if k % 5 == 0 {
+                (limit - 1, limit / TABLE_SIDE as i64 - 1)
+            } else {
+                (16 * 256 * 256, 16 * 256)
+            };
+            let edges = TableEdges::<3> {
+                corner: core::array::from_fn(|_| next(corner_range) as i32),
+                step_x: core::array::from_fn(|_| next(step_range) as i32),
+                step_y: core::array::from_fn(|_| next(step_range) as i32),
+            };
+            let width = 1 + k % TABLE_SIDE as usize;
+            let height = 1 + (k / 16) % TABLE_SIDE as usize;
+            let (mut expected, mut table) = (SpanTable::default(), SpanTable::default());
+            let any_expected = edges.spans_scalar(width, height, &mut expected);
+            let any = edges.spans(width, height, &mut table);
+            assert_eq!((any, table), (any_expected, expected), "k {k}");
+            covered += usize::from(any);
+        }
+        assert!((2_000..18_000).contains(&covered), "{covered}");
     }
 
     /// Whether the quadrilateral turns the same way at every corner.

@@ -141,11 +141,13 @@ impl Coverage {
         let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
         self.bounds = bounds;
         self.narrow = narrow;
-        if narrow && width <= TABLE_SIDE && height <= TABLE_SIDE {
-            if let Some(table) = TableEdges::new(edges, bounds) {
-                self.table = true;
-                return table.spans(width as usize, height as usize, &mut self.spans);
-            }
+        if narrow
+            && width <= TABLE_SIDE
+            && height <= TABLE_SIDE
+            && let Some(table) = TableEdges::new(edges, bounds)
+        {
+            self.table = true;
+            return table.spans(width as usize, height as usize, &mut self.spans);
         }
         self.table = false;
         self.edges[..N].copy_from_slice(edges);
@@ -586,8 +588,8 @@ impl<const N: usize> TableEdges<N> {
             }
             any |= bits;
             table.set_row(row, bits);
-            for i in 0..N {
-                row_values[i] += self.step_y[i];
+            for (value, step) in row_values.iter_mut().zip(self.step_y) {
+                *value += step;
             }
         }
         any != 0
@@ -625,9 +627,9 @@ impl<const N: usize> TableEdges<N> {
         for row in 0..height {
             let mut bits = 0;
             for chunk in 0..CHUNKS {
-                let mut inside = _mm_cmpgt_epi32(row_values[0], limits[0][chunk]);
-                for i in 1..N {
-                    let edge_inside = _mm_cmpgt_epi32(row_values[i], limits[i][chunk]);
+                let mut inside = _mm_set1_epi32(-1);
+                for (value, edge_limits) in row_values.iter().zip(&limits) {
+                    let edge_inside = _mm_cmpgt_epi32(*value, edge_limits[chunk]);
                     inside = _mm_and_si128(inside, edge_inside);
                 }
                 bits |= (_mm_movemask_ps(_mm_castsi128_ps(inside)) as u32) << (4 * chunk);

@@ -251,6 +251,59 @@ impl TrianglePlanes {
         }
     }
 
+    /// [`TrianglePlanes::plane`] for four attributes at once (`a[vertex][attribute]`), each
+    /// premultiplied by its vertex's `w[vertex]` first: the same operations lane by lane.
+    #[inline(always)]
+    pub(super) fn planes4(&self, a: [[f32; 4]; 3], w: [f32; 3]) -> [Plane; 4] {
+        #[cfg(target_arch = "x86_64")]
+        {
+            // SAFETY: SSE2 is part of the x86_64 baseline every build targets.
+            unsafe { self.planes4_sse2(a, w) }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            core::array::from_fn(|i| self.plane([a[0][i] * w[0], a[1][i] * w[1], a[2][i] * w[2]]))
+        }
+    }
+
+    /// [`TrianglePlanes::planes4`] with one SSE lane per attribute (separate multiplies and
+    /// adds, in [`TrianglePlanes::plane`]'s order: the scalar bits).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "sse2")]
+    #[inline]
+    fn planes4_sse2(&self, a: [[f32; 4]; 3], w: [f32; 3]) -> [Plane; 4] {
+        use core::arch::x86_64::*;
+        let vector =
+            |v: [f32; 4], w: f32| _mm_mul_ps(_mm_setr_ps(v[0], v[1], v[2], v[3]), _mm_set1_ps(w));
+        let (a0, a1, a2) = (vector(a[0], w[0]), vector(a[1], w[1]), vector(a[2], w[2]));
+        let da01 = _mm_sub_ps(a0, a1);
+        let da20 = _mm_sub_ps(a2, a0);
+        let dadx = _mm_sub_ps(
+            _mm_mul_ps(da01, _mm_set1_ps(self.dy20_ooa)),
+            _mm_mul_ps(da20, _mm_set1_ps(self.dy01_ooa)),
+        );
+        let dady = _mm_sub_ps(
+            _mm_mul_ps(da20, _mm_set1_ps(self.dx01_ooa)),
+            _mm_mul_ps(da01, _mm_set1_ps(self.dx20_ooa)),
+        );
+        let base = _mm_sub_ps(
+            a0,
+            _mm_add_ps(
+                _mm_mul_ps(dadx, _mm_set1_ps(self.x0_center)),
+                _mm_mul_ps(dady, _mm_set1_ps(self.y0_center)),
+            ),
+        );
+        // SAFETY: __m128 and [f32; 4] have the same size, and every bit pattern is a valid
+        // value of both.
+        let lanes = |v: __m128| unsafe { core::mem::transmute::<__m128, [f32; 4]>(v) };
+        let (base, dadx, dady) = (lanes(base), lanes(dadx), lanes(dady));
+        core::array::from_fn(|i| Plane {
+            a0: base[i],
+            dadx: dadx[i],
+            dady: dady[i],
+        })
+    }
+
     pub(super) fn plane(&self, a: [f32; 3]) -> Plane {
         let da01 = a[0] - a[1];
         let da20 = a[2] - a[0];
@@ -293,11 +346,11 @@ fn set_triangle_shading(
     } else {
         shading.rgba = [0; 4];
         shading.flat_color = [0.0; 4];
-        for ch in 0..4 {
-            shading.color[ch] = planes.plane(v.map(|p| p.color[side][ch] * p.inv_w));
-        }
+        let inv_w = v.map(|p| p.inv_w);
+        shading.color = planes.planes4(v.map(|p| p.color[side]), inv_w);
         shading.specular = if plan.color_sum {
-            core::array::from_fn(|ch| planes.plane(v.map(|p| p.specular[side][ch] * p.inv_w)))
+            let [r, g, b, _] = planes.planes4(v.map(|p| p.specular[side]), inv_w);
+            [r, g, b]
         } else {
             [Plane::default(); 3]
         };

@@ -286,6 +286,7 @@ impl RenderTarget {
             plan,
             plan_index: None,
             clip,
+            immediate: None,
         }
     }
 
@@ -345,6 +346,8 @@ pub struct TargetDraw<'a> {
     /// The plan's index in the queue, once a primitive needed it.
     plan_index: Option<u32>,
     clip: PixelRect,
+    /// The plan's choices over the whole buffer, for small primitives drawn at once.
+    immediate: Option<PreparedPlan<'a>>,
 }
 
 impl TargetDraw<'_> {
@@ -352,7 +355,32 @@ impl TargetDraw<'_> {
     #[inline]
     fn record(&mut self, setup: impl FnOnce(&mut SetupTriangle, &RasterPlan, PixelRect) -> bool) {
         let (plan, clip) = (self.plan, self.clip);
-        if !setup(&mut self.target.queue.next_slot().setup, plan, clip) {
+        let RenderTarget { fb, queue } = &mut *self.target;
+        if !setup(&mut queue.next_slot().setup, plan, clip) {
+            return;
+        }
+        let index = queue.recorded;
+        // A small primitive with nothing recorded before it is drawn at once: a flush would
+        // draw it next, on this thread (small work never goes to threads), with the same
+        // bytes; recording and binning it would only cost time.
+        let set_up = &queue.primitives[index].setup;
+        if queue.is_empty() && set_up.coverage.is_small() {
+            let mut rows = fb.all_rows();
+            let smooth = set_up.shading.smooth;
+            let prepared = match &mut self.immediate {
+                Some(prepared) if prepared.fits(smooth) => prepared,
+                slot => {
+                    let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
+                    let whole = PixelRect {
+                        x0: 0,
+                        y0: 0,
+                        x1: to_i32(rows.width),
+                        y1: to_i32(rows.height),
+                    };
+                    slot.insert(PreparedPlan::new(&rows, plan, smooth, whole))
+                }
+            };
+            prepared.rasterize(&mut rows, set_up);
             return;
         }
         let queue = &mut self.target.queue;
@@ -738,17 +766,46 @@ mod tests {
         for _ in 0..(MAX_PRIMITIVES * 2 + 100) {
             let a = rng.vertex(300.0);
             let (mut b, mut c) = (a, a);
-            b.x += 3.0 * rng.unit();
-            c.y += 3.0 * rng.unit();
+            // Bounds of up to 9x9 pixels: more than a small primitive's 16.
+            b.x += 8.0 * rng.unit();
+            c.y += 8.0 * rng.unit();
             draw_triangle(&mut fb, &p, &[a, b, c]);
             target.draw(&p).triangle(&[a, b, c]);
             longest = longest.max(target.queue.recorded);
         }
-        // Tiny triangles are too little work for threads: they run in small batches.
+        // Small triangles are too little work for threads: they run in small batches.
         assert!(longest < MAX_PRIMITIVES);
         if parallel_min_work() >= PARALLEL_MIN_WORK {
             assert_eq!(longest, SMALL_BATCH - 1, "run on reaching SMALL_BATCH");
         }
         assert_same(target.pixels(), &fb, "bounded queue");
+    }
+
+    #[test]
+    fn small_primitives_with_nothing_recorded_are_drawn_at_once() {
+        let p = plan(full(), true, false);
+        let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 0));
+        let mut fb = Framebuffer::new(W, H, 24, 0);
+        let mut rng = Rng(12);
+        let (mut immediate, mut recorded) = (0, 0);
+        for k in 0..3000 {
+            let a = rng.vertex(300.0);
+            let (mut b, mut c) = (a, a);
+            // Mostly tiny triangles (drawn at once while the queue is empty), every hundredth
+            // a larger one (recorded: the tiny ones after it are recorded behind it).
+            let size = if k % 100 == 0 { 20.0 } else { 3.0 };
+            b.x += size * rng.unit();
+            c.y += size * rng.unit();
+            draw_triangle(&mut fb, &p, &[a, b, c]);
+            let before = target.queue.recorded;
+            target.draw(&p).triangle(&[a, b, c]);
+            match target.queue.recorded {
+                0 => immediate += 1,
+                n if n > before => recorded += 1,
+                _ => {}
+            }
+        }
+        assert!(immediate > 1000 && recorded > 200, "{immediate} {recorded}");
+        assert_same(target.pixels(), &fb, "small primitives drawn at once");
     }
 }

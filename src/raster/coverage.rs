@@ -227,6 +227,12 @@ impl Coverage {
         self.table && width * height <= SMALL_PIXELS
     }
 
+    /// A primitive whose coverage is a span table (bounds of at most 16x16 pixels).
+    #[inline]
+    pub fn has_table(&self) -> bool {
+        self.table
+    }
+
     /// The covered columns of row `py` (inside the bounds) of a table coverage, as a
     /// half-open span within `x0 <= x < x1`.
     #[inline]

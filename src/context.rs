@@ -374,19 +374,20 @@ mod tests {
 
     #[test]
     fn reading_pixels_mid_frame_runs_the_recorded_rasterization() {
-        let mut ctx = Context::new(8, 8, 16, 8);
+        // 32x32 pixels: triangles too large to be drawn at once as small primitives.
+        let mut ctx = Context::new(32, 32, 16, 8);
         quad(&mut ctx, -1.0);
         ctx.flush_vertices();
         assert!(!ctx.framebuffer.is_flushed(), "drawn into the tile queue");
         let layout = ctx
-            .read_pixels_layout(8, 8, GL_RGBA, GL_UNSIGNED_BYTE)
+            .read_pixels_layout(32, 32, GL_RGBA, GL_UNSIGNED_BYTE)
             .unwrap();
         let mut out = vec![0u8; layout.total];
-        ctx.read_pixels((0, 0, 8, 8), GL_RGBA, GL_UNSIGNED_BYTE, &layout, &mut out)
+        ctx.read_pixels((0, 0, 32, 32), GL_RGBA, GL_UNSIGNED_BYTE, &layout, &mut out)
             .unwrap();
         assert!(ctx.framebuffer.is_flushed());
         let lit = out.chunks(4).filter(|p| p[0] != 0).count();
-        assert_eq!(lit, 32, "the left half");
+        assert_eq!(lit, 16 * 32, "the left half");
         // A clear after it is recorded too, and done before the next read.
         ctx.clear(GL_COLOR_BUFFER_BIT).unwrap();
         assert!(!ctx.framebuffer.is_flushed());

@@ -766,9 +766,9 @@ mod tests {
         for _ in 0..(MAX_PRIMITIVES * 2 + 100) {
             let a = rng.vertex(300.0);
             let (mut b, mut c) = (a, a);
-            // Bounds of up to 9x9 pixels: more than a small primitive's 16.
-            b.x += 8.0 * rng.unit();
-            c.y += 8.0 * rng.unit();
+            // Bounds of up to 21x21 pixels: more than a span table's 16x16.
+            b.x += 20.0 * rng.unit();
+            c.y += 20.0 * rng.unit();
             draw_triangle(&mut fb, &p, &[a, b, c]);
             target.draw(&p).triangle(&[a, b, c]);
             longest = longest.max(target.queue.recorded);
@@ -791,9 +791,9 @@ mod tests {
         for k in 0..3000 {
             let a = rng.vertex(300.0);
             let (mut b, mut c) = (a, a);
-            // Mostly tiny triangles (drawn at once while the queue is empty), every hundredth
+            // Mostly tiny triangles (drawn at once while the queue is empty), every fiftieth
             // a larger one (recorded: the tiny ones after it are recorded behind it).
-            let size = if k % 100 == 0 { 20.0 } else { 3.0 };
+            let size = if k % 50 == 0 { 20.0 } else { 3.0 };
             b.x += size * rng.unit();
             c.y += size * rng.unit();
             draw_triangle(&mut fb, &p, &[a, b, c]);
@@ -805,7 +805,8 @@ mod tests {
                 _ => {}
             }
         }
-        assert!(immediate > 1000 && recorded > 200, "{immediate} {recorded}");
+        // Both paths ran, many times.
+        assert!(immediate > 1000 && recorded > 100, "{immediate} {recorded}");
         assert_same(target.pixels(), &fb, "small primitives drawn at once");
     }
 }

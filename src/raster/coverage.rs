@@ -13,17 +13,22 @@ pub(super) const NARROW_COORD_LIMIT: i64 = 1 << 28;
 const WALK_MIN_ROWS: i32 = 8;
 /// Pixel coordinates of the clip rectangle allowed on the i64 path.
 const NARROW_PIXEL_LIMIT: i32 = 1 << 24;
-/// Primitives whose bounds are at most this many pixels wide and high get their coverage
-/// decided at setup as a table of row spans: evaluated on whole rows of pixel centres at once
+/// Primitives whose bounds are at most this many pixels wide (and [`TABLE_ROWS`] high) get
+/// their coverage decided at setup as a table of row spans: evaluated on whole rows of pixel centres at once
 /// (no divisions), and those that cover no pixel centre are dropped before their attributes
 /// are set up.
-const TABLE_SIDE: i32 = 16;
+const TABLE_SIDE: i32 = 32;
+/// Rows of a span table: taller and narrow primitives (strips seen edge-on) keep a table too.
+const TABLE_ROWS: i32 = 32;
+/// Table primitives at most this many pixels wide and high are drawn at once when nothing is
+/// recorded before them (larger ones are recorded: flushes of them may pay for threads).
+const IMMEDIATE_SIDE: i32 = 16;
 /// Table primitives of at most this many pixels take the per-span loops (too few pixels per
 /// row to pay for starting a vector loop).
 const SMALL_PIXELS: i32 = 16;
-/// The table's values (edge values at the bounds' corner and 16 steps of each kind) fit in
-/// i32 when the corner value is below this and each step below it over [`TABLE_SIDE`]:
-/// every value in the table is then below 2^29 in magnitude.
+/// The table's values (edge values at the bounds' corner and up to 32 steps of each kind)
+/// fit in i32 when the corner value is below this and each step below it over
+/// [`TABLE_ROWS`]: every value in the table is then below 2^30 in magnitude.
 const TABLE_VALUE_LIMIT: u64 = 1 << 28;
 
 /// One edge: its value at pixel `(px, py)` is `c - step_x * px + step_y * py`, and the pixel
@@ -143,7 +148,7 @@ impl Coverage {
         self.narrow = narrow;
         if narrow
             && width <= TABLE_SIDE
-            && height <= TABLE_SIDE
+            && height <= TABLE_ROWS
             && let Some(table) = TableEdges::new(edges, bounds)
         {
             self.table = true;
@@ -178,7 +183,7 @@ impl Coverage {
             return false;
         }
         let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
-        if width <= TABLE_SIDE && height <= TABLE_SIDE {
+        if width <= TABLE_SIDE && height <= TABLE_ROWS {
             // The table's edges straight from the coordinates relative to the bounds' corner
             // (narrow_edge's value there, without the absolute constant).
             let (ox, oy) = (
@@ -198,7 +203,7 @@ impl Coverage {
                 let corner = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy)
                     + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0));
                 let step = (dcdx.unsigned_abs() | dcdy.unsigned_abs()) * SUBPIXEL_ONE as u64;
-                magnitude |= corner.unsigned_abs() | (step * TABLE_SIDE as u64);
+                magnitude |= corner.unsigned_abs() | (step * TABLE_ROWS as u64);
                 table.corner[i] = corner as i32;
                 table.step_x[i] = (dcdx * SUBPIXEL_ONE) as i32;
                 table.step_y[i] = (dcdy * SUBPIXEL_ONE) as i32;
@@ -227,17 +232,22 @@ impl Coverage {
         self.table && width * height <= SMALL_PIXELS
     }
 
-    /// A primitive whose coverage is a span table (bounds of at most 16x16 pixels).
+    /// A primitive small enough to be drawn at once rather than recorded: a span table
+    /// within [`IMMEDIATE_SIDE`] pixels each way.
     #[inline]
-    pub fn has_table(&self) -> bool {
-        self.table
+    pub fn is_immediate(&self) -> bool {
+        let (width, height) = (
+            self.bounds.x1 - self.bounds.x0,
+            self.bounds.y1 - self.bounds.y0,
+        );
+        self.table && width <= IMMEDIATE_SIDE && height <= IMMEDIATE_SIDE
     }
 
     /// The covered columns of row `py` (inside the bounds) of a table coverage, as a
     /// half-open span within `x0 <= x < x1`.
     #[inline]
     fn table_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
-        let row = (py - self.bounds.y0) as usize & (TABLE_SIDE as usize - 1);
+        let row = (py - self.bounds.y0) as usize & (TABLE_ROWS as usize - 1);
         let start = self.bounds.x0 + i32::from(self.spans.starts[row]);
         let end = self.bounds.x0 + i32::from(self.spans.ends[row]);
         (start.max(x0), end.min(x1))
@@ -549,7 +559,7 @@ impl<const N: usize> TableEdges<N> {
         let mut magnitude = 0;
         for i in 0..N {
             let step = edges[i].step_x.unsigned_abs() | edges[i].step_y.unsigned_abs();
-            magnitude |= corner[i].unsigned_abs() | (step * TABLE_SIDE as u64);
+            magnitude |= corner[i].unsigned_abs() | (step * TABLE_ROWS as u64);
         }
         (magnitude < TABLE_VALUE_LIMIT).then(|| TableEdges {
             corner: core::array::from_fn(|i| corner[i] as i32),
@@ -570,7 +580,9 @@ impl<const N: usize> TableEdges<N> {
                     1 => self.spans_sse2::<1>(width, height, table),
                     2 => self.spans_sse2::<2>(width, height, table),
                     3 => self.spans_sse2::<3>(width, height, table),
-                    _ => self.spans_sse2::<4>(width, height, table),
+                    4 => self.spans_sse2::<4>(width, height, table),
+                    5 | 6 => self.spans_sse2::<6>(width, height, table),
+                    _ => self.spans_sse2::<8>(width, height, table),
                 }
             }
         }
@@ -628,7 +640,7 @@ impl<const N: usize> TableEdges<N> {
             row_values[i] = _mm_set1_epi32(self.corner[i]);
             row_steps[i] = _mm_set1_epi32(self.step_y[i]);
         }
-        let columns = (1u32 << width) - 1;
+        let columns = u32::MAX >> (32 - width);
         let mut any = 0;
         for row in 0..height {
             let mut bits = 0;
@@ -654,8 +666,8 @@ impl<const N: usize> TableEdges<N> {
 /// The row spans of a table primitive (see [`Coverage`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 struct SpanTable {
-    starts: [u8; TABLE_SIDE as usize],
-    ends: [u8; TABLE_SIDE as usize],
+    starts: [u8; TABLE_ROWS as usize],
+    ends: [u8; TABLE_ROWS as usize],
 }
 
 impl SpanTable {
@@ -861,13 +873,13 @@ mod tests {
         let clip = PixelRect {
             x0: -3,
             y0: -2,
-            x1: 19,
-            y1: 20,
+            x1: 45,
+            y1: 46,
         };
-        let (mut masked, mut rejected, mut pixels) = (0, 0, 0);
+        let (mut masked, mut edged, mut rejected, mut pixels) = (0, 0, 0, 0);
         for k in 0..30_000 {
             let n = 3 + k % 2;
-            // Sizes on both sides of the span table's 16 pixels, some clipped.
+            // Sizes on both sides of the span table's 32 pixels, some clipped.
             let size = [
                 2 * SUBPIXEL_ONE,
                 3 * SUBPIXEL_ONE,
@@ -875,10 +887,14 @@ mod tests {
                 12 * SUBPIXEL_ONE,
                 17 * SUBPIXEL_ONE,
                 24 * SUBPIXEL_ONE,
-            ][k % 6];
+                40 * SUBPIXEL_ONE,
+                64 * SUBPIXEL_ONE,
+                96 * SUBPIXEL_ONE,
+                128 * SUBPIXEL_ONE,
+            ][k % 10];
             let (cx, cy) = (
-                next().rem_euclid(8 * SUBPIXEL_ONE),
-                next().rem_euclid(8 * SUBPIXEL_ONE),
+                next().rem_euclid(32 * SUBPIXEL_ONE),
+                next().rem_euclid(32 * SUBPIXEL_ONE),
             );
             let xs: Vec<i64> = (0..n)
                 .map(|_| cx + next().rem_euclid(size) - size / 2)
@@ -912,6 +928,7 @@ mod tests {
             match Coverage::polygon(&xs, &ys, clip) {
                 Some(cov) => {
                     masked += usize::from(cov.table);
+                    edged += usize::from(!cov.table);
                     cov.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
                     let mut by_rows = Vec::new();
                     for y in clip.y0..clip.y1 {
@@ -936,8 +953,8 @@ mod tests {
             pixels += expected.len();
         }
         assert!(
-            masked > 2_000 && rejected > 1_000 && pixels > 5_000,
-            "{masked} {rejected} {pixels}"
+            masked > 2_000 && edged > 1_000 && rejected > 1_000 && pixels > 5_000,
+            "{masked} {edged} {rejected} {pixels}"
         );
     }
 
@@ -957,7 +974,7 @@ mod tests {
         for k in 0..20_000 {
             // Mostly small values (typical triangles), some near the limit.
             let (corner_range, step_range) = if k % 5 == 0 {
-                (limit - 1, limit / TABLE_SIDE as i64 - 1)
+                (limit - 1, limit / TABLE_ROWS as i64 - 1)
             } else {
                 (16 * 256 * 256, 16 * 256)
             };
@@ -967,7 +984,7 @@ mod tests {
                 step_y: core::array::from_fn(|_| next(step_range) as i32),
             };
             let width = 1 + k % TABLE_SIDE as usize;
-            let height = 1 + (k / 16) % TABLE_SIDE as usize;
+            let height = 1 + (k / 16) % TABLE_ROWS as usize;
             let (mut expected, mut table) = (SpanTable::default(), SpanTable::default());
             let any_expected = edges.spans_scalar(width, height, &mut expected);
             let any = edges.spans(width, height, &mut table);

@@ -360,11 +360,11 @@ impl TargetDraw<'_> {
             return;
         }
         let index = queue.recorded;
-        // A small primitive (a span table: at most 16x16 pixels) with nothing recorded before
-        // it is drawn at once, as a flush would draw it next, with the same bytes: recording
-        // and binning cost more than threads could gain on primitives this small.
+        // A small primitive (a span table, within 16x16 pixels) with nothing recorded before it
+        // is drawn at once, as a flush would draw it next, with the same bytes: recording and
+        // binning cost more than threads could gain on primitives this small.
         let set_up = &queue.primitives[index].setup;
-        if queue.is_empty() && set_up.coverage.has_table() {
+        if queue.is_empty() && set_up.coverage.is_immediate() {
             let mut rows = fb.all_rows();
             let smooth = set_up.shading.smooth;
             let prepared = match &mut self.immediate {

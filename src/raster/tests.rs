@@ -364,11 +364,11 @@ fn culling_and_two_sided_colour_follow_the_winding() {
 fn facing_comes_from_the_snapped_area() {
     // Nearly collinear: in float the triangle is counter-clockwise (GL), but snapping moves
     // the middle vertex across the line through the others. It covers no pixel centre, so
-    // it spans more than a span table's 16 columns to be set up at all (small primitives
+    // it spans more than a span table's 32 columns to be set up at all (small primitives
     // that cover nothing are dropped at setup).
     let a = (1.5f32, 1.5f32);
-    let b = (13.5f32, 1.5 - 0.4 / 256.0);
-    let c = (25.5f32, 1.5 - 0.6 / 256.0);
+    let b = (21.5f32, 1.5 - 0.4 / 256.0);
+    let c = (41.5f32, 1.5 - 0.6 / 256.0);
     let float_area = (b.0 - a.0) * (c.1 - a.1) - (c.0 - a.0) * (b.1 - a.1);
     assert!(float_area > 0.0, "counter-clockwise in float");
     let verts = [
@@ -376,7 +376,7 @@ fn facing_comes_from_the_snapped_area() {
         gl_vertex_h(b.0, b.1, 16),
         gl_vertex_h(c.0, c.1, 16),
     ];
-    let clip = full_rect(32, 16);
+    let clip = full_rect(48, 16);
     let back = RasterPlan {
         cull: CullMode::Back,
         clip_rect: clip,

@@ -574,6 +574,18 @@ impl<const N: usize> TableEdges<N> {
     fn spans(&self, width: usize, height: usize, table: &mut SpanTable) -> bool {
         #[cfg(target_arch = "x86_64")]
         {
+            // Wider rows take eight pixels a step where the host has AVX2 (the same bits).
+            if width > 4 && crate::simd::avx2() {
+                // SAFETY: AVX2 is present (checked just above).
+                return unsafe {
+                    match width.div_ceil(8) {
+                        1 => self.spans_avx2::<1>(width, height, table),
+                        2 => self.spans_avx2::<2>(width, height, table),
+                        3 => self.spans_avx2::<3>(width, height, table),
+                        _ => self.spans_avx2::<4>(width, height, table),
+                    }
+                };
+            }
             // SAFETY: SSE2 is part of the x86_64 baseline every build targets.
             unsafe {
                 match width.div_ceil(4) {
@@ -657,6 +669,59 @@ impl<const N: usize> TableEdges<N> {
             table.set_row(row, bits);
             for i in 0..N {
                 row_values[i] = _mm_add_epi32(row_values[i], row_steps[i]);
+            }
+        }
+        any != 0
+    }
+}
+
+impl<const N: usize> TableEdges<N> {
+    /// [`TableEdges::spans`] eight pixels at a time with AVX2, `CHUNKS` eights a row.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn spans_avx2<const CHUNKS: usize>(
+        &self,
+        width: usize,
+        height: usize,
+        table: &mut SpanTable,
+    ) -> bool {
+        use core::arch::x86_64::*;
+        // As spans_sse2: inside edge i when the row's value exceeds step_x * column.
+        let mut limits = [[_mm256_setzero_si256(); CHUNKS]; N];
+        let mut row_values = [_mm256_setzero_si256(); N];
+        let mut row_steps = [_mm256_setzero_si256(); N];
+        for i in 0..N {
+            let step = self.step_x[i];
+            let mut limit = _mm256_mullo_epi32(
+                _mm256_set1_epi32(step),
+                _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+            );
+            let eight = _mm256_set1_epi32(8 * step);
+            for chunk_limit in &mut limits[i] {
+                *chunk_limit = limit;
+                limit = _mm256_add_epi32(limit, eight);
+            }
+            row_values[i] = _mm256_set1_epi32(self.corner[i]);
+            row_steps[i] = _mm256_set1_epi32(self.step_y[i]);
+        }
+        let columns = u32::MAX >> (32 - width);
+        let mut any = 0;
+        for row in 0..height {
+            let mut bits = 0;
+            for chunk in 0..CHUNKS {
+                let mut inside = _mm256_set1_epi32(-1);
+                for (value, edge_limits) in row_values.iter().zip(&limits) {
+                    let edge_inside = _mm256_cmpgt_epi32(*value, edge_limits[chunk]);
+                    inside = _mm256_and_si256(inside, edge_inside);
+                }
+                bits |= (_mm256_movemask_ps(_mm256_castsi256_ps(inside)) as u32) << (8 * chunk);
+            }
+            bits &= columns;
+            any |= bits;
+            table.set_row(row, bits);
+            for i in 0..N {
+                row_values[i] = _mm256_add_epi32(row_values[i], row_steps[i]);
             }
         }
         any != 0
@@ -989,6 +1054,21 @@ mod tests {
             let any_expected = edges.spans_scalar(width, height, &mut expected);
             let any = edges.spans(width, height, &mut table);
             assert_eq!((any, table), (any_expected, expected), "k {k}");
+            #[cfg(target_arch = "x86_64")]
+            {
+                // Each vector width on its own (all chunks: the columns past the width are
+                // masked off).
+                let mut sse2 = SpanTable::default();
+                // SAFETY: SSE2 is part of the x86_64 baseline.
+                let any = unsafe { edges.spans_sse2::<8>(width, height, &mut sse2) };
+                assert_eq!((any, sse2), (any_expected, expected), "k {k}: SSE2");
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    let mut avx2 = SpanTable::default();
+                    // SAFETY: AVX2 is present (checked just above).
+                    let any = unsafe { edges.spans_avx2::<4>(width, height, &mut avx2) };
+                    assert_eq!((any, avx2), (any_expected, expected), "k {k}: AVX2");
+                }
+            }
             covered += usize::from(any);
         }
         assert!((2_000..18_000).contains(&covered), "{covered}");

@@ -14,19 +14,19 @@ const WALK_MIN_ROWS: i32 = 8;
 /// Pixel coordinates of the clip rectangle allowed on the i64 path.
 const NARROW_PIXEL_LIMIT: i32 = 1 << 24;
 /// Primitives whose bounds are at most this many pixels wide (and [`TABLE_ROWS`] high) get
-/// their coverage decided at setup as a table of row spans: evaluated on whole rows of pixel centres at once
-/// (no divisions), and those that cover no pixel centre are dropped before their attributes
-/// are set up.
+/// their coverage decided at setup as a table of row spans: evaluated on whole rows of pixel
+/// centres at once (no divisions), and those that cover no pixel centre are dropped before
+/// their attributes are set up.
 const TABLE_SIDE: i32 = 32;
 /// Rows of a span table: taller and narrow primitives (strips seen edge-on) keep a table too.
-const TABLE_ROWS: i32 = 32;
+const TABLE_ROWS: i32 = 64;
 /// Table primitives at most this many pixels wide and high are drawn at once when nothing is
 /// recorded before them (larger ones are recorded: flushes of them may pay for threads).
 const IMMEDIATE_SIDE: i32 = 16;
 /// Table primitives of at most this many pixels take the per-span loops (too few pixels per
 /// row to pay for starting a vector loop).
 const SMALL_PIXELS: i32 = 16;
-/// The table's values (edge values at the bounds' corner and up to 32 steps of each kind)
+/// The table's values (edge values at the bounds' corner, 32 column and 64 row steps)
 /// fit in i32 when the corner value is below this and each step below it over
 /// [`TABLE_ROWS`]: every value in the table is then below 2^30 in magnitude.
 const TABLE_VALUE_LIMIT: u64 = 1 << 28;
@@ -729,10 +729,19 @@ impl<const N: usize> TableEdges<N> {
 }
 
 /// The row spans of a table primitive (see [`Coverage`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct SpanTable {
     starts: [u8; TABLE_ROWS as usize],
     ends: [u8; TABLE_ROWS as usize],
+}
+
+impl Default for SpanTable {
+    fn default() -> SpanTable {
+        SpanTable {
+            starts: [0; TABLE_ROWS as usize],
+            ends: [0; TABLE_ROWS as usize],
+        }
+    }
 }
 
 impl SpanTable {
@@ -944,7 +953,7 @@ mod tests {
         let (mut masked, mut edged, mut rejected, mut pixels) = (0, 0, 0, 0);
         for k in 0..30_000 {
             let n = 3 + k % 2;
-            // Sizes on both sides of the span table's 32 pixels, some clipped.
+            // Sizes on both sides of the span table's 32 columns and 64 rows, some clipped.
             let size = [
                 2 * SUBPIXEL_ONE,
                 3 * SUBPIXEL_ONE,
@@ -956,7 +965,9 @@ mod tests {
                 64 * SUBPIXEL_ONE,
                 96 * SUBPIXEL_ONE,
                 128 * SUBPIXEL_ONE,
-            ][k % 10];
+                128 * SUBPIXEL_ONE,
+                192 * SUBPIXEL_ONE,
+            ][k % 12];
             let (cx, cy) = (
                 next().rem_euclid(32 * SUBPIXEL_ONE),
                 next().rem_euclid(32 * SUBPIXEL_ONE),

@@ -289,11 +289,22 @@ impl Coverage {
 
     /// Every pixel of `rect` (clipped to `clip`): points.
     pub fn rect(rect: PixelRect, clip: PixelRect) -> Option<Coverage> {
-        Some(Coverage {
-            bounds: intersect(rect, clip)?,
-            narrow: true,
-            ..Coverage::default()
-        })
+        let mut coverage = Coverage::default();
+        coverage.set_rect(rect, clip).then_some(coverage)
+    }
+
+    /// [`Coverage::rect`] written into `self` (only the fields a rectangle reads); false
+    /// when nothing is covered.
+    #[inline]
+    pub fn set_rect(&mut self, rect: PixelRect, clip: PixelRect) -> bool {
+        let Some(bounds) = intersect(rect, clip) else {
+            return false;
+        };
+        self.bounds = bounds;
+        self.narrow = true;
+        self.table = false;
+        self.edge_count = 0;
+        true
     }
 
     /// The covered pixels of row `py` within `x0 <= x < x1`, as a half-open span (empty when

@@ -402,16 +402,6 @@ impl TargetDraw<'_> {
         }
     }
 
-    /// Record an already set-up primitive.
-    fn record_setup(&mut self, setup: Option<SetupTriangle>) {
-        if let Some(setup) = setup {
-            self.record(|out, _, _| {
-                *out = setup;
-                true
-            });
-        }
-    }
-
     pub fn triangle(&mut self, v: &[WindowVertex; 3]) {
         self.triangle_refs([&v[0], &v[1], &v[2]], &v[0]);
     }
@@ -422,13 +412,11 @@ impl TargetDraw<'_> {
     }
 
     pub fn line(&mut self, v: &[WindowVertex; 2]) {
-        let setup = setup::setup_line(self.plan, v, self.clip);
-        self.record_setup(setup);
+        self.record(|out, plan, clip| setup::setup_line_into(out, plan, v, clip));
     }
 
     pub fn point(&mut self, v: &WindowVertex) {
-        let setup = setup::setup_point(self.plan, v, self.clip);
-        self.record_setup(setup);
+        self.record(|out, plan, clip| setup::setup_point_into(out, plan, v, clip));
     }
 
     /// A GL_PHONG_WIN triangle: drawn at once on the pixels after the recorded work (its

@@ -396,15 +396,27 @@ pub fn setup_line(
     v: &[WindowVertex; 2],
     clip: PixelRect,
 ) -> Option<SetupTriangle> {
+    let mut out = SetupTriangle::default();
+    setup_line_into(&mut out, plan, v, clip).then_some(out)
+}
+
+/// [`setup_line`] written into `out` (the tile queue's slot); false, with `out` unspecified,
+/// when the line covers nothing.
+pub fn setup_line_into(
+    out: &mut SetupTriangle,
+    plan: &RasterPlan,
+    v: &[WindowVertex; 2],
+    clip: PixelRect,
+) -> bool {
     if !v.iter().all(position_ok) {
-        return None;
+        return false;
     }
     let (p1, p2) = (&v[0], &v[1]);
     let dx = p1.x - p2.x;
     let dy = p1.y - p2.y;
     let length2 = dx * dx + dy * dy;
     if length2 == 0.0 {
-        return None;
+        return false;
     }
     let width = round_half_away(plan.line_width.max(1.0)).clamp(1, 1 << 16);
     let half_width = width * SUBPIXEL_ONE / 2;
@@ -548,7 +560,9 @@ pub fn setup_line(
         interp_dx = 0.0;
         interp_dy = dy * (1.0 + dxdy * dxdy);
     }
-    let coverage = Coverage::polygon(&xs, &ys, clip)?;
+    if !out.coverage.set_convex(xs, ys, clip) {
+        return false;
+    }
 
     // Attributes vary along the major axis only ("wide line" interpolation), from v1.
     let ooa = 1.0 / length2;
@@ -588,12 +602,10 @@ pub fn setup_line(
             }
         }
     }
-    Some(SetupTriangle {
-        coverage,
-        shading,
-        front_facing: true,
-        is_polygon: false,
-    })
+    out.shading = shading;
+    out.front_facing = true;
+    out.is_polygon = false;
+    true
 }
 
 /// The legacy square of a point (§4.8) as a pixel rectangle, before clipping: the size rounds
@@ -632,10 +644,27 @@ pub fn point_rect(x: f32, y: f32, size: f32) -> PixelRect {
 /// premultiplied by 1/w and divided again per fragment, as llvmpipe does, which can move them
 /// by an ulp.
 pub fn setup_point(plan: &RasterPlan, v: &WindowVertex, clip: PixelRect) -> Option<SetupTriangle> {
+    let mut out = SetupTriangle::default();
+    setup_point_into(&mut out, plan, v, clip).then_some(out)
+}
+
+/// [`setup_point`] written into `out` (the tile queue's slot); false, with `out` unspecified,
+/// when the point covers nothing.
+pub fn setup_point_into(
+    out: &mut SetupTriangle,
+    plan: &RasterPlan,
+    v: &WindowVertex,
+    clip: PixelRect,
+) -> bool {
     if !position_ok(v) {
-        return None;
+        return false;
     }
-    let coverage = Coverage::rect(point_rect(v.x, v.y, plan.point_size), clip)?;
+    if !out
+        .coverage
+        .set_rect(point_rect(v.x, v.y, plan.point_size), clip)
+    {
+        return false;
+    }
     let (color, specular) = if plan.flat {
         (v.color[0], v.specular[0])
     } else {
@@ -654,10 +683,8 @@ pub fn setup_point(plan: &RasterPlan, v: &WindowVertex, clip: PixelRect) -> Opti
         fog: Plane::constant(v.fog * v.inv_w),
         z_offset: 0.0,
     };
-    Some(SetupTriangle {
-        coverage,
-        shading,
-        front_facing: true,
-        is_polygon: false,
-    })
+    out.shading = shading;
+    out.front_facing = true;
+    out.is_polygon = false;
+    true
 }

@@ -44,12 +44,12 @@ pub struct Edge {
 /// points none) and the pixel rectangle, already clipped, outside which nothing is covered.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Coverage {
-    /// Unused (not written) when `table` is set.
+    /// The first `edge_count` edges; neither is written when `table` is set.
     edges: [Edge; 4],
     edge_count: u8,
     /// All row arithmetic fits in i64.
     narrow: bool,
-    /// A small primitive: its covered pixels are the row spans `starts`/`ends`.
+    /// A small primitive: its covered pixels are the row spans of `spans`.
     table: bool,
     /// Row `r` of a table primitive covers `bounds.x0 + starts[r] <= x < bounds.x0 +
     /// ends[r]` (an empty row has `starts[r] == ends[r]`).
@@ -183,37 +183,14 @@ impl Coverage {
             return false;
         }
         let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
-        if width <= TABLE_SIDE && height <= TABLE_ROWS {
-            // The table's edges straight from the coordinates relative to the bounds' corner
-            // (narrow_edge's value there, without the absolute constant).
-            let (ox, oy) = (
-                i64::from(bounds.x0) * SUBPIXEL_ONE,
-                i64::from(bounds.y0) * SUBPIXEL_ONE,
-            );
-            let mut magnitude = 0;
-            let mut table = TableEdges {
-                corner: [0; 3],
-                step_x: [0; 3],
-                step_y: [0; 3],
-            };
-            for i in 0..3 {
-                let j = if i == 2 { 0 } else { i + 1 };
-                let dcdx = ys[i] - ys[j];
-                let dcdy = xs[i] - xs[j];
-                let corner = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy)
-                    + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0));
-                let step = (dcdx.unsigned_abs() | dcdy.unsigned_abs()) * SUBPIXEL_ONE as u64;
-                magnitude |= corner.unsigned_abs() | (step * TABLE_ROWS as u64);
-                table.corner[i] = corner as i32;
-                table.step_x[i] = (dcdx * SUBPIXEL_ONE) as i32;
-                table.step_y[i] = (dcdy * SUBPIXEL_ONE) as i32;
-            }
-            if magnitude < TABLE_VALUE_LIMIT {
-                self.bounds = bounds;
-                self.narrow = true;
-                self.table = true;
-                return table.spans(width as usize, height as usize, &mut self.spans);
-            }
+        if width <= TABLE_SIDE
+            && height <= TABLE_ROWS
+            && let Some(table) = TableEdges::triangle(xs, ys, bounds)
+        {
+            self.bounds = bounds;
+            self.narrow = true;
+            self.table = true;
+            return table.spans(width as usize, height as usize, &mut self.spans);
         }
         let edges: [Edge; 3] = core::array::from_fn(|i| {
             let j = if i == 2 { 0 } else { i + 1 };
@@ -558,9 +535,42 @@ struct TableEdges<const N: usize> {
     step_y: [i32; N],
 }
 
+impl TableEdges<3> {
+    /// The edges of the narrow triangle `xs`/`ys` straight from its coordinates relative to
+    /// the corner of `bounds` (at most [`TABLE_SIDE`] x [`TABLE_ROWS`]): [`narrow_edge`]'s
+    /// values there without the absolute constant; `None` when some value of the table
+    /// would not fit in i32.
+    #[inline(always)]
+    fn triangle(xs: [i64; 3], ys: [i64; 3], bounds: PixelRect) -> Option<TableEdges<3>> {
+        let (ox, oy) = (
+            i64::from(bounds.x0) * SUBPIXEL_ONE,
+            i64::from(bounds.y0) * SUBPIXEL_ONE,
+        );
+        let mut magnitude = 0;
+        let mut table = TableEdges {
+            corner: [0; 3],
+            step_x: [0; 3],
+            step_y: [0; 3],
+        };
+        for i in 0..3 {
+            let j = if i == 2 { 0 } else { i + 1 };
+            let dcdx = ys[i] - ys[j];
+            let dcdy = xs[i] - xs[j];
+            let corner = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy)
+                + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0));
+            let step = (dcdx.unsigned_abs() | dcdy.unsigned_abs()) * SUBPIXEL_ONE as u64;
+            magnitude |= corner.unsigned_abs() | (step * TABLE_ROWS as u64);
+            table.corner[i] = corner as i32;
+            table.step_x[i] = (dcdx * SUBPIXEL_ONE) as i32;
+            table.step_y[i] = (dcdy * SUBPIXEL_ONE) as i32;
+        }
+        (magnitude < TABLE_VALUE_LIMIT).then_some(table)
+    }
+}
+
 impl<const N: usize> TableEdges<N> {
-    /// The narrow `edges` at the corner of `bounds` (at most [`TABLE_SIDE`] pixels a side);
-    /// `None` when some value of the table would not fit in i32.
+    /// The narrow `edges` at the corner of `bounds` (at most [`TABLE_SIDE`] pixels wide and
+    /// [`TABLE_ROWS`] high); `None` when some value of the table would not fit in i32.
     #[inline(always)]
     fn new(edges: &[Edge; N], bounds: PixelRect) -> Option<TableEdges<N>> {
         let (x0, y0) = (i64::from(bounds.x0), i64::from(bounds.y0));
@@ -579,8 +589,8 @@ impl<const N: usize> TableEdges<N> {
         })
     }
 
-    /// The covered columns of the first `height` rows, at most `width` wide (both at most
-    /// [`TABLE_SIDE`]), into `starts`/`ends`; false when no pixel is covered.
+    /// The covered columns of the first `height` rows (at most [`TABLE_ROWS`]), at most
+    /// `width` wide (at most [`TABLE_SIDE`]), into `table`; false when no pixel is covered.
     #[inline(always)]
     fn spans(&self, width: usize, height: usize, table: &mut SpanTable) -> bool {
         #[cfg(target_arch = "x86_64")]

@@ -556,8 +556,8 @@ impl TableEdges<3> {
             let j = if i == 2 { 0 } else { i + 1 };
             let dcdx = ys[i] - ys[j];
             let dcdy = xs[i] - xs[j];
-            let corner = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy)
-                + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0));
+            let corner =
+                dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy) + i64::from(is_left_edge(dcdx, dcdy));
             let step = (dcdx.unsigned_abs() | dcdy.unsigned_abs()) * SUBPIXEL_ONE as u64;
             magnitude |= corner.unsigned_abs() | (step * TABLE_ROWS as u64);
             table.corner[i] = corner as i32;
@@ -593,40 +593,24 @@ impl<const N: usize> TableEdges<N> {
     /// `width` wide (at most [`TABLE_SIDE`]), into `table`; false when no pixel is covered.
     #[inline(always)]
     fn spans(&self, width: usize, height: usize, table: &mut SpanTable) -> bool {
+        // Eight pixel centres a step where the host has AVX2, one at a time elsewhere (and
+        // under FIXEDGL_SIMD=0): the same bits.
         #[cfg(target_arch = "x86_64")]
-        {
-            // Wider rows take eight pixels a step where the host has AVX2 (the same bits).
-            if width > 4 && crate::simd::avx2() {
-                // SAFETY: AVX2 is present (checked just above).
-                return unsafe {
-                    match width.div_ceil(8) {
-                        1 => self.spans_avx2::<1>(width, height, table),
-                        2 => self.spans_avx2::<2>(width, height, table),
-                        3 => self.spans_avx2::<3>(width, height, table),
-                        _ => self.spans_avx2::<4>(width, height, table),
-                    }
-                };
-            }
-            // SAFETY: SSE2 is part of the x86_64 baseline every build targets.
-            unsafe {
-                match width.div_ceil(4) {
-                    1 => self.spans_sse2::<1>(width, height, table),
-                    2 => self.spans_sse2::<2>(width, height, table),
-                    3 => self.spans_sse2::<3>(width, height, table),
-                    4 => self.spans_sse2::<4>(width, height, table),
-                    5 | 6 => self.spans_sse2::<6>(width, height, table),
-                    _ => self.spans_sse2::<8>(width, height, table),
+        if crate::simd::avx2() {
+            // SAFETY: AVX2 is present (checked just above).
+            return unsafe {
+                match width.div_ceil(8) {
+                    1 => self.spans_avx2::<1>(width, height, table),
+                    2 => self.spans_avx2::<2>(width, height, table),
+                    3 => self.spans_avx2::<3>(width, height, table),
+                    _ => self.spans_avx2::<4>(width, height, table),
                 }
-            }
+            };
         }
-        #[cfg(not(target_arch = "x86_64"))]
-        {
-            self.spans_scalar(width, height, table)
-        }
+        self.spans_scalar(width, height, table)
     }
 
     /// [`TableEdges::spans`] one pixel at a time (the definition).
-    #[cfg_attr(all(target_arch = "x86_64", not(test)), allow(dead_code))]
     fn spans_scalar(&self, width: usize, height: usize, table: &mut SpanTable) -> bool {
         let mut any = 0;
         let mut row_values = self.corner;
@@ -646,57 +630,6 @@ impl<const N: usize> TableEdges<N> {
         any != 0
     }
 
-    /// [`TableEdges::spans`] four pixels at a time with SSE2, `CHUNKS` fours a row.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "sse2")]
-    #[inline]
-    fn spans_sse2<const CHUNKS: usize>(
-        &self,
-        width: usize,
-        height: usize,
-        table: &mut SpanTable,
-    ) -> bool {
-        use core::arch::x86_64::*;
-        // A pixel is inside edge i when its row's value at column 0 exceeds step_x * column
-        // (no overflow: see TABLE_VALUE_LIMIT).
-        let mut limits = [[_mm_setzero_si128(); CHUNKS]; N];
-        let mut row_values = [_mm_setzero_si128(); N];
-        let mut row_steps = [_mm_setzero_si128(); N];
-        for i in 0..N {
-            let step = self.step_x[i];
-            let mut limit = _mm_setr_epi32(0, step, 2 * step, 3 * step);
-            let four = _mm_set1_epi32(4 * step);
-            for chunk_limit in &mut limits[i] {
-                *chunk_limit = limit;
-                limit = _mm_add_epi32(limit, four);
-            }
-            row_values[i] = _mm_set1_epi32(self.corner[i]);
-            row_steps[i] = _mm_set1_epi32(self.step_y[i]);
-        }
-        let columns = u32::MAX >> (32 - width);
-        let mut any = 0;
-        for row in 0..height {
-            let mut bits = 0;
-            for chunk in 0..CHUNKS {
-                let mut inside = _mm_set1_epi32(-1);
-                for (value, edge_limits) in row_values.iter().zip(&limits) {
-                    let edge_inside = _mm_cmpgt_epi32(*value, edge_limits[chunk]);
-                    inside = _mm_and_si128(inside, edge_inside);
-                }
-                bits |= (_mm_movemask_ps(_mm_castsi128_ps(inside)) as u32) << (4 * chunk);
-            }
-            bits &= columns;
-            any |= bits;
-            table.set_row(row, bits);
-            for i in 0..N {
-                row_values[i] = _mm_add_epi32(row_values[i], row_steps[i]);
-            }
-        }
-        any != 0
-    }
-}
-
-impl<const N: usize> TableEdges<N> {
     /// [`TableEdges::spans`] eight pixels at a time with AVX2, `CHUNKS` eights a row.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
@@ -708,7 +641,8 @@ impl<const N: usize> TableEdges<N> {
         table: &mut SpanTable,
     ) -> bool {
         use core::arch::x86_64::*;
-        // As spans_sse2: inside edge i when the row's value exceeds step_x * column.
+        // A pixel is inside edge i when its row's value at column 0 exceeds step_x * column
+        // (no overflow: see TABLE_VALUE_LIMIT).
         let mut limits = [[_mm256_setzero_si256(); CHUNKS]; N];
         let mut row_values = [_mm256_setzero_si256(); N];
         let mut row_steps = [_mm256_setzero_si256(); N];
@@ -787,10 +721,18 @@ fn narrow_edge(x0: i64, y0: i64, x1: i64, y1: i64) -> Edge {
     let dcdy = x0 - x1;
     let c = dcdx * x0 - dcdy * y0;
     Edge {
-        c: i128::from(c + i64::from(dcdx < 0 || (dcdx == 0 && dcdy < 0))),
+        c: i128::from(c + i64::from(is_left_edge(dcdx, dcdy))),
         step_x: dcdx * SUBPIXEL_ONE,
         step_y: dcdy * SUBPIXEL_ONE,
     }
+}
+
+/// The fill rule of narrow edges: centres exactly on an edge with these (`y0 - y1`,
+/// `x0 - x1`) belong to the primitive when it is a left edge, or a horizontal bottom one (see
+/// [`narrow_edge`]; [`wide_edge`] applies it in i128).
+#[inline(always)]
+fn is_left_edge(dcdx: i64, dcdy: i64) -> bool {
+    dcdx < 0 || (dcdx == 0 && dcdy < 0)
 }
 
 /// One edge from `(x0, y0)` to `(x1, y1)` in i128 (coordinates beyond the narrow limit).
@@ -1055,7 +997,7 @@ mod tests {
         );
     }
 
-    /// The SSE2 span table equals the one computed pixel by pixel, for random edges up to
+    /// The AVX2 span table equals the one computed pixel by pixel, for random edges up to
     /// the value limit and every table size.
     #[test]
     fn span_table_rows_equal_the_scalar_definition() {
@@ -1088,12 +1030,8 @@ mod tests {
             assert_eq!((any, table), (any_expected, expected), "k {k}");
             #[cfg(target_arch = "x86_64")]
             {
-                // Each vector width on its own (all chunks: the columns past the width are
-                // masked off).
-                let mut sse2 = SpanTable::default();
-                // SAFETY: SSE2 is part of the x86_64 baseline.
-                let any = unsafe { edges.spans_sse2::<8>(width, height, &mut sse2) };
-                assert_eq!((any, sse2), (any_expected, expected), "k {k}: SSE2");
+                // The vector loop with all its chunks (the columns past the width are masked
+                // off), whatever FIXEDGL_SIMD says.
                 if std::arch::is_x86_feature_detected!("avx2") {
                     let mut avx2 = SpanTable::default();
                     // SAFETY: AVX2 is present (checked just above).

@@ -359,26 +359,17 @@ impl TargetDraw<'_> {
         if !setup(&mut queue.next_slot().setup, plan, clip) {
             return;
         }
-        let index = queue.recorded;
         // A small primitive (a span table, within 16x16 pixels) with nothing recorded before it
         // is drawn at once, as a flush would draw it next, with the same bytes: recording and
         // binning cost more than threads could gain on primitives this small.
-        let set_up = &queue.primitives[index].setup;
+        let set_up = &queue.primitives[queue.recorded].setup;
         if queue.is_empty() && set_up.coverage.is_immediate() {
             let mut rows = fb.all_rows();
             let smooth = set_up.shading.smooth;
+            // Set-up primitives lie inside the draw's clip rectangle.
             let prepared = match &mut self.immediate {
                 Some(prepared) if prepared.fits(smooth) => prepared,
-                slot => {
-                    let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
-                    let whole = PixelRect {
-                        x0: 0,
-                        y0: 0,
-                        x1: to_i32(rows.width),
-                        y1: to_i32(rows.height),
-                    };
-                    slot.insert(PreparedPlan::new(&rows, plan, smooth, whole))
-                }
+                unprepared => unprepared.insert(PreparedPlan::new(&rows, plan, smooth, clip)),
             };
             prepared.rasterize(&mut rows, set_up);
             return;

@@ -481,6 +481,14 @@ mod tests {
                 .wrapping_add(1442695040888963407);
             (self.0 >> 40) as f32 / (1u64 << 24) as f32
         }
+        /// A right triangle with legs of up to `size` pixels at a random vertex.
+        fn small_triangle(&mut self, size: f32) -> [WindowVertex; 3] {
+            let a = self.vertex(300.0);
+            let (mut b, mut c) = (a, a);
+            b.x += size * self.unit();
+            c.y += size * self.unit();
+            [a, b, c]
+        }
         fn vertex(&mut self, spread: f32) -> WindowVertex {
             let c = [
                 self.unit(),
@@ -743,13 +751,10 @@ mod tests {
         let mut rng = Rng(11);
         let mut longest = 0;
         for _ in 0..(MAX_PRIMITIVES * 2 + 100) {
-            let a = rng.vertex(300.0);
-            let (mut b, mut c) = (a, a);
-            // Bounds of up to 21x21 pixels: more than a span table's 16x16.
-            b.x += 20.0 * rng.unit();
-            c.y += 20.0 * rng.unit();
-            draw_triangle(&mut fb, &p, &[a, b, c]);
-            target.draw(&p).triangle(&[a, b, c]);
+            // Bounds of up to 21x21 pixels: more than the 16x16 of primitives drawn at once.
+            let v = rng.small_triangle(20.0);
+            draw_triangle(&mut fb, &p, &v);
+            target.draw(&p).triangle(&v);
             longest = longest.max(target.queue.recorded);
         }
         // Small triangles are too little work for threads: they run in small batches.
@@ -768,16 +773,12 @@ mod tests {
         let mut rng = Rng(12);
         let (mut immediate, mut recorded) = (0, 0);
         for k in 0..3000 {
-            let a = rng.vertex(300.0);
-            let (mut b, mut c) = (a, a);
             // Mostly tiny triangles (drawn at once while the queue is empty), every fiftieth
             // a larger one (recorded: the tiny ones after it are recorded behind it).
-            let size = if k % 50 == 0 { 20.0 } else { 3.0 };
-            b.x += size * rng.unit();
-            c.y += size * rng.unit();
-            draw_triangle(&mut fb, &p, &[a, b, c]);
+            let v = rng.small_triangle(if k % 50 == 0 { 20.0 } else { 3.0 });
+            draw_triangle(&mut fb, &p, &v);
             let before = target.queue.recorded;
-            target.draw(&p).triangle(&[a, b, c]);
+            target.draw(&p).triangle(&v);
             match target.queue.recorded {
                 0 => immediate += 1,
                 n if n > before => recorded += 1,

@@ -59,6 +59,9 @@ pub struct Context {
     /// Vertices since glBegin; reused across draws so the per-vertex path never allocates
     /// in steady state.
     pub batch: Vec<ObjVertex>,
+    /// The vertices of the last array draw, kept (with their capacity) so that array draws
+    /// do not allocate, and touch fresh pages, every time.
+    pub array_vertices: Vec<ObjVertex>,
     /// glMaterial calls made inside the open glBegin.
     pub material_changes: Vec<MaterialChange>,
     /// The materials at the open glBegin, for when its batch starts a new pending one.
@@ -94,6 +97,7 @@ impl Context {
             error: None,
             begin: None,
             batch: Vec::with_capacity(1024),
+            array_vertices: Vec::new(),
             material_changes: Vec::new(),
             begin_materials: [Material::default(); 2],
             pending: PendingBatch {

@@ -177,6 +177,52 @@ impl ArrayReader {
         }
         out
     }
+
+    /// Element `i` of a GL_FLOAT array of `N` components, the rest from the default.
+    ///
+    /// # Safety
+    /// As [`element`]; the array holds floats of size `N`.
+    #[inline(always)]
+    unsafe fn read_floats<const N: usize>(&self, i: usize) -> [f32; 4] {
+        let at = (self.array.pointer as *const u8).wrapping_add(i * self.stride);
+        // SAFETY: as the caller guarantees.
+        let read = unsafe { at.cast::<[f32; N]>().read_unaligned() };
+        let mut out = self.default;
+        out[..N].copy_from_slice(&read);
+        out
+    }
+
+    /// Element `i` of every index of `indices` into `set`, with the array's type and size
+    /// decided once for the whole run rather than per element.
+    ///
+    /// # Safety
+    /// As [`element`], for every index.
+    unsafe fn read_all<I: Iterator<Item = usize>>(
+        &self,
+        indices: I,
+        mut set: impl FnMut(usize, [f32; 4]),
+    ) {
+        // SAFETY (all arms): as the caller guarantees.
+        let size = if self.array.type_ == GL_FLOAT {
+            self.size
+        } else {
+            0
+        };
+        match size {
+            2 => indices
+                .enumerate()
+                .for_each(|(k, i)| set(k, unsafe { self.read_floats::<2>(i) })),
+            3 => indices
+                .enumerate()
+                .for_each(|(k, i)| set(k, unsafe { self.read_floats::<3>(i) })),
+            4 => indices
+                .enumerate()
+                .for_each(|(k, i)| set(k, unsafe { self.read_floats::<4>(i) })),
+            _ => indices
+                .enumerate()
+                .for_each(|(k, i)| set(k, unsafe { self.read(i) })),
+        }
+    }
 }
 
 /// The vertices of an array draw: the enabled arrays' elements, the current values for the
@@ -207,29 +253,30 @@ impl VertexReader {
         }
     }
 
-    /// The vertex of element `i`.
+    /// The vertices of `indices` into `out` (emptied first): one pass per enabled array
+    /// (measured: a third of the instructions of reading each vertex whole, for 200 000
+    /// points of one glDrawArrays).
     ///
     /// # Safety
-    /// As [`element_commands`].
-    #[inline(always)]
-    unsafe fn vertex(&self, i: usize) -> ObjVertex {
+    /// As [`element_commands`], for every index.
+    unsafe fn fill(&self, indices: impl Iterator<Item = usize> + Clone, out: &mut Vec<ObjVertex>) {
+        let unset = ObjVertex {
+            position: self.position.default,
+            color: self.current_color,
+            normal: self.current_normal,
+        };
+        out.clear();
+        out.resize(indices.clone().count(), unset);
         // SAFETY (all three): the caller guarantees the elements are readable.
-        let position = unsafe { self.position.read(i) };
-        let color = match &self.color {
-            Some(color) => unsafe { color.read(i) },
-            None => self.current_color,
-        };
-        let normal = match &self.normal {
-            Some(normal) => {
-                let n = unsafe { normal.read(i) };
-                [n[0], n[1], n[2]]
+        unsafe {
+            self.position
+                .read_all(indices.clone(), |k, position| out[k].position = position);
+            if let Some(color) = &self.color {
+                color.read_all(indices.clone(), |k, color| out[k].color = color);
             }
-            None => self.current_normal,
-        };
-        ObjVertex {
-            position,
-            color,
-            normal,
+            if let Some(normal) = &self.normal {
+                normal.read_all(indices, |k, n| out[k].normal = [n[0], n[1], n[2]]);
+            }
         }
     }
 }
@@ -271,8 +318,9 @@ unsafe fn draw(
         return Ok(());
     }
     let reader = VertexReader::new(ctx);
+    let mut vertices = std::mem::take(&mut ctx.array_vertices);
     // SAFETY: as above.
-    let vertices: Vec<ObjVertex> = indices.map(|i| unsafe { reader.vertex(i) }).collect();
+    unsafe { reader.fill(indices, &mut vertices) };
     ctx.draw_array_vertices(mode, vertices, indexed);
     Ok(())
 }
@@ -641,8 +689,9 @@ pub extern "C" fn glPopClientAttrib() {
 mod tests {
     use super::*;
 
-    /// The per-draw reader's float path gives the bits of the per-component reads, for every
-    /// size and for packed and padded strides; other types go through `element` itself.
+    /// The per-draw reader's float paths (one element, and a whole run of elements in an
+    /// arbitrary order) give the bits of the per-component reads, for every size and for
+    /// packed and padded strides; other types go through `element` itself.
     #[test]
     fn array_reader_reads_what_element_reads() {
         let mut x = 0x2545_f491u32;
@@ -686,6 +735,21 @@ mod tests {
                                 general.map(f32::to_bits),
                                 "size {size} stride {stride} offset {offset} element {i}"
                             );
+                        }
+                        // Backwards and repeating, as glDrawElements' indices may run.
+                        let indices: Vec<usize> =
+                            (0..count).rev().chain((0..count).step_by(7)).collect();
+                        let mut run = vec![[0u32; 4]; indices.len()];
+                        // SAFETY: every index lies inside `bytes`.
+                        unsafe {
+                            reader.read_all(indices.iter().copied(), |k, v| {
+                                run[k] = v.map(f32::to_bits);
+                            });
+                        }
+                        for (k, &i) in indices.iter().enumerate() {
+                            // SAFETY: as above.
+                            let general = unsafe { element(&array, i, normalized, default) };
+                            assert_eq!(run[k], general.map(f32::to_bits), "size {size} run {k}");
                         }
                     }
                 }

@@ -744,6 +744,7 @@ impl Context {
         // Mesa renders count-short primitives as nothing, and does not convert them.
         trim_to_whole(&mut prim);
         if prim.vertices.is_empty() {
+            self.array_vertices = prim.vertices;
             return;
         }
         if indexed && mode == GL_QUADS && self.state.polygon_mode == [GL_FILL, GL_FILL] {
@@ -759,6 +760,7 @@ impl Context {
                 &[],
             );
         }
+        self.array_vertices = prim.vertices;
         self.rendered = true;
     }
 }

@@ -40,7 +40,9 @@ impl RasterSink for TargetSink<'_> {
         match self.phong {
             // (Per-pixel lighting is never flat.)
             Some(lighting) => self.draw.phong_triangle(lighting, &[*v[0], *v[1], *v[2]]),
-            None => self.draw.triangle_refs(v, flat_from.unwrap_or(v[0])),
+            None => self
+                .draw
+                .triangle_refs(v[0], v[1], v[2], flat_from.unwrap_or(v[0])),
         }
     }
     #[inline]

@@ -646,8 +646,14 @@ impl<const N: usize> TableEdges<N> {
         let mut limits = [[_mm256_setzero_si256(); CHUNKS]; N];
         let mut row_values = [_mm256_setzero_si256(); N];
         let mut row_steps = [_mm256_setzero_si256(); N];
+        // The edges were just stored one i32 at a time. Left alone, the compiler loads them
+        // eight at a time, and a wide load of narrow stores still in flight cannot take their
+        // values and waits for them to be written (measured: a tenth of extreme_normals' time
+        // at the first of these loads). One load per value takes each store's value.
+        // SAFETY: the pointers come from references to the fields.
+        let scalar = |value: &i32| unsafe { core::ptr::read_volatile(value) };
         for i in 0..N {
-            let step = self.step_x[i];
+            let step = scalar(&self.step_x[i]);
             let mut limit = _mm256_mullo_epi32(
                 _mm256_set1_epi32(step),
                 _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
@@ -657,8 +663,8 @@ impl<const N: usize> TableEdges<N> {
                 *chunk_limit = limit;
                 limit = _mm256_add_epi32(limit, eight);
             }
-            row_values[i] = _mm256_set1_epi32(self.corner[i]);
-            row_steps[i] = _mm256_set1_epi32(self.step_y[i]);
+            row_values[i] = _mm256_set1_epi32(scalar(&self.corner[i]));
+            row_steps[i] = _mm256_set1_epi32(scalar(&self.step_y[i]));
         }
         let columns = u32::MAX >> (32 - width);
         let mut any = 0;

@@ -394,12 +394,22 @@ impl TargetDraw<'_> {
     }
 
     pub fn triangle(&mut self, v: &[WindowVertex; 3]) {
-        self.triangle_refs([&v[0], &v[1], &v[2]], &v[0]);
+        self.triangle_refs(&v[0], &v[1], &v[2], &v[0]);
     }
 
-    /// A triangle of borrowed vertices; a flat one takes its colours from `provoking`.
-    pub fn triangle_refs(&mut self, v: [&WindowVertex; 3], provoking: &WindowVertex) {
-        self.record(|out, plan, clip| setup::setup_triangle_into(out, plan, v, provoking, clip));
+    /// A triangle of borrowed vertices `a`, `b`, `c`; a flat one takes its colours from
+    /// `provoking`. (Four arguments rather than an array: an array of references arrives in
+    /// memory, and copying it with wide loads of the caller's narrow stores waited for them.)
+    pub fn triangle_refs(
+        &mut self,
+        a: &WindowVertex,
+        b: &WindowVertex,
+        c: &WindowVertex,
+        provoking: &WindowVertex,
+    ) {
+        self.record(move |out, plan, clip| {
+            setup::setup_triangle_into(out, plan, [a, b, c], provoking, clip)
+        });
     }
 
     pub fn line(&mut self, v: &[WindowVertex; 2]) {

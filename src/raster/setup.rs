@@ -209,6 +209,9 @@ pub fn setup_triangle_into(
             [ys[1], ys[0], ys[2]],
         )
     };
+    // The attribute planes' divide by the area comes first, so that its latency passes
+    // while the coverage is worked out (the planes wait for it).
+    let planes = TrianglePlanes::new(ordered);
     let covered = if small {
         out.coverage.set_narrow_triangle(xs, ys, clip)
     } else {
@@ -218,7 +221,7 @@ pub fn setup_triangle_into(
         return false;
     }
     let side = usize::from(plan.two_side && !front);
-    set_triangle_shading(&mut out.shading, plan, ordered, provoking, side);
+    set_triangle_shading(&mut out.shading, plan, &planes, ordered, provoking, side);
     out.front_facing = front;
     out.is_polygon = true;
     true
@@ -314,16 +317,17 @@ impl TrianglePlanes {
     }
 }
 
-/// The attribute planes of a triangle, written field by field into `shading`.
+/// The attribute planes of a triangle (of vertices `v`, whose `planes` these are), written
+/// field by field into `shading`.
 #[inline]
 fn set_triangle_shading(
     shading: &mut Shading,
     plan: &RasterPlan,
+    planes: &TrianglePlanes,
     v: [&WindowVertex; 3],
     provoking: &WindowVertex,
     side: usize,
 ) {
-    let planes = TrianglePlanes::new(v);
     shading.z = planes.plane([v[0].z, v[1].z, v[2].z]);
     shading.inv_w = planes.plane([v[0].inv_w, v[1].inv_w, v[2].inv_w]);
     shading.smooth = !plan.flat;

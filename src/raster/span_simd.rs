@@ -2,7 +2,11 @@
 //! IEEE operations in the same order as the scalar loop (plane `fma(dady, y, fma(dadx, x, a0))`,
 //! the divide by the 1/w plane, the unfused colour-sum add, clamp, the float product and the
 //! nearest-even conversion), so every lane gives the scalar loop's bits. Only the fused
-//! (FMA host) variant exists; the last chunk of a span uses masked loads and stores.
+//! (FMA host) variant exists. The last chunk of a span, when short, is read whole and written
+//! back blended if its eight pixels lie in the span's row (the row is this thread's: tiles
+//! are bands of whole rows); only a chunk running past the row's end uses masked loads and
+//! stores, which are slow on AMD (measured: three fifths of this loop's time went to the
+//! instruction after the masked store, on a scene of many short spans).
 
 use std::arch::x86_64::*;
 
@@ -79,8 +83,10 @@ pub(super) fn rows_avx2<
             while x < x1 {
                 let index = row + x as usize;
                 // The last chunk of a span may be short: its lanes past `x1` are computed but
-                // neither loaded from nor stored to the buffer.
+                // not stored (read and written back unchanged when inside the row, else
+                // neither loaded from nor stored to the buffer).
                 let tail = x1 - x < LANES;
+                let in_row = x + LANES <= fb.width as i32;
                 let live = if tail {
                     _mm256_cmpgt_epi32(_mm256_set1_epi32(x1 - x), lane)
                 } else {
@@ -101,10 +107,11 @@ pub(super) fn rows_avx2<
                         _mm256_cvtps_epi32(_mm256_mul_ps(zc, _mm256_set1_ps(16_777_215.0)))
                     };
                     // SAFETY: the live lanes are pixels `index..row + x1`, inside `fb.depth`
-                    // (checked above); the masked load touches only those.
+                    // (checked above), and with `in_row` all eight are pixels of row `y`;
+                    // otherwise the masked load touches only the live ones.
                     let stored_ptr = unsafe { depth_ptr.add(index) };
                     // SAFETY: as above.
-                    let stored = unsafe { load(stored_ptr, tail, live) };
+                    let stored = unsafe { load(stored_ptr, tail && !in_row, live) };
                     pass = _mm256_and_si256(depth_mask(inputs.depth_func, fragment, stored), live);
                     if _mm256_testz_si256(pass, pass) != 0 {
                         x += LANES;
@@ -113,7 +120,7 @@ pub(super) fn rows_avx2<
                     if inputs.depth_write {
                         let merged = _mm256_blendv_epi8(stored, fragment, pass);
                         // SAFETY: as above.
-                        unsafe { store(stored_ptr, tail, live, merged) };
+                        unsafe { store(stored_ptr, tail, in_row, live, merged) };
                     }
                 }
                 let rgba = if SMOOTH {
@@ -141,11 +148,12 @@ pub(super) fn rows_avx2<
                     flat
                 };
                 // SAFETY: the live lanes are pixels `index..row + x1`, inside `fb.color` (checked
-                // above); each pixel is four bytes.
+                // above), and with `in_row` all eight are pixels of row `y`; each pixel is four
+                // bytes.
                 let dst_ptr = unsafe { color_ptr.add(index) };
                 let out = if MASKED || DEPTH {
                     // SAFETY: as above.
-                    let dst = unsafe { load(dst_ptr, tail, live) };
+                    let dst = unsafe { load(dst_ptr, tail && !in_row, live) };
                     let written = if MASKED {
                         _mm256_or_si256(
                             _mm256_andnot_si256(keep_mask, rgba),
@@ -163,23 +171,23 @@ pub(super) fn rows_avx2<
                     rgba
                 };
                 // SAFETY: as above.
-                unsafe { store(dst_ptr, tail, live, out) };
+                unsafe { store(dst_ptr, tail, in_row, live, out) };
                 x += LANES;
             }
         }
     }
 }
 
-/// Eight u32 from `ptr`, or (when `tail`) only the lanes of `live`, the others zero.
+/// Eight u32 from `ptr`, or (when `masked`) only the lanes of `live`, the others zero.
 ///
 /// # Safety
-/// The eight u32 at `ptr` (when `tail`, those of the live lanes) are readable.
+/// The eight u32 at `ptr` (when `masked`, those of the live lanes) are readable.
 #[target_feature(enable = "avx2,fma")]
 #[inline]
-unsafe fn load<T>(ptr: *mut T, tail: bool, live: __m256i) -> __m256i {
+pub(super) unsafe fn load<T>(ptr: *mut T, masked: bool, live: __m256i) -> __m256i {
     // SAFETY: by the caller's guarantee.
     unsafe {
-        if tail {
+        if masked {
             _mm256_maskload_epi32(ptr.cast::<i32>(), live)
         } else {
             _mm256_loadu_si256(ptr.cast::<__m256i>())
@@ -187,19 +195,31 @@ unsafe fn load<T>(ptr: *mut T, tail: bool, live: __m256i) -> __m256i {
     }
 }
 
-/// Store eight u32 at `ptr`, or (when `tail`) only the lanes of `live`.
+/// Store eight u32 at `ptr`, or (when `tail`) only the lanes of `live`: when `in_row` too,
+/// by writing all eight, the others as they were read.
 ///
 /// # Safety
-/// The eight u32 at `ptr` (when `tail`, those of the live lanes) are writable.
+/// The eight u32 at `ptr` (when `tail` and not `in_row`, those of the live lanes) are
+/// readable and writable, and no other thread writes them meanwhile.
 #[target_feature(enable = "avx2,fma")]
 #[inline]
-unsafe fn store<T>(ptr: *mut T, tail: bool, live: __m256i, value: __m256i) {
+pub(super) unsafe fn store<T>(
+    ptr: *mut T,
+    tail: bool,
+    in_row: bool,
+    live: __m256i,
+    value: __m256i,
+) {
     // SAFETY: by the caller's guarantee.
     unsafe {
-        if tail {
-            _mm256_maskstore_epi32(ptr.cast::<i32>(), live, value)
-        } else {
+        if !tail {
             _mm256_storeu_si256(ptr.cast::<__m256i>(), value)
+        } else if in_row {
+            let old = _mm256_loadu_si256(ptr.cast::<__m256i>());
+            let merged = _mm256_blendv_epi8(old, value, live);
+            _mm256_storeu_si256(ptr.cast::<__m256i>(), merged)
+        } else {
+            _mm256_maskstore_epi32(ptr.cast::<i32>(), live, value)
         }
     }
 }

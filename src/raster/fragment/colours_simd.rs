@@ -205,9 +205,16 @@ pub(super) fn tail_avx2<
 ) {
     let n = n.min(CHUNK);
     let start = (y - fb.y0) * fb.width + x0 as usize;
-    let colour = &mut fb.color[start..start + n];
+    // The pixels from `x0` to the end of the row, up to the last step's eighth lane: a step
+    // whose eight lanes lie there reads and writes all eight (the others as they were read),
+    // as masked loads and stores are slow on AMD; the row is this thread's (tiles are bands
+    // of whole rows). A step running past the row's end is masked.
+    let room = (fb.width - x0 as usize)
+        .min(n.next_multiple_of(LANES))
+        .max(n);
+    let colour = &mut fb.color[start..start + room];
     let depth: &mut [u32] = if DEPTH {
-        &mut fb.depth[start..start + n]
+        &mut fb.depth[start..start + room]
     } else {
         &mut []
     };
@@ -252,6 +259,7 @@ pub(super) fn tail_avx2<
     let mut i = 0;
     while i < n {
         let live = _mm256_cmpgt_epi32(_mm256_set1_epi32((n - i) as i32), lane);
+        let whole = i + LANES <= room;
         // SAFETY: `rgba` and `z` hold CHUNK entries and `i + 8 <= CHUNK`.
         let src = unsafe { _mm256_loadu_si256(rgba.as_ptr().add(i).cast::<__m256i>()) };
         let mut pass = live;
@@ -286,15 +294,17 @@ pub(super) fn tail_avx2<
             let fail = _mm256_andnot_si256(test, pass);
             pass = _mm256_and_si256(pass, test);
             let depth_ok = if DEPTH {
-                // SAFETY: `i + 8 <= CHUNK`; the masked load and store touch only the live
-                // lanes, pixels `i..n` of the `depth` slice.
+                // SAFETY: `i + 8 <= CHUNK`; with `whole` the eight lanes are pixels of the
+                // `depth` slice, else the masked load and store touch only the live lanes,
+                // pixels `i..n` of it.
                 unsafe {
                     let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
                     let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
-                    let stored_depth = _mm256_maskload_epi32(ptr, live);
+                    let stored_depth = load(ptr, !whole, live);
                     let ok = depth_mask(k.depth_func, fragment, stored_depth);
                     if k.depth_write {
-                        _mm256_maskstore_epi32(ptr, _mm256_and_si256(pass, ok), fragment);
+                        let written = _mm256_and_si256(pass, ok);
+                        store(ptr, stored_depth, whole, written, fragment);
                     }
                     ok
                 }
@@ -322,15 +332,15 @@ pub(super) fn tail_avx2<
                 }
             }
         } else if DEPTH {
-            // SAFETY: `i + 8 <= CHUNK`; the masked load and store touch only the live lanes,
-            // pixels `i..n` of the `depth` slice.
+            // SAFETY: `i + 8 <= CHUNK`; with `whole` the eight lanes are pixels of the `depth`
+            // slice, else the masked load and store touch only the live lanes, pixels `i..n`.
             unsafe {
                 let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
                 let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
-                let stored = _mm256_maskload_epi32(ptr, live);
+                let stored = load(ptr, !whole, live);
                 pass = _mm256_and_si256(pass, depth_mask(k.depth_func, fragment, stored));
                 if k.depth_write {
-                    _mm256_maskstore_epi32(ptr, pass, fragment);
+                    store(ptr, stored, whole, pass, fragment);
                 }
             }
         }
@@ -338,7 +348,7 @@ pub(super) fn tail_avx2<
             // SAFETY: as for the depth, within the `colour` slice.
             unsafe {
                 let ptr = colour.as_mut_ptr().add(i).cast::<i32>();
-                let dst = _mm256_maskload_epi32(ptr, live);
+                let dst = load(ptr, !whole, live);
                 let out = match COLOUR {
                     COLOUR_OVER => {
                         let a = _mm256_shuffle_epi8(src, alpha_bytes);
@@ -352,10 +362,47 @@ pub(super) fn tail_avx2<
                 };
                 let merged =
                     _mm256_or_si256(_mm256_and_si256(out, mask), _mm256_andnot_si256(mask, dst));
-                _mm256_maskstore_epi32(ptr, pass, merged);
+                store(ptr, dst, whole, pass, merged);
             }
         }
         i += LANES;
+    }
+}
+
+/// Eight i32 at `ptr`, or (when `masked`) only the lanes of `live`, the others zero.
+///
+/// # Safety
+/// The eight i32 at `ptr` (when `masked`, those of the live lanes) are readable.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn load(ptr: *const i32, masked: bool, live: __m256i) -> __m256i {
+    // SAFETY: by the caller's guarantee.
+    unsafe {
+        if masked {
+            _mm256_maskload_epi32(ptr, live)
+        } else {
+            _mm256_loadu_si256(ptr.cast::<__m256i>())
+        }
+    }
+}
+
+/// Store the lanes of `value` that `written` selects at `ptr`: when `whole`, all eight, the
+/// others from `old` (what was read there), else by a masked store.
+///
+/// # Safety
+/// The eight i32 at `ptr` (unless `whole`, those `written` selects) are writable, and when
+/// `whole` no one else writes them meanwhile.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn store(ptr: *mut i32, old: __m256i, whole: bool, written: __m256i, value: __m256i) {
+    // SAFETY: by the caller's guarantee.
+    unsafe {
+        if whole {
+            let merged = _mm256_blendv_epi8(old, value, written);
+            _mm256_storeu_si256(ptr.cast::<__m256i>(), merged)
+        } else {
+            _mm256_maskstore_epi32(ptr, written, value)
+        }
     }
 }
 

@@ -486,13 +486,21 @@ pub fn light_index(light: GLenum) -> GlResult<usize> {
     }
 }
 
+/// The first `n` (at most four) of `params`, the rest zero; GL_INVALID_VALUE when fewer are
+/// given. Element by element: a copy of variable length calls memcpy, whose stores the
+/// caller's loads of the array then wait for (measured on glMaterial inside glBegin/glEnd).
+#[inline(always)]
 fn need(params: &[f32], n: usize) -> GlResult<[f32; 4]> {
     if params.len() < n {
         return Err(GlError::InvalidValue);
     }
-    let mut out = [0.0; 4];
-    out[..n].copy_from_slice(&params[..n]);
-    Ok(out)
+    Ok(core::array::from_fn(|i| {
+        if i < n {
+            params.get(i).copied().unwrap_or(0.0)
+        } else {
+            0.0
+        }
+    }))
 }
 
 /// Mesa's TRANSFORM_POINT: `m * p` with column-major `m`, summed left to right in float.

@@ -464,15 +464,17 @@ pub const SPAN_BATCH: usize = 32;
 
 /// The covered spans of up to [`SPAN_BATCH`] rows, `(y, x0, x1)`, for span loops that are
 /// better off not taking a closure (vector loops compiled for other target features).
+/// Its entries are left uninitialised until written: zeroing 384 bytes per primitive was a
+/// measurable part of the vector span loop on small primitives.
 pub struct SpanBatch {
-    spans: [(i32, i32, i32); SPAN_BATCH],
+    spans: [core::mem::MaybeUninit<(i32, i32, i32)>; SPAN_BATCH],
     len: usize,
 }
 
 impl Default for SpanBatch {
     fn default() -> SpanBatch {
         SpanBatch {
-            spans: [(0, 0, 0); SPAN_BATCH],
+            spans: [core::mem::MaybeUninit::uninit(); SPAN_BATCH],
             len: 0,
         }
     }
@@ -480,7 +482,10 @@ impl Default for SpanBatch {
 
 impl SpanBatch {
     pub fn spans(&self) -> &[(i32, i32, i32)] {
-        &self.spans[..self.len]
+        let written = &self.spans[..self.len];
+        // SAFETY: the first `len` entries are written ([`Coverage::collect_spans`] writes an
+        // entry before counting it), and `MaybeUninit<T>` has the layout of `T`.
+        unsafe { core::slice::from_raw_parts(written.as_ptr().cast(), written.len()) }
     }
 }
 
@@ -494,7 +499,7 @@ impl Coverage {
         };
         out.len = 0;
         self.for_each_span(rect, |y, x0, x1| {
-            out.spans[out.len] = (y, x0, x1);
+            out.spans[out.len] = core::mem::MaybeUninit::new((y, x0, x1));
             out.len += 1;
         });
     }

@@ -3,7 +3,7 @@
 //! colour-masked store. The span loop is monomorphised per raster plan so that what the plan
 //! turns off costs nothing per pixel; it is chosen once per primitive.
 
-use super::convert::{depth16, depth24, fmuladd, unorm8};
+use super::convert::{depth16, depth24, fmuladd, unorm8, unorm8x4};
 use super::coverage::{Coverage, intersect};
 use super::framebuffer::{Framebuffer, FramebufferRows};
 use super::ops;
@@ -130,8 +130,15 @@ pub(super) fn span_body<
         }
         let rgba = if SMOOTH {
             let oow = s.one_over_w::<FUSED>(xf, yf);
-            let c = s.smooth_color::<SPEC, FUSED>(xf, yf, oow);
-            [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])]
+            #[cfg(target_arch = "x86_64")]
+            if FUSED {
+                // SAFETY: fused loops are chosen only where the host has FMA (host_has_fma).
+                unsafe { smooth_rgba_fma::<SPEC>(s, xf, yf, oow) }
+            } else {
+                unorm8x4(s.smooth_color::<SPEC, FUSED>(xf, yf, oow))
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            unorm8x4(s.smooth_color::<SPEC, FUSED>(xf, yf, oow))
         } else {
             s.rgba
         };
@@ -146,6 +153,46 @@ pub(super) fn span_body<
             *dst = rgba;
         }
     }
+}
+
+/// [`Shading::smooth_color`] (fused) converted with [`unorm8`], the four channels in the
+/// lanes of one vector: each lane runs the scalar operations (two fused multiply-adds, the
+/// product by `oow`, the secondary colour's unfused add on red, green and blue, the clamp, the
+/// float product by 255 and the nearest-even conversion), so the bytes are the scalar ones.
+/// The per-span loop of small primitives spent most of its time on the scalar channels.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "fma")]
+#[inline]
+fn smooth_rgba_fma<const SPEC: bool>(s: &Shading, x: f32, y: f32, oow: f32) -> [u8; 4] {
+    use core::arch::x86_64::*;
+    let (xv, yv, ov) = (_mm_set1_ps(x), _mm_set1_ps(y), _mm_set1_ps(oow));
+    let at = |a0: __m128, dadx: __m128, dady: __m128| {
+        _mm_mul_ps(_mm_fmadd_ps(dady, yv, _mm_fmadd_ps(dadx, xv, a0)), ov)
+    };
+    let p = &s.color;
+    let mut c = at(
+        _mm_setr_ps(p[0].a0, p[1].a0, p[2].a0, p[3].a0),
+        _mm_setr_ps(p[0].dadx, p[1].dadx, p[2].dadx, p[3].dadx),
+        _mm_setr_ps(p[0].dady, p[1].dady, p[2].dady, p[3].dady),
+    );
+    if SPEC {
+        let q = &s.specular;
+        let term = at(
+            _mm_setr_ps(q[0].a0, q[1].a0, q[2].a0, 0.0),
+            _mm_setr_ps(q[0].dadx, q[1].dadx, q[2].dadx, 0.0),
+            _mm_setr_ps(q[0].dady, q[1].dady, q[2].dady, 0.0),
+        );
+        // Alpha takes nothing (its lane's term is zeroed: 0 * oow may be NaN); adding +0
+        // leaves every value but -0, whose clamp is 0 either way.
+        let rgb = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+        c = _mm_add_ps(c, _mm_and_ps(term, rgb));
+    }
+    // if c > 0 { min(c, 1) } else { 0 }: NaN fails the compare.
+    let positive = _mm_cmpgt_ps(c, _mm_setzero_ps());
+    let clamped = _mm_and_ps(positive, _mm_min_ps(c, _mm_set1_ps(1.0)));
+    let scaled = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0)));
+    let words = _mm_packs_epi32(scaled, scaled);
+    (_mm_cvtsi128_si32(_mm_packus_epi16(words, words)) as u32).to_le_bytes()
 }
 
 /// The general loop, for any fragment operation beyond depth and colour mask, in Mesa's
@@ -1415,6 +1462,61 @@ mod tests {
             rounds_plain > 50 && rounds_specialised > 150,
             "{rounds_plain} {rounds_specialised}"
         );
+    }
+
+    /// The per-span loop's colour with the channels in vector lanes against the scalar
+    /// channels (fused), with and without the secondary colour, over random planes and
+    /// perspective divisors that include 0, negative, huge, infinite and NaN ones (colours far
+    /// outside [0, 1], -0 and NaN on the way).
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn channel_lane_colour_gives_the_scalar_bytes() {
+        if !host_has_fma() {
+            return;
+        }
+        let mut rng = Lcg(91);
+        let specials = [
+            0.0,
+            -0.0,
+            1.0,
+            -1.0,
+            1e30,
+            -1e30,
+            f32::INFINITY,
+            f32::NAN,
+            1e-39,
+        ];
+        let value = |rng: &mut Lcg| {
+            if rng.chance(9) {
+                rng.pick(&specials)
+            } else {
+                (rng.unit() * 3.0 - 1.0) * rng.pick(&[1.0, 0.01, 300.0])
+            }
+        };
+        let mut differing = 0;
+        for _ in 0..200_000 {
+            let mut s = Shading::default();
+            for plane in s.color.iter_mut().chain(&mut s.specular) {
+                *plane = Plane {
+                    a0: value(&mut rng),
+                    dadx: value(&mut rng) * 0.01,
+                    dady: value(&mut rng) * 0.01,
+                };
+            }
+            let (x, y) = ((rng.next() % 2048) as f32, (rng.next() % 2048) as f32);
+            let oow = if rng.chance(3) { 1.0 } else { value(&mut rng) };
+            // SAFETY: the host has FMA (checked above).
+            let (lanes, lanes_spec) = unsafe {
+                (
+                    smooth_rgba_fma::<false>(&s, x, y, oow),
+                    smooth_rgba_fma::<true>(&s, x, y, oow),
+                )
+            };
+            let scalar = unorm8x4(s.smooth_color::<false, true>(x, y, oow));
+            let scalar_spec = unorm8x4(s.smooth_color::<true, true>(x, y, oow));
+            differing += usize::from(lanes != scalar) + usize::from(lanes_spec != scalar_spec);
+        }
+        assert_eq!(differing, 0);
     }
 
     /// The vector colour and depth stages against the scalar ones over many random planes and

@@ -304,6 +304,10 @@ impl<'a> OpsKernel<'a> {
     /// stencil test with GL_ALWAYS whose updates keep the value (write mask 0, or zpass KEEP
     /// and zfail KEEP or unreachable without a depth test, as GL runs zpass when the depth
     /// test is off).
+    ///
+    /// Inlined: the per-primitive span loop builds one, and a kernel returned through memory
+    /// (its fields stored one by one, then copied with wide loads) waited for the stores.
+    #[inline(always)]
     pub fn new(
         fragment: &'a FragmentPlan,
         depth: bool,

@@ -91,18 +91,23 @@ pub unsafe fn read_params<T: Copy + Default, const N: usize>(
     ptr: *const T,
     count: usize,
 ) -> Option<[T; N]> {
-    let mut values = [T::default(); N];
     if count == 0 {
-        return Some(values);
+        return Some([T::default(); N]);
     }
     if ptr.is_null() {
         return None;
     }
-    for (i, value) in values.iter_mut().enumerate().take(count.min(N)) {
-        // SAFETY: the caller guarantees `count` readable values.
-        *value = unsafe { ptr.add(i).read_unaligned() };
-    }
-    Some(values)
+    // Element by element into a fixed array (not a copy of `count` values, which becomes a
+    // memcpy whose narrow stores the caller's wide loads of the array then wait for: measured
+    // on glMaterialfv inside glBegin/glEnd).
+    Some(core::array::from_fn(|i| {
+        if i < count {
+            // SAFETY: the caller guarantees `count` readable values.
+            unsafe { ptr.add(i).read_unaligned() }
+        } else {
+            T::default()
+        }
+    }))
 }
 
 /// Write `values` to a C array; GL_INVALID_VALUE when `ptr` is null.

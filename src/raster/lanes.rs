@@ -1,6 +1,7 @@
 //! AVX2 lane helpers shared by the vector span loop (`span_simd`) and the vector fragment-op
 //! loop (`fragment::colours_simd`): broadcast planes, the unorm8 conversion and the depth
-//! comparison, each giving the scalar code's bits per lane.
+//! comparison, each giving the scalar code's bits per lane, and the loads and stores of eight
+//! pixels that keep clear of masked stores where they can.
 
 use std::arch::x86_64::*;
 
@@ -73,4 +74,49 @@ pub(super) fn depth_mask(func: DepthFunc, fragment: __m256i, stored: __m256i) ->
 #[inline]
 pub(super) fn unorm8(c: __m256) -> __m256i {
     _mm256_cvtps_epi32(_mm256_mul_ps(clamp_unit(c), _mm256_set1_ps(255.0)))
+}
+
+/// Eight u32 at `ptr`, or (when `masked`) only the lanes of `live`, the others zero.
+///
+/// # Safety
+/// The eight u32 at `ptr` (when `masked`, those of the live lanes) are readable.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+pub(super) unsafe fn load_lanes<T>(ptr: *const T, masked: bool, live: __m256i) -> __m256i {
+    // SAFETY: by the caller's guarantee.
+    unsafe {
+        if masked {
+            _mm256_maskload_epi32(ptr.cast::<i32>(), live)
+        } else {
+            _mm256_loadu_si256(ptr.cast::<__m256i>())
+        }
+    }
+}
+
+/// Store the lanes of `value` that `written` selects at `ptr`: when `whole`, all eight, the
+/// others from `old` (what was read there), else by a masked store. Masked stores are slow
+/// on AMD (time samples: three fifths of a span loop's time after one), so a caller whose
+/// eight pixels lie in a row it alone writes (tiles are bands of whole rows) passes `whole`.
+///
+/// # Safety
+/// The eight u32 at `ptr` (unless `whole`, those `written` selects) are writable, and when
+/// `whole` no other thread writes them meanwhile.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+pub(super) unsafe fn store_lanes<T>(
+    ptr: *mut T,
+    old: __m256i,
+    whole: bool,
+    written: __m256i,
+    value: __m256i,
+) {
+    // SAFETY: by the caller's guarantee.
+    unsafe {
+        if whole {
+            let merged = _mm256_blendv_epi8(old, value, written);
+            _mm256_storeu_si256(ptr.cast::<__m256i>(), merged)
+        } else {
+            _mm256_maskstore_epi32(ptr.cast::<i32>(), written, value)
+        }
+    }
 }

@@ -14,7 +14,7 @@ use super::coverage::Coverage;
 use super::coverage::{SPAN_BATCH, SpanBatch};
 use super::fragment::{SpanInputs, span_body};
 use super::framebuffer::FramebufferRows;
-use super::lanes::{VPlane, clamp_unit, depth_mask, unorm8};
+use super::lanes::{VPlane, clamp_unit, depth_mask, load_lanes, store_lanes, unorm8};
 use super::plan::PixelRect;
 
 /// Pixels per vector step.
@@ -111,7 +111,7 @@ pub(super) fn rows_avx2<
                     // otherwise the masked load touches only the live ones.
                     let stored_ptr = unsafe { depth_ptr.add(index) };
                     // SAFETY: as above.
-                    let stored = unsafe { load(stored_ptr, tail && !in_row, live) };
+                    let stored = unsafe { load_lanes(stored_ptr, tail && !in_row, live) };
                     pass = _mm256_and_si256(depth_mask(inputs.depth_func, fragment, stored), live);
                     if _mm256_testz_si256(pass, pass) != 0 {
                         x += LANES;
@@ -153,7 +153,7 @@ pub(super) fn rows_avx2<
                 let dst_ptr = unsafe { color_ptr.add(index) };
                 let out = if MASKED || DEPTH {
                     // SAFETY: as above.
-                    let dst = unsafe { load(dst_ptr, tail && !in_row, live) };
+                    let dst = unsafe { load_lanes(dst_ptr, tail && !in_row, live) };
                     let written = if MASKED {
                         _mm256_or_si256(
                             _mm256_andnot_si256(keep_mask, rgba),
@@ -178,48 +178,27 @@ pub(super) fn rows_avx2<
     }
 }
 
-/// Eight u32 from `ptr`, or (when `masked`) only the lanes of `live`, the others zero.
-///
-/// # Safety
-/// The eight u32 at `ptr` (when `masked`, those of the live lanes) are readable.
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-pub(super) unsafe fn load<T>(ptr: *mut T, masked: bool, live: __m256i) -> __m256i {
-    // SAFETY: by the caller's guarantee.
-    unsafe {
-        if masked {
-            _mm256_maskload_epi32(ptr.cast::<i32>(), live)
-        } else {
-            _mm256_loadu_si256(ptr.cast::<__m256i>())
-        }
-    }
-}
-
 /// Store eight u32 at `ptr`, or (when `tail`) only the lanes of `live`: when `in_row` too,
-/// by writing all eight, the others as they were read.
+/// by writing all eight, the others as they are ([`store_lanes`]).
 ///
 /// # Safety
 /// The eight u32 at `ptr` (when `tail` and not `in_row`, those of the live lanes) are
 /// readable and writable, and no other thread writes them meanwhile.
 #[target_feature(enable = "avx2,fma")]
 #[inline]
-pub(super) unsafe fn store<T>(
-    ptr: *mut T,
-    tail: bool,
-    in_row: bool,
-    live: __m256i,
-    value: __m256i,
-) {
+unsafe fn store<T>(ptr: *mut T, tail: bool, in_row: bool, live: __m256i, value: __m256i) {
     // SAFETY: by the caller's guarantee.
     unsafe {
         if !tail {
             _mm256_storeu_si256(ptr.cast::<__m256i>(), value)
-        } else if in_row {
-            let old = _mm256_loadu_si256(ptr.cast::<__m256i>());
-            let merged = _mm256_blendv_epi8(old, value, live);
-            _mm256_storeu_si256(ptr.cast::<__m256i>(), merged)
         } else {
-            _mm256_maskstore_epi32(ptr.cast::<i32>(), live, value)
+            // (A masked store reads nothing.)
+            let old = if in_row {
+                _mm256_loadu_si256(ptr.cast::<__m256i>())
+            } else {
+                _mm256_setzero_si256()
+            };
+            store_lanes(ptr, old, in_row, live, value)
         }
     }
 }

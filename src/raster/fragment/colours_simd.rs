@@ -10,7 +10,7 @@ use std::arch::x86_64::*;
 use super::super::framebuffer::FramebufferRows;
 use crate::pipeline::lighting::simd::exp2;
 
-use super::super::lanes::{VPlane, clamp_unit, depth_mask, unorm8};
+use super::super::lanes::{VPlane, clamp_unit, depth_mask, load_lanes, store_lanes, unorm8};
 use super::super::ops::{
     self, CHUNK, COLOUR_ADD, COLOUR_BLEND, COLOUR_DISCARD, COLOUR_LOGIC, COLOUR_OVER, FOG_LINEAR,
     FUNC_ADD, FUNC_MAX, FUNC_MIN, FUNC_SUBTRACT, OpsKernel,
@@ -300,11 +300,11 @@ pub(super) fn tail_avx2<
                 unsafe {
                     let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
                     let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
-                    let stored_depth = load(ptr, !whole, live);
+                    let stored_depth = load_lanes(ptr, !whole, live);
                     let ok = depth_mask(k.depth_func, fragment, stored_depth);
                     if k.depth_write {
                         let written = _mm256_and_si256(pass, ok);
-                        store(ptr, stored_depth, whole, written, fragment);
+                        store_lanes(ptr, stored_depth, whole, written, fragment);
                     }
                     ok
                 }
@@ -337,10 +337,10 @@ pub(super) fn tail_avx2<
             unsafe {
                 let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
                 let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
-                let stored = load(ptr, !whole, live);
+                let stored = load_lanes(ptr, !whole, live);
                 pass = _mm256_and_si256(pass, depth_mask(k.depth_func, fragment, stored));
                 if k.depth_write {
-                    store(ptr, stored, whole, pass, fragment);
+                    store_lanes(ptr, stored, whole, pass, fragment);
                 }
             }
         }
@@ -348,7 +348,7 @@ pub(super) fn tail_avx2<
             // SAFETY: as for the depth, within the `colour` slice.
             unsafe {
                 let ptr = colour.as_mut_ptr().add(i).cast::<i32>();
-                let dst = load(ptr, !whole, live);
+                let dst = load_lanes(ptr, !whole, live);
                 let out = match COLOUR {
                     COLOUR_OVER => {
                         let a = _mm256_shuffle_epi8(src, alpha_bytes);
@@ -362,47 +362,10 @@ pub(super) fn tail_avx2<
                 };
                 let merged =
                     _mm256_or_si256(_mm256_and_si256(out, mask), _mm256_andnot_si256(mask, dst));
-                store(ptr, dst, whole, pass, merged);
+                store_lanes(ptr, dst, whole, pass, merged);
             }
         }
         i += LANES;
-    }
-}
-
-/// Eight i32 at `ptr`, or (when `masked`) only the lanes of `live`, the others zero.
-///
-/// # Safety
-/// The eight i32 at `ptr` (when `masked`, those of the live lanes) are readable.
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-unsafe fn load(ptr: *const i32, masked: bool, live: __m256i) -> __m256i {
-    // SAFETY: by the caller's guarantee.
-    unsafe {
-        if masked {
-            _mm256_maskload_epi32(ptr, live)
-        } else {
-            _mm256_loadu_si256(ptr.cast::<__m256i>())
-        }
-    }
-}
-
-/// Store the lanes of `value` that `written` selects at `ptr`: when `whole`, all eight, the
-/// others from `old` (what was read there), else by a masked store.
-///
-/// # Safety
-/// The eight i32 at `ptr` (unless `whole`, those `written` selects) are writable, and when
-/// `whole` no one else writes them meanwhile.
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-unsafe fn store(ptr: *mut i32, old: __m256i, whole: bool, written: __m256i, value: __m256i) {
-    // SAFETY: by the caller's guarantee.
-    unsafe {
-        if whole {
-            let merged = _mm256_blendv_epi8(old, value, written);
-            _mm256_storeu_si256(ptr.cast::<__m256i>(), merged)
-        } else {
-            _mm256_maskstore_epi32(ptr, written, value)
-        }
     }
 }
 

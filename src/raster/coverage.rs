@@ -264,14 +264,8 @@ impl Coverage {
             })
     }
 
-    /// Every pixel of `rect` (clipped to `clip`): points.
-    pub fn rect(rect: PixelRect, clip: PixelRect) -> Option<Coverage> {
-        let mut coverage = Coverage::default();
-        coverage.set_rect(rect, clip).then_some(coverage)
-    }
-
-    /// [`Coverage::rect`] written into `self` (only the fields a rectangle reads); false
-    /// when nothing is covered.
+    /// Every pixel of `rect` (clipped to `clip`), points' coverage, written into `self` (only
+    /// the fields a rectangle reads); false when nothing is covered.
     #[inline]
     pub fn set_rect(&mut self, rect: PixelRect, clip: PixelRect) -> bool {
         let Some(bounds) = intersect(rect, clip) else {

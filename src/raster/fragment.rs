@@ -115,25 +115,36 @@ pub(super) fn span_body<
     let s = inputs.shading;
     let row = (y - fb.y0) * fb.width;
     let yf = y as f32;
+    // The primitive's constants in locals: the stores to the buffer below might otherwise
+    // alias them, and each pixel would load them again.
+    let (z_plane, z_offset, inv_w, unit_w) = (s.z, s.z_offset, s.inv_w, s.unit_w());
+    let (depth_func, depth_write) = (inputs.depth_func, inputs.depth_write);
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: fused loops are chosen only where the host has FMA (host_has_fma).
+    let lanes = (FUSED && SMOOTH).then(|| unsafe { ColourLanes::new::<SPEC>(s) });
     for x in x0..x1 {
         let index = row + x as usize;
         let xf = x as f32;
         if DEPTH {
-            let z = s.z.at::<FUSED>(xf, yf) + s.z_offset;
+            let z = z_plane.at::<FUSED>(xf, yf) + z_offset;
             let fragment = if Z16 { depth16(z) } else { depth24(z) };
-            if !depth_passes(inputs.depth_func, fragment, fb.depth[index]) {
+            if !depth_passes(depth_func, fragment, fb.depth[index]) {
                 continue;
             }
-            if inputs.depth_write {
+            if depth_write {
                 fb.depth[index] = fragment;
             }
         }
         let rgba = if SMOOTH {
-            let oow = s.one_over_w::<FUSED>(xf, yf);
+            let oow = if unit_w {
+                1.0
+            } else {
+                1.0 / inv_w.at::<FUSED>(xf, yf)
+            };
             #[cfg(target_arch = "x86_64")]
-            if FUSED {
-                // SAFETY: fused loops are chosen only where the host has FMA (host_has_fma).
-                unsafe { smooth_rgba_fma::<SPEC>(s, xf, yf, oow) }
+            if let Some(lanes) = &lanes {
+                // SAFETY: as for `lanes`.
+                unsafe { lanes.rgba::<SPEC>(xf, yf, oow) }
             } else {
                 unorm8x4(s.smooth_color::<SPEC, FUSED>(xf, yf, oow))
             }
@@ -155,44 +166,66 @@ pub(super) fn span_body<
     }
 }
 
-/// [`Shading::smooth_color`] (fused) converted with [`unorm8`], the four channels in the
-/// lanes of one vector: each lane runs the scalar operations (two fused multiply-adds, the
-/// product by `oow`, the secondary colour's unfused add on red, green and blue, the clamp, the
-/// float product by 255 and the nearest-even conversion), so the bytes are the scalar ones.
-/// The per-span loop of small primitives spent most of its time on the scalar channels.
+/// A primitive's colour planes with the four channels in the lanes of one vector (and the
+/// secondary colour's three), gathered once per span.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "fma")]
-#[inline]
-fn smooth_rgba_fma<const SPEC: bool>(s: &Shading, x: f32, y: f32, oow: f32) -> [u8; 4] {
-    use core::arch::x86_64::*;
-    let (xv, yv, ov) = (_mm_set1_ps(x), _mm_set1_ps(y), _mm_set1_ps(oow));
-    let at = |a0: __m128, dadx: __m128, dady: __m128| {
-        _mm_mul_ps(_mm_fmadd_ps(dady, yv, _mm_fmadd_ps(dadx, xv, a0)), ov)
-    };
-    let p = &s.color;
-    let mut c = at(
-        _mm_setr_ps(p[0].a0, p[1].a0, p[2].a0, p[3].a0),
-        _mm_setr_ps(p[0].dadx, p[1].dadx, p[2].dadx, p[3].dadx),
-        _mm_setr_ps(p[0].dady, p[1].dady, p[2].dady, p[3].dady),
-    );
-    if SPEC {
-        let q = &s.specular;
-        let term = at(
-            _mm_setr_ps(q[0].a0, q[1].a0, q[2].a0, 0.0),
-            _mm_setr_ps(q[0].dadx, q[1].dadx, q[2].dadx, 0.0),
-            _mm_setr_ps(q[0].dady, q[1].dady, q[2].dady, 0.0),
-        );
-        // Alpha takes nothing (its lane's term is zeroed: 0 * oow may be NaN); adding +0
-        // leaves every value but -0, whose clamp is 0 either way.
-        let rgb = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
-        c = _mm_add_ps(c, _mm_and_ps(term, rgb));
+struct ColourLanes {
+    color: [core::arch::x86_64::__m128; 3],
+    specular: [core::arch::x86_64::__m128; 3],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl ColourLanes {
+    #[target_feature(enable = "fma")]
+    #[inline]
+    fn new<const SPEC: bool>(s: &Shading) -> ColourLanes {
+        use core::arch::x86_64::*;
+        let gather = |p: [&Plane; 4]| {
+            [
+                _mm_setr_ps(p[0].a0, p[1].a0, p[2].a0, p[3].a0),
+                _mm_setr_ps(p[0].dadx, p[1].dadx, p[2].dadx, p[3].dadx),
+                _mm_setr_ps(p[0].dady, p[1].dady, p[2].dady, p[3].dady),
+            ]
+        };
+        let c = &s.color;
+        let color = gather([&c[0], &c[1], &c[2], &c[3]]);
+        let specular = if SPEC {
+            // Alpha's lane takes a zero plane: see `rgba`.
+            let q = &s.specular;
+            gather([&q[0], &q[1], &q[2], &Plane::default()])
+        } else {
+            [_mm_setzero_ps(); 3]
+        };
+        ColourLanes { color, specular }
     }
-    // if c > 0 { min(c, 1) } else { 0 }: NaN fails the compare.
-    let positive = _mm_cmpgt_ps(c, _mm_setzero_ps());
-    let clamped = _mm_and_ps(positive, _mm_min_ps(c, _mm_set1_ps(1.0)));
-    let scaled = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0)));
-    let words = _mm_packs_epi32(scaled, scaled);
-    (_mm_cvtsi128_si32(_mm_packus_epi16(words, words)) as u32).to_le_bytes()
+
+    /// [`Shading::smooth_color`] (fused) converted with [`unorm8`], each lane running the
+    /// scalar operations (two fused multiply-adds, the product by `oow`, the secondary colour's
+    /// unfused add on red, green and blue, the clamp, the float product by 255 and the
+    /// nearest-even conversion), so the bytes are the scalar ones. The per-span loop of small
+    /// primitives spent most of its time on the scalar channels.
+    #[target_feature(enable = "fma")]
+    #[inline]
+    fn rgba<const SPEC: bool>(&self, x: f32, y: f32, oow: f32) -> [u8; 4] {
+        use core::arch::x86_64::*;
+        let (xv, yv, ov) = (_mm_set1_ps(x), _mm_set1_ps(y), _mm_set1_ps(oow));
+        let at = |[a0, dadx, dady]: [__m128; 3]| {
+            _mm_mul_ps(_mm_fmadd_ps(dady, yv, _mm_fmadd_ps(dadx, xv, a0)), ov)
+        };
+        let mut c = at(self.color);
+        if SPEC {
+            // Alpha takes nothing (its lane's term is zeroed: 0 * oow may be NaN); adding +0
+            // leaves every value but -0, whose clamp is 0 either way.
+            let rgb = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+            c = _mm_add_ps(c, _mm_and_ps(at(self.specular), rgb));
+        }
+        // if c > 0 { min(c, 1) } else { 0 }: NaN fails the compare.
+        let positive = _mm_cmpgt_ps(c, _mm_setzero_ps());
+        let clamped = _mm_and_ps(positive, _mm_min_ps(c, _mm_set1_ps(1.0)));
+        let scaled = _mm_cvtps_epi32(_mm_mul_ps(clamped, _mm_set1_ps(255.0)));
+        let words = _mm_packs_epi32(scaled, scaled);
+        (_mm_cvtsi128_si32(_mm_packus_epi16(words, words)) as u32).to_le_bytes()
+    }
 }
 
 /// The general loop, for any fragment operation beyond depth and colour mask, in Mesa's
@@ -1508,8 +1541,8 @@ mod tests {
             // SAFETY: the host has FMA (checked above).
             let (lanes, lanes_spec) = unsafe {
                 (
-                    smooth_rgba_fma::<false>(&s, x, y, oow),
-                    smooth_rgba_fma::<true>(&s, x, y, oow),
+                    ColourLanes::new::<false>(&s).rgba::<false>(x, y, oow),
+                    ColourLanes::new::<true>(&s).rgba::<true>(x, y, oow),
                 )
             };
             let scalar = unorm8x4(s.smooth_color::<false, true>(x, y, oow));

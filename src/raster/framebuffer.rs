@@ -89,7 +89,13 @@ impl FramebufferRows<'_> {
 impl Framebuffer {
     /// All rows.
     pub fn all_rows(&mut self) -> FramebufferRows<'_> {
-        let rows = self.color.len().checked_div(self.width).unwrap_or(0);
+        // (Small primitives drawn at once take the rows each time: a whole buffer is known
+        // without the integer divide.)
+        let rows = if self.width > 0 && self.color.len() >= self.width * self.height {
+            self.height
+        } else {
+            self.color.len().checked_div(self.width).unwrap_or(0)
+        };
         FramebufferRows {
             width: self.width,
             height: self.height,

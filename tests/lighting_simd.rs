@@ -85,3 +85,58 @@ fn long_batches_with_colour_material_are_exact() {
         compare(&state, &vertices, &[], &format!("colour material {round}"));
     }
 }
+
+/// glMaterial at every vertex (and some vertices with several calls), so that each lane of a
+/// vector chunk has its own material, with and without colour material in every mode: the
+/// untracked ambient and emission then differ per lane too.
+#[test]
+fn a_material_change_at_every_vertex_is_exact() {
+    use fixedgl::state::lighting::{
+        MATERIAL_AMBIENT, MATERIAL_DIFFUSE, MATERIAL_EMISSION, MATERIAL_SHININESS,
+        MATERIAL_SPECULAR,
+    };
+    let modes = [
+        GL_AMBIENT,
+        GL_DIFFUSE,
+        GL_SPECULAR,
+        GL_EMISSION,
+        GL_AMBIENT_AND_DIFFUSE,
+    ];
+    let bits = [
+        MATERIAL_AMBIENT,
+        MATERIAL_DIFFUSE,
+        MATERIAL_SPECULAR,
+        MATERIAL_EMISSION,
+        MATERIAL_SHININESS,
+    ];
+    let mut rng = Rng(0xa11_1a4e);
+    for round in 0..300 {
+        let mut state = random_state(&mut rng, 0.0);
+        state.lighting.color_material.enabled = round % 2 == 1;
+        state.lighting.color_material.mode = modes[round / 2 % modes.len()];
+        let n = 1 + (rng.next() % 60) as usize;
+        let vertices = random_vertices(&mut rng, n, 0.01);
+        let mut changes = Vec::new();
+        for vertex in 0..n as u32 {
+            for _ in 0..1 + rng.next() % 2 {
+                let bit = rng.pick(&bits);
+                let values = if bit == MATERIAL_SHININESS {
+                    [rng.range(0.0, 128.0), 0.0, 0.0, 0.0]
+                } else {
+                    rng.color(1.0, 0.01)
+                };
+                changes.push(MaterialChange {
+                    vertex,
+                    mask: rng.pick(&[[bit, 0], [0, bit], [bit, bit]]),
+                    values,
+                });
+            }
+        }
+        compare(
+            &state,
+            &vertices,
+            &changes,
+            &format!("every vertex {round}"),
+        );
+    }
+}

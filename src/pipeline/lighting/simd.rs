@@ -2,8 +2,8 @@
 //! with AVX2: the vertices of a batch in structure-of-arrays form, every lane going through the
 //! scalar code's IEEE operations in the same order (separate multiplies and adds, never fused;
 //! IEEE division and square root; the same flushes of denormals, polynomial steps, selects and
-//! clamps), so every lane gives the scalar loop's bits. Material changes inside the batch split
-//! it into runs of constant material; colour material feeds per-lane light products.
+//! clamps), so every lane gives the scalar loop's bits. Material changes inside the batch give
+//! the lanes of a chunk their own vertex's terms; colour material feeds per-lane light products.
 
 use std::arch::x86_64::*;
 
@@ -351,6 +351,92 @@ impl LaneFace {
     }
 }
 
+/// One face's terms lane by lane, for a chunk whose vertices have different materials
+/// (glMaterial between its vertices): each lane holds the scalar terms of its vertex's
+/// material, so each lane computes what a run of that one vertex would.
+#[derive(Clone, Copy)]
+struct FaceLanes {
+    products: [[[[f32; LANES]; 3]; 3]; MAX_LIGHTS],
+    scene: [[f32; LANES]; 4],
+    shininess: [f32; LANES],
+    /// The material's ambient and emission (what colour material leaves untracked).
+    ambient: [[f32; LANES]; 3],
+    emission: [[f32; LANES]; 3],
+}
+
+impl FaceLanes {
+    const ZERO: FaceLanes = FaceLanes {
+        products: [[[[0.0; LANES]; 3]; 3]; MAX_LIGHTS],
+        scene: [[0.0; LANES]; 4],
+        shininess: [0.0; LANES],
+        ambient: [[0.0; LANES]; 3],
+        emission: [[0.0; LANES]; 3],
+    };
+
+    /// Lane `lane` from `terms` of `material` (the active lights' products only).
+    #[inline]
+    fn set_lane(
+        &mut self,
+        lane: usize,
+        terms: &FaceTerms,
+        material: &crate::state::lighting::Material,
+        active: &[u8],
+    ) {
+        for &i in active {
+            let i = i as usize;
+            for (lanes, product) in self.products[i].iter_mut().zip(&terms.products[i]) {
+                for (channel, &value) in lanes.iter_mut().zip(product) {
+                    channel[lane] = value;
+                }
+            }
+        }
+        for c in 0..4 {
+            self.scene[c][lane] = terms.scene[c];
+        }
+        self.shininess[lane] = terms.shininess;
+        let (ambient, emission) = (rgb(material.ambient), rgb(material.emission));
+        for c in 0..3 {
+            self.ambient[c][lane] = ambient[c];
+            self.emission[c][lane] = emission[c];
+        }
+    }
+}
+
+#[target_feature(enable = "avx2")]
+#[inline]
+fn lanes_of(values: &[f32; LANES]) -> V {
+    // SAFETY: eight f32 are 32 bytes; the load needs no alignment.
+    unsafe { _mm256_loadu_ps(values.as_ptr()) }
+}
+
+#[target_feature(enable = "avx2")]
+#[inline]
+fn lanes_of3(values: &[[f32; LANES]; 3]) -> V3 {
+    [
+        lanes_of(&values[0]),
+        lanes_of(&values[1]),
+        lanes_of(&values[2]),
+    ]
+}
+
+impl LaneFace {
+    /// The terms of `lanes` (the active lights' products only).
+    #[target_feature(enable = "avx2")]
+    #[inline]
+    fn set_lanes(&mut self, lanes: &FaceLanes, active: &[u8]) {
+        for &i in active {
+            let i = i as usize;
+            for (k, product) in self.products[i].iter_mut().enumerate() {
+                *product = lanes_of3(&lanes.products[i][k]);
+            }
+        }
+        for (c, scene) in self.scene.iter_mut().enumerate() {
+            *scene = lanes_of(&lanes.scene[c]);
+        }
+        self.shininess = lanes_of(&lanes.shininess);
+    }
+}
+
 /// One chunk's inputs in structure-of-arrays form.
 struct Lanes {
     position: [V; 4],
@@ -404,48 +490,85 @@ fn run<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool>(
     let mut materials = p.materials;
     let sides = if TWO_SIDE { 2 } else { 1 };
     let mut faces = [LaneFace::new(&p.faces[0]), LaneFace::new(&p.faces[1])];
+    // Per-lane terms, for chunks with a material change between their vertices (set up at
+    // the first such chunk: most batches have none).
+    let mut staged: Option<[FaceLanes; 2]> = None;
     let mut next_change = 0usize;
-    let mut start = 0usize;
-    while start < n {
-        // A run of vertices with the same glMaterial state (the whole batch without changes).
-        let mut end = n;
+    // The faces hold other terms than `materials`' broadcast (at the start, after a change or
+    // a per-lane chunk).
+    let mut stale = true;
+    let mut chunk = 0usize;
+    while chunk < n {
+        let count = (n - chunk).min(LANES);
+        let mut per_lane = false;
         if varying {
-            while next_change < changes.len() && changes[next_change].vertex as usize <= start {
+            while next_change < changes.len() && changes[next_change].vertex as usize <= chunk {
                 let change = &changes[next_change];
                 for (f, material) in materials.iter_mut().enumerate() {
                     material.set(change.mask[f], change.values);
                 }
                 next_change += 1;
+                stale = true;
             }
-            if next_change < changes.len() {
-                end = (changes[next_change].vertex as usize).min(n);
+            per_lane = next_change < changes.len()
+                && (changes[next_change].vertex as usize) < chunk + count;
+            if per_lane {
+                // Each lane takes the material its vertex is specified with: the changes up
+                // to and including its index.
+                let staged = staged.get_or_insert([FaceLanes::ZERO; 2]);
+                for lane in 0..count {
+                    if lane > 0 {
+                        while next_change < changes.len()
+                            && changes[next_change].vertex as usize <= chunk + lane
+                        {
+                            let change = &changes[next_change];
+                            for (f, material) in materials.iter_mut().enumerate() {
+                                material.set(change.mask[f], change.values);
+                            }
+                            next_change += 1;
+                        }
+                    }
+                    for f in 0..sides {
+                        let terms = face_terms(&materials[f], p.model_ambient, &p.lights, enabled);
+                        staged[f].set_lane(lane, &terms, &materials[f], active);
+                    }
+                }
+                for f in 0..sides {
+                    faces[f].set_lanes(&staged[f], active);
+                }
+                stale = true;
+            } else if stale {
+                for (face, material) in faces.iter_mut().zip(&materials).take(sides) {
+                    face.set(
+                        &face_terms(material, p.model_ambient, &p.lights, enabled),
+                        active,
+                    );
+                }
+                stale = false;
             }
-            for (face, material) in faces.iter_mut().zip(&materials).take(sides) {
-                face.set(
-                    &face_terms(material, p.model_ambient, &p.lights, enabled),
-                    active,
+        }
+        let lanes = load(&vertices[chunk..chunk + count], needs_eye, any_color);
+        for f in 0..2 {
+            if color_mask[f] != 0 {
+                let untracked = staged.as_ref().filter(|_| per_lane).map(|s| &s[f]);
+                color_material(
+                    p,
+                    &materials[f],
+                    untracked,
+                    color_mask[f],
+                    &lanes,
+                    &mut faces[f],
                 );
             }
         }
-        let mut chunk = start;
-        while chunk < end {
-            let count = (end - chunk).min(LANES);
-            let lanes = load(&vertices[chunk..chunk + count], needs_eye, any_color);
-            for f in 0..2 {
-                if color_mask[f] != 0 {
-                    color_material(p, &materials[f], color_mask[f], &lanes, &mut faces[f]);
-                }
-            }
-            let result = shade_lanes::<DIRECTIONAL_INFINITE, TWO_SIDE>(p, &faces, &lanes);
-            store(
-                &result,
-                TWO_SIDE,
-                plan.separate_specular,
-                &mut out[chunk..chunk + count],
-            );
-            chunk += count;
-        }
-        start = end;
+        let result = shade_lanes::<DIRECTIONAL_INFINITE, TWO_SIDE>(p, &faces, &lanes);
+        store(
+            &result,
+            TWO_SIDE,
+            plan.separate_specular,
+            &mut out[chunk..chunk + count],
+        );
+        chunk += count;
     }
 }
 
@@ -541,6 +664,7 @@ fn load(vertices: &[ObjVertex], position: bool, color: bool) -> Lanes {
 fn color_material(
     p: &Prepared,
     material: &crate::state::lighting::Material,
+    per_lane: Option<&FaceLanes>,
     mask: u8,
     lanes: &Lanes,
     face: &mut LaneFace,
@@ -564,13 +688,18 @@ fn color_material(
         }
     }
     if mask & (MATERIAL_AMBIENT | MATERIAL_EMISSION) != 0 {
+        // The untracked one is the material's, lane by lane in a per-lane chunk.
         let ambient = if mask & MATERIAL_AMBIENT != 0 {
             color
+        } else if let Some(staged) = per_lane {
+            lanes_of3(&staged.ambient)
         } else {
             splat3(rgb(material.ambient))
         };
         let emission = if mask & MATERIAL_EMISSION != 0 {
             color
+        } else if let Some(staged) = per_lane {
+            lanes_of3(&staged.emission)
         } else {
             splat3(rgb(material.emission))
         };

@@ -8,7 +8,7 @@ use super::coverage::{Coverage, intersect};
 use super::framebuffer::{Framebuffer, FramebufferRows};
 use super::ops;
 use super::plan::{DepthFunc, FogMode, FogPlan, FragmentPlan, PixelRect, RasterPlan};
-use super::setup::{Plane, SetupTriangle, Shading};
+use super::setup::{Plane, Planes4, SetupTriangle, Shading};
 
 /// The per-primitive constants the span loop reads.
 pub(super) struct SpanInputs<'a> {
@@ -69,12 +69,12 @@ impl Shading {
         oow: f32,
     ) -> [f32; 4] {
         let mut c = [0.0f32; 4];
-        for (ch, plane) in self.color.iter().enumerate() {
-            c[ch] = plane.at::<FUSED>(x, y) * oow;
+        for (ch, value) in c.iter_mut().enumerate() {
+            *value = self.color.channel(ch).at::<FUSED>(x, y) * oow;
         }
         if SPEC {
-            for (ch, plane) in self.specular.iter().enumerate() {
-                c[ch] += plane.at::<FUSED>(x, y) * oow;
+            for (ch, value) in c.iter_mut().take(3).enumerate() {
+                *value += self.specular.channel(ch).at::<FUSED>(x, y) * oow;
             }
         }
         c
@@ -180,19 +180,20 @@ impl ColourLanes {
     #[inline]
     fn new<const SPEC: bool>(s: &Shading) -> ColourLanes {
         use core::arch::x86_64::*;
-        let gather = |p: [&Plane; 4]| {
-            [
-                _mm_setr_ps(p[0].a0, p[1].a0, p[2].a0, p[3].a0),
-                _mm_setr_ps(p[0].dadx, p[1].dadx, p[2].dadx, p[3].dadx),
-                _mm_setr_ps(p[0].dady, p[1].dady, p[2].dady, p[3].dady),
-            ]
+        let load = |p: &Planes4| {
+            // SAFETY: each coefficient is four f32, 16 bytes; the loads need no alignment.
+            unsafe {
+                [
+                    _mm_loadu_ps(p.a0.as_ptr()),
+                    _mm_loadu_ps(p.dadx.as_ptr()),
+                    _mm_loadu_ps(p.dady.as_ptr()),
+                ]
+            }
         };
-        let c = &s.color;
-        let color = gather([&c[0], &c[1], &c[2], &c[3]]);
+        let color = load(&s.color);
+        // Alpha's lane of the secondary colour is a zero plane: see `rgba`.
         let specular = if SPEC {
-            // Alpha's lane takes a zero plane: see `rgba`.
-            let q = &s.specular;
-            gather([&q[0], &q[1], &q[2], &Plane::default()])
+            load(&s.specular)
         } else {
             [_mm_setzero_ps(); 3]
         };
@@ -1529,12 +1530,19 @@ mod tests {
         let mut differing = 0;
         for _ in 0..200_000 {
             let mut s = Shading::default();
-            for plane in s.color.iter_mut().chain(&mut s.specular) {
-                *plane = Plane {
+            // Four primary planes and three secondary ones (the fourth stays zero, as setup
+            // leaves it).
+            for ch in 0..7 {
+                let plane = Plane {
                     a0: value(&mut rng),
                     dadx: value(&mut rng) * 0.01,
                     dady: value(&mut rng) * 0.01,
                 };
+                if ch < 4 {
+                    s.color.set_channel(ch, plane);
+                } else {
+                    s.specular.set_channel(ch - 4, plane);
+                }
             }
             let (x, y) = ((rng.next() % 2048) as f32, (rng.next() % 2048) as f32);
             let oow = if rng.chance(3) { 1.0 } else { value(&mut rng) };
@@ -1577,8 +1585,8 @@ mod tests {
                 } else {
                     plane(&mut rng, 1.0)
                 },
-                color: [Plane::default(); 4],
-                specular: [Plane::default(); 3],
+                color: Planes4::default(),
+                specular: Planes4::default(),
                 smooth: round % 3 != 0,
                 rgba: [0; 4],
                 flat_color: [rng.unit(), rng.unit(), rng.unit(), rng.unit()],
@@ -1590,10 +1598,10 @@ mod tests {
                 },
             };
             for ch in 0..4 {
-                s.color[ch] = plane(&mut rng, 1.0);
+                s.color.set_channel(ch, plane(&mut rng, 1.0));
             }
             for ch in 0..3 {
-                s.specular[ch] = plane(&mut rng, 0.5);
+                s.specular.set_channel(ch, plane(&mut rng, 0.5));
             }
             let fog = FogPlan {
                 mode: FogMode::Linear,

@@ -26,6 +26,45 @@ pub struct Plane {
     pub dady: f32,
 }
 
+/// Four attributes' planes with each coefficient's four values side by side (the colour
+/// channels): setup computes them in the lanes of one vector and the span loops read them
+/// back that way.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Planes4 {
+    pub a0: [f32; 4],
+    pub dadx: [f32; 4],
+    pub dady: [f32; 4],
+}
+
+impl Planes4 {
+    /// Attribute `i`'s plane.
+    #[inline(always)]
+    pub fn channel(&self, i: usize) -> Plane {
+        Plane {
+            a0: self.a0[i],
+            dadx: self.dadx[i],
+            dady: self.dady[i],
+        }
+    }
+
+    /// Set attribute `i`'s plane.
+    #[inline(always)]
+    pub fn set_channel(&mut self, i: usize, plane: Plane) {
+        (self.a0[i], self.dadx[i], self.dady[i]) = (plane.a0, plane.dadx, plane.dady);
+    }
+
+    /// The same planes with attribute 3 zero (a colour sum adds to red, green and blue only).
+    #[inline(always)]
+    pub fn rgb(self) -> Planes4 {
+        let cut = |v: [f32; 4]| [v[0], v[1], v[2], 0.0];
+        Planes4 {
+            a0: cut(self.a0),
+            dadx: cut(self.dadx),
+            dady: cut(self.dady),
+        }
+    }
+}
+
 impl Plane {
     /// A plane with the same value everywhere.
     pub fn constant(a: f32) -> Plane {
@@ -45,9 +84,10 @@ pub struct Shading {
     /// 1/w, for the perspective divide of the colours.
     pub inv_w: Plane,
     /// Primary colour premultiplied by 1/w; used when `smooth`.
-    pub color: [Plane; 4],
-    /// Secondary colour (rgb) premultiplied by 1/w; used when `smooth` and colour sum is on.
-    pub specular: [Plane; 3],
+    pub color: Planes4,
+    /// Secondary colour (rgb; the fourth plane is zero) premultiplied by 1/w; used when
+    /// `smooth` and colour sum is on.
+    pub specular: Planes4,
     /// Colours vary over the primitive; otherwise `rgba` is the final colour of every fragment.
     pub smooth: bool,
     pub rgba: [u8; 4],
@@ -257,7 +297,7 @@ impl TrianglePlanes {
     /// [`TrianglePlanes::plane`] for four attributes at once (`a[vertex][attribute]`), each
     /// premultiplied by its vertex's `w[vertex]` first: the same operations lane by lane.
     #[inline(always)]
-    pub(super) fn planes4(&self, a: [[f32; 4]; 3], w: [f32; 3]) -> [Plane; 4] {
+    pub(super) fn planes4(&self, a: [[f32; 4]; 3], w: [f32; 3]) -> Planes4 {
         #[cfg(target_arch = "x86_64")]
         {
             // SAFETY: SSE2 is part of the x86_64 baseline every build targets.
@@ -265,7 +305,14 @@ impl TrianglePlanes {
         }
         #[cfg(not(target_arch = "x86_64"))]
         {
-            core::array::from_fn(|i| self.plane([a[0][i] * w[0], a[1][i] * w[1], a[2][i] * w[2]]))
+            let mut planes = Planes4::default();
+            for i in 0..4 {
+                planes.set_channel(
+                    i,
+                    self.plane([a[0][i] * w[0], a[1][i] * w[1], a[2][i] * w[2]]),
+                );
+            }
+            planes
         }
     }
 
@@ -274,7 +321,7 @@ impl TrianglePlanes {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "sse2")]
     #[inline]
-    fn planes4_sse2(&self, a: [[f32; 4]; 3], w: [f32; 3]) -> [Plane; 4] {
+    fn planes4_sse2(&self, a: [[f32; 4]; 3], w: [f32; 3]) -> Planes4 {
         use core::arch::x86_64::*;
         let vector =
             |v: [f32; 4], w: f32| _mm_mul_ps(_mm_setr_ps(v[0], v[1], v[2], v[3]), _mm_set1_ps(w));
@@ -299,12 +346,11 @@ impl TrianglePlanes {
         // SAFETY: __m128 and [f32; 4] have the same size, and every bit pattern is a valid
         // value of both.
         let lanes = |v: __m128| unsafe { core::mem::transmute::<__m128, [f32; 4]>(v) };
-        let (base, dadx, dady) = (lanes(base), lanes(dadx), lanes(dady));
-        core::array::from_fn(|i| Plane {
-            a0: base[i],
-            dadx: dadx[i],
-            dady: dady[i],
-        })
+        Planes4 {
+            a0: lanes(base),
+            dadx: lanes(dadx),
+            dady: lanes(dady),
+        }
     }
 
     pub(super) fn plane(&self, a: [f32; 3]) -> Plane {
@@ -345,18 +391,17 @@ fn set_triangle_shading(
         let (color, specular) = (provoking.color[side], provoking.specular[side]);
         shading.rgba = constant_rgba(plan, color, specular);
         shading.flat_color = constant_color(plan, color, specular);
-        shading.color = [Plane::default(); 4];
-        shading.specular = [Plane::default(); 3];
+        shading.color = Planes4::default();
+        shading.specular = Planes4::default();
     } else {
         shading.rgba = [0; 4];
         shading.flat_color = [0.0; 4];
         let inv_w = v.map(|p| p.inv_w);
         shading.color = planes.planes4(v.map(|p| p.color[side]), inv_w);
         shading.specular = if plan.color_sum {
-            let [r, g, b, _] = planes.planes4(v.map(|p| p.specular[side]), inv_w);
-            [r, g, b]
+            planes.planes4(v.map(|p| p.specular[side]), inv_w).rgb()
         } else {
-            [Plane::default(); 3]
+            Planes4::default()
         };
     }
 }
@@ -580,8 +625,8 @@ pub fn setup_line_into(
     let mut shading = Shading {
         z: line_plane(p1.z, p2.z),
         inv_w: line_plane(p1.inv_w, p2.inv_w),
-        color: [Plane::default(); 4],
-        specular: [Plane::default(); 3],
+        color: Planes4::default(),
+        specular: Planes4::default(),
         smooth: !plan.flat,
         rgba: [0; 4],
         flat_color: [0.0; 4],
@@ -597,12 +642,14 @@ pub fn setup_line_into(
         shading.flat_color = constant_color(plan, p2.color[0], p2.specular[0]);
     } else {
         for ch in 0..4 {
-            shading.color[ch] = line_plane(p1.color[0][ch] * p1.inv_w, p2.color[0][ch] * p2.inv_w);
+            let plane = line_plane(p1.color[0][ch] * p1.inv_w, p2.color[0][ch] * p2.inv_w);
+            shading.color.set_channel(ch, plane);
         }
         if plan.color_sum {
             for ch in 0..3 {
-                shading.specular[ch] =
+                let plane =
                     line_plane(p1.specular[0][ch] * p1.inv_w, p2.specular[0][ch] * p2.inv_w);
+                shading.specular.set_channel(ch, plane);
             }
         }
     }
@@ -679,8 +726,8 @@ pub fn setup_point_into(
     let shading = Shading {
         z: Plane::constant(v.z),
         inv_w: Plane::constant(v.inv_w),
-        color: [Plane::default(); 4],
-        specular: [Plane::default(); 3],
+        color: Planes4::default(),
+        specular: Planes4::default(),
         smooth: false,
         rgba: constant_rgba(plan, color, specular),
         flat_color: constant_color(plan, color, specular),

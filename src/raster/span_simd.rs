@@ -41,15 +41,15 @@ pub(super) fn rows_avx2<
     let z_offset = _mm256_set1_ps(s.z_offset);
     let inv_w = VPlane::new(&s.inv_w);
     let color = [
-        VPlane::new(&s.color[0]),
-        VPlane::new(&s.color[1]),
-        VPlane::new(&s.color[2]),
-        VPlane::new(&s.color[3]),
+        VPlane::new(&s.color.channel(0)),
+        VPlane::new(&s.color.channel(1)),
+        VPlane::new(&s.color.channel(2)),
+        VPlane::new(&s.color.channel(3)),
     ];
     let specular = [
-        VPlane::new(&s.specular[0]),
-        VPlane::new(&s.specular[1]),
-        VPlane::new(&s.specular[2]),
+        VPlane::new(&s.specular.channel(0)),
+        VPlane::new(&s.specular.channel(1)),
+        VPlane::new(&s.specular.channel(2)),
     ];
     // 1/w is exactly 1 everywhere (orthographic drawing with w = 1): the divide gives 1 and
     // the products are the colour planes themselves, bit for bit, so both are left out.

@@ -63,15 +63,15 @@ pub(super) fn colours_avx2<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
     let yv = _mm256_set1_ps(y as f32);
     let inv_w = VPlane::new(&s.inv_w);
     let color = [
-        VPlane::new(&s.color[0]),
-        VPlane::new(&s.color[1]),
-        VPlane::new(&s.color[2]),
-        VPlane::new(&s.color[3]),
+        VPlane::new(&s.color.channel(0)),
+        VPlane::new(&s.color.channel(1)),
+        VPlane::new(&s.color.channel(2)),
+        VPlane::new(&s.color.channel(3)),
     ];
     let specular = [
-        VPlane::new(&s.specular[0]),
-        VPlane::new(&s.specular[1]),
-        VPlane::new(&s.specular[2]),
+        VPlane::new(&s.specular.channel(0)),
+        VPlane::new(&s.specular.channel(1)),
+        VPlane::new(&s.specular.channel(2)),
     ];
     let fog_plane = VPlane::new(&s.fog);
     let flat = s.flat_color.map(|v| _mm256_set1_ps(v));

@@ -193,6 +193,13 @@ impl<S: RasterSink> RasterSink for MarkingSink<'_, S> {
         self.inner.triangle(v, flat_from);
     }
     #[inline]
+    fn usable_triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+        if self.planes.any() {
+            self.known.mark_around(v, TRIANGLE_MARGIN, self.planes);
+        }
+        self.inner.usable_triangle(v, flat_from);
+    }
+    #[inline]
     fn line(&mut self, v: &[WindowVertex; 2]) {
         if self.planes.any() {
             self.known.mark_around(v, self.line_margin, self.planes);

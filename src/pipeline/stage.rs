@@ -18,6 +18,12 @@ pub(crate) trait RasterSink {
     /// A filled triangle. `flat_from`: a flat triangle whose colours are still to be taken
     /// from this vertex (otherwise the vertices carry the colours to draw).
     fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>);
+    /// [`RasterSink::triangle`] for vertices known to be finite and within setup's position
+    /// limits ([`crate::raster::setup::position_ok`]).
+    #[inline]
+    fn usable_triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+        self.triangle(v, flat_from);
+    }
     fn line(&mut self, v: &[WindowVertex; 2]);
     fn point(&mut self, v: &WindowVertex);
     /// The batch's per-pixel lighting when its triangles are lit with GL_PHONG_WIN.
@@ -43,6 +49,15 @@ impl RasterSink for TargetSink<'_> {
             None => self
                 .draw
                 .triangle_refs(v[0], v[1], v[2], flat_from.unwrap_or(v[0])),
+        }
+    }
+    #[inline]
+    fn usable_triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+        match self.phong {
+            Some(lighting) => self.draw.phong_triangle(lighting, &[*v[0], *v[1], *v[2]]),
+            None => self
+                .draw
+                .usable_triangle_refs(v[0], v[1], v[2], flat_from.unwrap_or(v[0])),
         }
     }
     #[inline]
@@ -216,6 +231,9 @@ pub(crate) struct PrimitiveStage<'a, R: RasterSink> {
     polygon: &'a mut ClippedPolygon,
     /// The stipple stage's counter (whole pixels along the major axis since the last reset).
     stipple_counter: u32,
+    /// Every window vertex is finite and within setup's position limits (checked once per
+    /// batch for the direct path, instead of per triangle for each of its vertices).
+    usable: bool,
 }
 
 impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
@@ -227,6 +245,10 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
         polygon: &'a mut ClippedPolygon,
         raster: &'a mut R,
     ) -> Self {
+        let usable = !config.draw_pipeline
+            && window
+                .iter()
+                .all(|v| finite(v) && crate::raster::setup::position_ok(v));
         PrimitiveStage {
             config,
             vertices,
@@ -235,6 +257,7 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
             raster,
             polygon,
             stipple_counter: 0,
+            usable,
         }
     }
 
@@ -470,8 +493,11 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
                 &self.window[v[1] as usize],
                 &self.window[v[2] as usize],
             ];
-            if w.into_iter().all(finite) {
-                self.raster.triangle(w, self.config.flat.then_some(w[2]));
+            let flat_from = self.config.flat.then_some(w[2]);
+            if self.usable {
+                self.raster.usable_triangle(w, flat_from);
+            } else if w.into_iter().all(finite) {
+                self.raster.triangle(w, flat_from);
             }
             return;
         }

@@ -412,6 +412,20 @@ impl TargetDraw<'_> {
         });
     }
 
+    /// [`TargetDraw::triangle_refs`] for vertices whose positions are known to pass
+    /// [`setup::position_ok`] (a batch checked once).
+    pub fn usable_triangle_refs(
+        &mut self,
+        a: &WindowVertex,
+        b: &WindowVertex,
+        c: &WindowVertex,
+        provoking: &WindowVertex,
+    ) {
+        self.record(move |out, plan, clip| {
+            setup::setup_usable_triangle_into(out, plan, [a, b, c], provoking, clip)
+        });
+    }
+
     pub fn line(&mut self, v: &[WindowVertex; 2]) {
         self.record(|out, plan, clip| setup::setup_line_into(out, plan, v, clip));
     }

@@ -134,7 +134,7 @@ pub fn clip_rect(plan: &RasterPlan, width: usize, height: usize) -> PixelRect {
 
 /// A position setup can take: finite and not enormous (NaN fails the comparisons).
 #[inline]
-fn position_ok(v: &WindowVertex) -> bool {
+pub fn position_ok(v: &WindowVertex) -> bool {
     v.x.abs() <= MAX_WINDOW_COORD && v.y.abs() <= MAX_WINDOW_COORD
 }
 
@@ -194,6 +194,18 @@ pub fn setup_triangle_into(
     if !(position_ok(v[0]) && position_ok(v[1]) && position_ok(v[2])) {
         return false;
     }
+    setup_usable_triangle_into(out, plan, v, provoking, clip)
+}
+
+/// [`setup_triangle_into`] for vertices whose positions are known to pass [`position_ok`].
+#[inline(always)]
+pub fn setup_usable_triangle_into(
+    out: &mut SetupTriangle,
+    plan: &RasterPlan,
+    v: [&WindowVertex; 3],
+    provoking: &WindowVertex,
+    clip: PixelRect,
+) -> bool {
     let xs = [
         snap_triangle(v[0].x),
         snap_triangle(v[1].x),

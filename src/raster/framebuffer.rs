@@ -88,6 +88,7 @@ impl FramebufferRows<'_> {
 
 impl Framebuffer {
     /// All rows.
+    #[inline]
     pub fn all_rows(&mut self) -> FramebufferRows<'_> {
         // (Small primitives drawn at once take the rows each time: a whole buffer is known
         // without the integer divide.)

@@ -542,11 +542,24 @@ impl LightingState {
         self.enabled && self.model.separate_specular
     }
 
-    /// Make glMaterial calls recorded inside glBegin/glEnd the current material.
+    /// Make glMaterial calls recorded inside glBegin/glEnd the current material. Only the last
+    /// call that sets an attribute of a face decides it, so the calls are taken from the last
+    /// one back until every attribute they set is decided (a batch with glMaterial at every
+    /// vertex applied each call in turn before).
     pub fn apply_material_changes(&mut self, changes: &[MaterialChange]) {
-        for change in changes {
+        let mut pending = changes
+            .iter()
+            .fold([0u8; 2], |acc, c| [acc[0] | c.mask[0], acc[1] | c.mask[1]]);
+        for change in changes.iter().rev() {
+            if pending == [0, 0] {
+                break;
+            }
             for (face, material) in self.materials.iter_mut().enumerate() {
-                material.set(change.mask[face], change.values);
+                let bits = change.mask[face] & pending[face];
+                if bits != 0 {
+                    material.set(bits, change.values);
+                    pending[face] &= !bits;
+                }
             }
         }
     }
@@ -908,5 +921,42 @@ impl Context {
         // Mesa copies the current colour into the newly tracked attributes right away.
         lighting.track_current_color(self.state.current.color);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Taking the calls from the last one back gives the materials of applying every call in
+    /// turn, for random lists of calls (any faces, any attributes, repeats).
+    #[test]
+    fn material_changes_applied_from_the_last_give_the_materials_of_applying_all() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 33) as u32
+        };
+        for _ in 0..2000 {
+            let count = next() % 12;
+            let changes: Vec<MaterialChange> = (0..count)
+                .map(|i| MaterialChange {
+                    vertex: i,
+                    mask: [next() as u8 & next() as u8, next() as u8 & next() as u8],
+                    values: [0; 4].map(|_| (next() % 1000) as f32 / 999.0),
+                })
+                .collect();
+            let mut every = LightingState::default();
+            for change in &changes {
+                for (face, material) in every.materials.iter_mut().enumerate() {
+                    material.set(change.mask[face], change.values);
+                }
+            }
+            let mut last = LightingState::default();
+            last.apply_material_changes(&changes);
+            assert_eq!(last.materials, every.materials, "{changes:?}");
+        }
     }
 }

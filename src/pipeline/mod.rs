@@ -193,11 +193,16 @@ impl<S: RasterSink> RasterSink for MarkingSink<'_, S> {
         self.inner.triangle(v, flat_from);
     }
     #[inline]
-    fn usable_triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+    fn snapped_triangle(
+        &mut self,
+        v: [&WindowVertex; 3],
+        flat_from: Option<&WindowVertex>,
+        snapped: [[i32; 2]; 3],
+    ) {
         if self.planes.any() {
             self.known.mark_around(v, TRIANGLE_MARGIN, self.planes);
         }
-        self.inner.usable_triangle(v, flat_from);
+        self.inner.snapped_triangle(v, flat_from, snapped);
     }
     #[inline]
     fn line(&mut self, v: &[WindowVertex; 2]) {
@@ -250,8 +255,19 @@ fn run<R: RasterSink>(
         window,
         outcodes,
         polygon,
+        snapped,
     } = scratch;
-    let mut stage = PrimitiveStage::new(&config, clip_vertices, window, outcodes, polygon, sink);
+    let snapped =
+        (!config.draw_pipeline && stage::snap_batch(window, snapped)).then_some(&snapped[..]);
+    let mut stage = PrimitiveStage::new(
+        &config,
+        clip_vertices,
+        window,
+        outcodes,
+        polygon,
+        sink,
+        snapped,
+    );
     if config.draw_pipeline {
         assemble::assemble_pipeline(primitive, vertices.len(), &mut stage);
     } else {

@@ -18,10 +18,16 @@ pub(crate) trait RasterSink {
     /// A filled triangle. `flat_from`: a flat triangle whose colours are still to be taken
     /// from this vertex (otherwise the vertices carry the colours to draw).
     fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>);
-    /// [`RasterSink::triangle`] for vertices known to be finite and within setup's position
-    /// limits ([`crate::raster::setup::position_ok`]).
+    /// [`RasterSink::triangle`] for finite vertices that setup can take, already snapped
+    /// ([`crate::raster::setup::snap_narrow`]).
     #[inline]
-    fn usable_triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+    fn snapped_triangle(
+        &mut self,
+        v: [&WindowVertex; 3],
+        flat_from: Option<&WindowVertex>,
+        snapped: [[i32; 2]; 3],
+    ) {
+        let _ = snapped;
         self.triangle(v, flat_from);
     }
     fn line(&mut self, v: &[WindowVertex; 2]);
@@ -52,12 +58,21 @@ impl RasterSink for TargetSink<'_> {
         }
     }
     #[inline]
-    fn usable_triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+    fn snapped_triangle(
+        &mut self,
+        v: [&WindowVertex; 3],
+        flat_from: Option<&WindowVertex>,
+        snapped: [[i32; 2]; 3],
+    ) {
         match self.phong {
             Some(lighting) => self.draw.phong_triangle(lighting, &[*v[0], *v[1], *v[2]]),
-            None => self
-                .draw
-                .usable_triangle_refs(v[0], v[1], v[2], flat_from.unwrap_or(v[0])),
+            None => self.draw.snapped_triangle_refs(
+                v[0],
+                v[1],
+                v[2],
+                flat_from.unwrap_or(v[0]),
+                snapped,
+            ),
         }
     }
     #[inline]
@@ -183,6 +198,21 @@ fn finite(v: &WindowVertex) -> bool {
     v.x.is_finite() && v.y.is_finite() && v.z.is_finite() && v.inv_w.is_finite()
 }
 
+/// The snapped positions of a batch's window vertices into `out` (one per vertex), when all
+/// of them are finite and setup takes them on its narrow path; false (and `out` unspecified)
+/// otherwise.
+pub(crate) fn snap_batch(window: &[WindowVertex], out: &mut Vec<[i32; 2]>) -> bool {
+    out.clear();
+    out.reserve(window.len());
+    for v in window {
+        match crate::raster::setup::snap_narrow(v) {
+            Some(snapped) if finite(v) => out.push(snapped),
+            _ => return false,
+        }
+    }
+    true
+}
+
 /// Give `v` the colours of `provoking` (flat shading, both faces, primary and secondary).
 #[inline]
 fn take_colors(v: &mut WindowVertex, provoking: &WindowVertex) {
@@ -231,9 +261,10 @@ pub(crate) struct PrimitiveStage<'a, R: RasterSink> {
     polygon: &'a mut ClippedPolygon,
     /// The stipple stage's counter (whole pixels along the major axis since the last reset).
     stipple_counter: u32,
-    /// Every window vertex is finite and within setup's position limits (checked once per
-    /// batch for the direct path, instead of per triangle for each of its vertices).
-    usable: bool,
+    /// For the direct path, when every window vertex is finite and setup can take it: their
+    /// snapped positions (worked out once per vertex, instead of per triangle for each of
+    /// its vertices).
+    snapped: Option<&'a [[i32; 2]]>,
 }
 
 impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
@@ -244,11 +275,8 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
         outcodes: &'a [u16],
         polygon: &'a mut ClippedPolygon,
         raster: &'a mut R,
+        snapped: Option<&'a [[i32; 2]]>,
     ) -> Self {
-        let usable = !config.draw_pipeline
-            && window
-                .iter()
-                .all(|v| finite(v) && crate::raster::setup::position_ok(v));
         PrimitiveStage {
             config,
             vertices,
@@ -257,7 +285,7 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
             raster,
             polygon,
             stipple_counter: 0,
-            usable,
+            snapped: snapped.filter(|s| !config.draw_pipeline && s.len() == window.len()),
         }
     }
 
@@ -494,8 +522,13 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
                 &self.window[v[2] as usize],
             ];
             let flat_from = self.config.flat.then_some(w[2]);
-            if self.usable {
-                self.raster.usable_triangle(w, flat_from);
+            if let Some(snapped) = self.snapped {
+                let s = [
+                    snapped[v[0] as usize],
+                    snapped[v[1] as usize],
+                    snapped[v[2] as usize],
+                ];
+                self.raster.snapped_triangle(w, flat_from, s);
             } else if w.into_iter().all(finite) {
                 self.raster.triangle(w, flat_from);
             }
@@ -580,7 +613,8 @@ pub(crate) mod tests {
     fn finish(config: &StageConfig, v: [WindowVertex; 3], edges: u8) -> RasterRecorder {
         let mut recorder = RasterRecorder::default();
         let mut polygon = ClippedPolygon::default();
-        let mut stage = PrimitiveStage::new(config, &[], &[], &[], &mut polygon, &mut recorder);
+        let mut stage =
+            PrimitiveStage::new(config, &[], &[], &[], &mut polygon, &mut recorder, None);
         stage.finish_triangle(v, edges, [true; 3]);
         recorder
     }

@@ -22,6 +22,8 @@ pub struct Scratch {
     pub(crate) window: Vec<WindowVertex>,
     pub(crate) outcodes: Vec<u16>,
     pub(crate) polygon: ClippedPolygon,
+    /// The window vertices' snapped positions (see `stage::snap_batch`).
+    pub(crate) snapped: Vec<[i32; 2]>,
 }
 
 /// The position transform of the fixed-function vertex program: clip = x·C0 + y·C1 + z·C2 +

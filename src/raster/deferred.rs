@@ -412,17 +412,20 @@ impl TargetDraw<'_> {
         });
     }
 
-    /// [`TargetDraw::triangle_refs`] for vertices whose positions are known to pass
-    /// [`setup::position_ok`] (a batch checked once).
-    pub fn usable_triangle_refs(
+    /// [`TargetDraw::triangle_refs`] for vertices already snapped to `snapped` by
+    /// [`setup::snap_narrow`] (a batch snapped once, each vertex once).
+    pub fn snapped_triangle_refs(
         &mut self,
         a: &WindowVertex,
         b: &WindowVertex,
         c: &WindowVertex,
         provoking: &WindowVertex,
+        snapped: [[i32; 2]; 3],
     ) {
+        let xs = snapped.map(|s| i64::from(s[0]));
+        let ys = snapped.map(|s| i64::from(s[1]));
         self.record(move |out, plan, clip| {
-            setup::setup_usable_triangle_into(out, plan, [a, b, c], provoking, clip)
+            setup::setup_snapped_triangle_into(out, plan, [a, b, c], provoking, clip, xs, ys, true)
         });
     }
 

@@ -227,6 +227,35 @@ pub fn setup_usable_triangle_into(
         | ys[1].unsigned_abs()
         | ys[2].unsigned_abs();
     let small = magnitudes < NARROW_COORD_LIMIT as u64;
+    setup_snapped_triangle_into(out, plan, v, provoking, clip, xs, ys, small)
+}
+
+/// A vertex's snapped position when setup can take it and it is below the narrow limit in
+/// both coordinates (then it fits in i32); `None` otherwise (NaN fails the comparisons).
+#[inline]
+pub fn snap_narrow(v: &WindowVertex) -> Option<[i32; 2]> {
+    if !position_ok(v) {
+        return None;
+    }
+    let (x, y) = (snap_triangle(v.x), snap_triangle(v.y));
+    let narrow = (x.unsigned_abs() | y.unsigned_abs()) < NARROW_COORD_LIMIT as u64;
+    narrow.then_some([x as i32, y as i32])
+}
+
+/// [`setup_usable_triangle_into`] for vertices already snapped to `xs` / `ys` (`small`: all
+/// of them below the narrow limit), as [`snap_narrow`] gives them.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn setup_snapped_triangle_into(
+    out: &mut SetupTriangle,
+    plan: &RasterPlan,
+    v: [&WindowVertex; 3],
+    provoking: &WindowVertex,
+    clip: PixelRect,
+    xs: [i64; 3],
+    ys: [i64; 3],
+    small: bool,
+) -> bool {
     let area_sign = if small {
         ((xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1])).signum()
     } else {

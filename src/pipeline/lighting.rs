@@ -758,9 +758,7 @@ impl BatchLighting {
         let before = changes.partition_point(|c| (c.vertex as usize) < start);
         let mut p = self.prepared.clone();
         for change in &changes[..before] {
-            for (f, material) in p.materials.iter_mut().enumerate() {
-                material.set(change.mask[f], change.values);
-            }
+            change.apply(&mut p.materials);
         }
         let later: Vec<MaterialChange> = changes[before..]
             .iter()
@@ -857,13 +855,7 @@ fn shade<
 
     for (index, (vertex, out)) in vertices.iter().zip(out.iter_mut()).enumerate() {
         if varying {
-            while next_change < changes.len() && changes[next_change].vertex as usize <= index {
-                let change = &changes[next_change];
-                for (f, material) in materials.iter_mut().enumerate() {
-                    material.set(change.mask[f], change.values);
-                }
-                next_change += 1;
-            }
+            MaterialChange::apply_through(changes, &mut next_change, index, &mut materials);
             for (f, material) in materials.iter_mut().enumerate() {
                 material.set(color_mask[f], vertex.color);
             }
@@ -1274,9 +1266,7 @@ impl PixelLighting {
         let mut materials = p.materials;
         epochs.push((materials, p.faces));
         for change in material_changes {
-            for (f, material) in materials.iter_mut().enumerate() {
-                material.set(change.mask[f], change.values);
-            }
+            change.apply(&mut materials);
             let faces = materials.map(|m| face_terms(&m, p.model_ambient, &p.lights, enabled));
             epochs.push((materials, faces));
         }

@@ -184,12 +184,19 @@ impl<'a, S: RasterSink> MarkingSink<'a, S> {
     }
 }
 
-impl<S: RasterSink> RasterSink for MarkingSink<'_, S> {
+impl<S> MarkingSink<'_, S> {
     #[inline]
-    fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+    fn mark_triangle(&mut self, v: [&WindowVertex; 3]) {
         if self.planes.any() {
             self.known.mark_around(v, TRIANGLE_MARGIN, self.planes);
         }
+    }
+}
+
+impl<S: RasterSink> RasterSink for MarkingSink<'_, S> {
+    #[inline]
+    fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+        self.mark_triangle(v);
         self.inner.triangle(v, flat_from);
     }
     #[inline]
@@ -199,9 +206,7 @@ impl<S: RasterSink> RasterSink for MarkingSink<'_, S> {
         flat_from: Option<&WindowVertex>,
         snapped: [[i32; 2]; 3],
     ) {
-        if self.planes.any() {
-            self.known.mark_around(v, TRIANGLE_MARGIN, self.planes);
-        }
+        self.mark_triangle(v);
         self.inner.snapped_triangle(v, flat_from, snapped);
     }
     #[inline]

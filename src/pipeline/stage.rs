@@ -64,16 +64,12 @@ impl RasterSink for TargetSink<'_> {
         flat_from: Option<&WindowVertex>,
         snapped: [[i32; 2]; 3],
     ) {
-        match self.phong {
-            Some(lighting) => self.draw.phong_triangle(lighting, &[*v[0], *v[1], *v[2]]),
-            None => self.draw.snapped_triangle_refs(
-                v[0],
-                v[1],
-                v[2],
-                flat_from.unwrap_or(v[0]),
-                snapped,
-            ),
+        if self.phong.is_some() {
+            return self.triangle(v, flat_from);
         }
+        let provoking = flat_from.unwrap_or(v[0]);
+        self.draw
+            .snapped_triangle_refs(v[0], v[1], v[2], provoking, snapped);
     }
     #[inline]
     fn line(&mut self, v: &[WindowVertex; 2]) {

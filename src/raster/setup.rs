@@ -194,18 +194,6 @@ pub fn setup_triangle_into(
     if !(position_ok(v[0]) && position_ok(v[1]) && position_ok(v[2])) {
         return false;
     }
-    setup_usable_triangle_into(out, plan, v, provoking, clip)
-}
-
-/// [`setup_triangle_into`] for vertices whose positions are known to pass [`position_ok`].
-#[inline(always)]
-pub fn setup_usable_triangle_into(
-    out: &mut SetupTriangle,
-    plan: &RasterPlan,
-    v: [&WindowVertex; 3],
-    provoking: &WindowVertex,
-    clip: PixelRect,
-) -> bool {
     let xs = [
         snap_triangle(v[0].x),
         snap_triangle(v[1].x),
@@ -242,7 +230,7 @@ pub fn snap_narrow(v: &WindowVertex) -> Option<[i32; 2]> {
     narrow.then_some([x as i32, y as i32])
 }
 
-/// [`setup_usable_triangle_into`] for vertices already snapped to `xs` / `ys` (`small`: all
+/// [`setup_triangle_into`] for vertices already snapped to `xs` / `ys` (`small`: all
 /// of them below the narrow limit), as [`snap_narrow`] gives them.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]

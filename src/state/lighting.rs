@@ -367,6 +367,33 @@ pub struct MaterialChange {
     pub values: [f32; 4],
 }
 
+impl MaterialChange {
+    /// Set what the call sets in the `[front, back]` materials.
+    #[inline]
+    pub fn apply(&self, materials: &mut [Material; 2]) {
+        for (face, material) in materials.iter_mut().enumerate() {
+            material.set(self.mask[face], self.values);
+        }
+    }
+
+    /// Apply `changes[*next..]` made at or before vertex `through` (the list is in vertex
+    /// order), moving `next` past them; whether any was.
+    #[inline]
+    pub fn apply_through(
+        changes: &[MaterialChange],
+        next: &mut usize,
+        through: usize,
+        materials: &mut [Material; 2],
+    ) -> bool {
+        let start = *next;
+        while let Some(change) = changes.get(*next).filter(|c| c.vertex as usize <= through) {
+            change.apply(materials);
+            *next += 1;
+        }
+        *next != start
+    }
+}
+
 /// How a value from [`LightingState::get_lighting_value`] converts for glGetIntegerv /
 /// glGetBooleanv.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -950,9 +977,7 @@ mod tests {
                 .collect();
             let mut every = LightingState::default();
             for change in &changes {
-                for (face, material) in every.materials.iter_mut().enumerate() {
-                    material.set(change.mask[face], change.values);
-                }
+                change.apply(&mut every.materials);
             }
             let mut last = LightingState::default();
             last.apply_material_changes(&changes);

@@ -502,14 +502,8 @@ fn run<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool>(
         let count = (n - chunk).min(LANES);
         let mut per_lane = false;
         if varying {
-            while next_change < changes.len() && changes[next_change].vertex as usize <= chunk {
-                let change = &changes[next_change];
-                for (f, material) in materials.iter_mut().enumerate() {
-                    material.set(change.mask[f], change.values);
-                }
-                next_change += 1;
-                stale = true;
-            }
+            stale |=
+                MaterialChange::apply_through(changes, &mut next_change, chunk, &mut materials);
             per_lane = next_change < changes.len()
                 && (changes[next_change].vertex as usize) < chunk + count;
             if per_lane {
@@ -517,17 +511,12 @@ fn run<const DIRECTIONAL_INFINITE: bool, const TWO_SIDE: bool>(
                 // to and including its index.
                 let staged = staged.get_or_insert([FaceLanes::ZERO; 2]);
                 for lane in 0..count {
-                    if lane > 0 {
-                        while next_change < changes.len()
-                            && changes[next_change].vertex as usize <= chunk + lane
-                        {
-                            let change = &changes[next_change];
-                            for (f, material) in materials.iter_mut().enumerate() {
-                                material.set(change.mask[f], change.values);
-                            }
-                            next_change += 1;
-                        }
-                    }
+                    MaterialChange::apply_through(
+                        changes,
+                        &mut next_change,
+                        chunk + lane,
+                        &mut materials,
+                    );
                     for f in 0..sides {
                         let terms = face_terms(&materials[f], p.model_ambient, &p.lights, enabled);
                         staged[f].set_lane(lane, &terms, &materials[f], active);

@@ -113,7 +113,7 @@ pub unsafe extern "C" fn glLightModeliv(pname: GLenum, params: *const GLint) {
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glMaterialf(face: GLenum, pname: GLenum, param: GLfloat) {
-    submit(Command::Material(face, pname, [param, 0.0, 0.0, 0.0]));
+    with_context(|ctx| ctx.submit_material(face, pname, [param, 0.0, 0.0, 0.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -130,7 +130,7 @@ pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *cons
         // SAFETY: GL requires `params` to hold the pname's values.
         let values =
             unsafe { read_params::<GLfloat, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Material(face, pname, values))
+        ctx.submit_material(face, pname, values)
     });
 }
 

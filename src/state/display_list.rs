@@ -262,6 +262,17 @@ impl Context {
         Ok(())
     }
 
+    /// glMaterial (float forms), as [`Context::submit_vertex`]: between glBegin and glEnd it
+    /// is a per-vertex attribute, called as often as glVertex, and the general path built the
+    /// command in memory and went through the state commands' dispatch.
+    #[inline(always)]
+    pub fn submit_material(&mut self, face: GLenum, pname: GLenum, values: [f32; 4]) -> GlResult {
+        if self.lists.compiling() {
+            return self.compile(Command::Material(face, pname, values));
+        }
+        self.material(face, pname, &values)
+    }
+
     /// While compiling: record `command` without running it (array draws record their
     /// dereferenced vertices, and run as array draws in GL_COMPILE_AND_EXECUTE).
     pub fn record_only(&mut self, command: Command) {

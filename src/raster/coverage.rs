@@ -199,25 +199,31 @@ impl Coverage {
         self.finish(&edges, bounds, true)
     }
 
-    /// A small primitive (few pixels, given by its span table).
+    /// A small primitive (few pixels, given by its span table or a point's rectangle).
     #[inline]
     pub fn is_small(&self) -> bool {
         let (width, height) = (
             self.bounds.x1 - self.bounds.x0,
             self.bounds.y1 - self.bounds.y0,
         );
-        self.table && width * height <= SMALL_PIXELS
+        self.spans_known() && width * height <= SMALL_PIXELS
     }
 
-    /// A primitive small enough to be drawn at once rather than recorded: a span table
-    /// within [`IMMEDIATE_SIDE`] pixels each way.
+    /// The covered spans come without edge arithmetic: a span table, or a rectangle (points).
+    #[inline]
+    fn spans_known(&self) -> bool {
+        self.table || self.edge_count == 0
+    }
+
+    /// A primitive small enough to be drawn at once rather than recorded: a span table or a
+    /// point's rectangle within [`IMMEDIATE_SIDE`] pixels each way.
     #[inline]
     pub fn is_immediate(&self) -> bool {
         let (width, height) = (
             self.bounds.x1 - self.bounds.x0,
             self.bounds.y1 - self.bounds.y0,
         );
-        self.table && width <= IMMEDIATE_SIDE && height <= IMMEDIATE_SIDE
+        self.spans_known() && width <= IMMEDIATE_SIDE && height <= IMMEDIATE_SIDE
     }
 
     /// The covered columns of row `py` (inside the bounds) of a table coverage, as a
@@ -412,6 +418,13 @@ impl Coverage {
                 if x0 < x1 {
                     visit(y, x0, x1);
                 }
+            }
+            return;
+        }
+        if self.edge_count == 0 {
+            // A rectangle (a point) covers every pixel of its bounds.
+            for y in area.y0..area.y1 {
+                visit(y, area.x0, area.x1);
             }
             return;
         }

@@ -398,6 +398,47 @@ mod tests {
         assert_eq!(lit_pixels(&mut ctx), 0);
     }
 
+    /// glLight draws the buffered batch first only when the one parameter it sets changes,
+    /// whatever the light's other parameters hold (a NaN in one of them included).
+    #[test]
+    fn gllight_flushes_only_when_its_parameter_changes() {
+        let mut ctx = Context::new(8, 8, 0, 0);
+        ctx.light(GL_LIGHT1, GL_SPOT_DIRECTION, &[f32::NAN, 0.0, -1.0])
+            .unwrap();
+        quad(&mut ctx, -1.0);
+        assert_eq!(ctx.pending.vertices.len(), 4);
+        let unchanged: [(GLenum, &[f32]); 6] = [
+            (GL_DIFFUSE, &[0.0, 0.0, 0.0, 1.0]),
+            (GL_POSITION, &[0.0, 0.0, 1.0, 0.0]),
+            (GL_SPOT_EXPONENT, &[0.0]),
+            (GL_SPOT_CUTOFF, &[180.0]),
+            (GL_LINEAR_ATTENUATION, &[0.0]),
+            (GL_CONSTANT_ATTENUATION, &[1.0]),
+        ];
+        for (pname, values) in unchanged {
+            ctx.light(GL_LIGHT1, pname, values).unwrap();
+            assert_eq!(ctx.pending.vertices.len(), 4, "{pname:#x} unchanged");
+        }
+        // An invalid value is an error and leaves the batch alone.
+        assert!(ctx.light(GL_LIGHT1, GL_SPOT_CUTOFF, &[95.0]).is_err());
+        assert_eq!(ctx.pending.vertices.len(), 4);
+        ctx.light(GL_LIGHT1, GL_QUADRATIC_ATTENUATION, &[0.5])
+            .unwrap();
+        assert_eq!(
+            ctx.pending.primitive, None,
+            "a changed attenuation draws first"
+        );
+        assert_eq!(ctx.state.lighting.lights[1].attenuation, [1.0, 0.0, 0.5]);
+        quad(&mut ctx, -1.0);
+        ctx.light(GL_LIGHT1, GL_SPOT_CUTOFF, &[45.0]).unwrap();
+        assert_eq!(ctx.pending.primitive, None, "a changed cutoff draws first");
+        let light = &ctx.state.lighting.lights[1];
+        assert_eq!(
+            (light.spot_cutoff, light.cos_cutoff),
+            (45.0, 45.0f32.to_radians().cos())
+        );
+    }
+
     #[test]
     fn glrect_merges_as_a_quad() {
         let mut ctx = Context::new(8, 8, 0, 0);

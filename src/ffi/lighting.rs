@@ -13,7 +13,7 @@ use crate::types::{GLenum, GLfloat, GLint};
 
 #[unsafe(no_mangle)]
 pub extern "C" fn glLightf(light: GLenum, pname: GLenum, param: GLfloat) {
-    submit(Command::Light(light, pname, [param, 0.0, 0.0, 0.0]));
+    with_context(|ctx| ctx.submit_light(light, pname, [param, 0.0, 0.0, 0.0]));
 }
 
 #[unsafe(no_mangle)]
@@ -32,7 +32,7 @@ pub unsafe extern "C" fn glLightfv(light: GLenum, pname: GLenum, params: *const 
         // SAFETY: GL requires `params` to hold the pname's values.
         let values =
             unsafe { read_params::<GLfloat, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit(Command::Light(light, pname, values))
+        ctx.submit_light(light, pname, values)
     });
 }
 

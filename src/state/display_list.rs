@@ -262,6 +262,17 @@ impl Context {
         Ok(())
     }
 
+    /// glLight (float forms), as [`Context::submit_vertex`]: programs set every light's
+    /// parameters each frame, and the general path built the command in memory and went
+    /// through the state commands' dispatch.
+    #[inline(always)]
+    pub fn submit_light(&mut self, light: GLenum, pname: GLenum, values: [f32; 4]) -> GlResult {
+        if self.lists.compiling() {
+            return self.compile(Command::Light(light, pname, values));
+        }
+        self.light(light, pname, &values)
+    }
+
     /// glMaterial (float forms), as [`Context::submit_vertex`]: between glBegin and glEnd it
     /// is a per-vertex attribute, called as often as glVertex, and the general path built the
     /// command in memory and went through the state commands' dispatch.

@@ -39,6 +39,52 @@ pub struct Light {
     pub attenuation: [f32; 3],
 }
 
+/// One glLight parameter, validated (positions and directions in eye space).
+#[derive(Clone, Copy, Debug)]
+enum LightParam {
+    Ambient([f32; 4]),
+    Diffuse([f32; 4]),
+    Specular([f32; 4]),
+    Position([f32; 4]),
+    SpotDirection([f32; 3]),
+    SpotExponent(f32),
+    SpotCutoff(f32),
+    /// Constant (0), linear (1) or quadratic (2).
+    Attenuation(usize, f32),
+}
+
+impl LightParam {
+    /// Whether setting it changes `light`.
+    fn changes(self, light: &Light) -> bool {
+        match self {
+            LightParam::Ambient(c) => c != light.ambient,
+            LightParam::Diffuse(c) => c != light.diffuse,
+            LightParam::Specular(c) => c != light.specular,
+            LightParam::Position(p) => p != light.position,
+            LightParam::SpotDirection(d) => d != light.spot_direction,
+            LightParam::SpotExponent(e) => e != light.spot_exponent,
+            LightParam::SpotCutoff(c) => c != light.spot_cutoff,
+            LightParam::Attenuation(k, a) => a != light.attenuation[k],
+        }
+    }
+
+    fn apply(self, light: &mut Light) {
+        match self {
+            LightParam::Ambient(c) => light.ambient = c,
+            LightParam::Diffuse(c) => light.diffuse = c,
+            LightParam::Specular(c) => light.specular = c,
+            LightParam::Position(p) => light.position = p,
+            LightParam::SpotDirection(d) => light.spot_direction = d,
+            LightParam::SpotExponent(e) => light.spot_exponent = e,
+            LightParam::SpotCutoff(c) => {
+                light.spot_cutoff = c;
+                light.cos_cutoff = cos_cutoff(c);
+            }
+            LightParam::Attenuation(k, a) => light.attenuation[k] = a,
+        }
+    }
+}
+
 impl Light {
     /// The initial state of light `index` (GL_LIGHT0 is white, the others black).
     pub fn new(index: usize) -> Light {
@@ -681,28 +727,29 @@ impl Context {
         let index = light_index(light)?;
         let count = light_param_count(pname).ok_or(GlError::InvalidEnum)?;
         let p = need(params, count)?;
-        let modelview = self.state.matrices.modelview().to_cols_array();
-        let mut l = self.state.lighting.lights[index];
-        match pname {
-            GL_AMBIENT => l.ambient = p,
-            GL_DIFFUSE => l.diffuse = p,
-            GL_SPECULAR => l.specular = p,
-            GL_POSITION => l.position = transform_point(&modelview, p),
+        let param = match pname {
+            GL_AMBIENT => LightParam::Ambient(p),
+            GL_DIFFUSE => LightParam::Diffuse(p),
+            GL_SPECULAR => LightParam::Specular(p),
+            GL_POSITION => {
+                let modelview = self.state.matrices.modelview().to_cols_array();
+                LightParam::Position(transform_point(&modelview, p))
+            }
             GL_SPOT_DIRECTION => {
-                l.spot_direction = transform_direction(&modelview, [p[0], p[1], p[2]])
+                let modelview = self.state.matrices.modelview().to_cols_array();
+                LightParam::SpotDirection(transform_direction(&modelview, [p[0], p[1], p[2]]))
             }
             GL_SPOT_EXPONENT => {
                 if !(p[0] >= 0.0 && p[0] <= MAX_SPOT_EXPONENT) {
                     return Err(GlError::InvalidValue);
                 }
-                l.spot_exponent = p[0];
+                LightParam::SpotExponent(p[0])
             }
             GL_SPOT_CUTOFF => {
                 if (p[0] < 0.0 || p[0] > 90.0) && p[0] != 180.0 {
                     return Err(GlError::InvalidValue);
                 }
-                l.spot_cutoff = p[0];
-                l.cos_cutoff = cos_cutoff(p[0]);
+                LightParam::SpotCutoff(p[0])
             }
             _ => {
                 if p[0] < 0.0 {
@@ -713,12 +760,13 @@ impl Context {
                     GL_LINEAR_ATTENUATION => 1,
                     _ => 2,
                 };
-                l.attenuation[k] = p[0];
+                LightParam::Attenuation(k, p[0])
             }
-        }
-        // Mesa flushes its buffered vertices only when the light changes, and before it does.
-        self.flush_vertices_if(self.state.lighting.lights[index] != l);
-        self.state.lighting.lights[index] = l;
+        };
+        // Mesa flushes its buffered vertices only when the parameter changes (it compares
+        // just that one), and before it does.
+        self.flush_vertices_if(param.changes(&self.state.lighting.lights[index]));
+        param.apply(&mut self.state.lighting.lights[index]);
         Ok(())
     }
 

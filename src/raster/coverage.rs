@@ -183,6 +183,12 @@ impl Coverage {
             return false;
         }
         let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
+        if width <= TINY_SIDE && height <= TINY_SIDE {
+            self.bounds = bounds;
+            self.narrow = true;
+            self.table = true;
+            return tiny_triangle_spans(xs, ys, bounds, &mut self.spans);
+        }
         if width <= TABLE_SIDE
             && height <= TABLE_ROWS
             && let Some(table) = TableEdges::triangle(xs, ys, bounds)
@@ -701,6 +707,52 @@ impl<const N: usize> TableEdges<N> {
     }
 }
 
+/// Triangles whose bounds hold at most this many pixel centres each way have their span
+/// table worked out centre by centre (setting up the eight-wide table costs more than the
+/// four centres at most).
+const TINY_SIDE: i32 = 2;
+
+/// The span table of a narrow triangle whose `bounds` are at most [`TINY_SIDE`] pixels each
+/// way: [`TableEdges::triangle`]'s edge values at each centre, in i64 (the coordinates span a
+/// few pixels, so nothing comes near overflowing); false when no centre is covered.
+#[inline(always)]
+fn tiny_triangle_spans(
+    xs: [i64; 3],
+    ys: [i64; 3],
+    bounds: PixelRect,
+    table: &mut SpanTable,
+) -> bool {
+    let (ox, oy) = (
+        i64::from(bounds.x0) * SUBPIXEL_ONE,
+        i64::from(bounds.y0) * SUBPIXEL_ONE,
+    );
+    let mut corner = [0i64; 3];
+    let mut step_x = [0i64; 3];
+    let mut step_y = [0i64; 3];
+    for i in 0..3 {
+        let j = if i == 2 { 0 } else { i + 1 };
+        let dcdx = ys[i] - ys[j];
+        let dcdy = xs[i] - xs[j];
+        corner[i] = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy) + i64::from(is_left_edge(dcdx, dcdy));
+        step_x[i] = dcdx * SUBPIXEL_ONE;
+        step_y[i] = dcdy * SUBPIXEL_ONE;
+    }
+    let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
+    let mut any = 0;
+    for row in 0..height {
+        let mut bits = 0;
+        for column in 0..width {
+            let value =
+                |i: usize| corner[i] - step_x[i] * i64::from(column) + step_y[i] * i64::from(row);
+            let inside = value(0) > 0 && value(1) > 0 && value(2) > 0;
+            bits |= u32::from(inside) << column;
+        }
+        any |= bits;
+        table.set_row(row as usize, bits);
+    }
+    any != 0
+}
+
 /// The row spans of a table primitive (see [`Coverage`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 struct SpanTable {
@@ -1012,6 +1064,79 @@ mod tests {
         assert!(
             masked > 2_000 && edged > 1_000 && rejected > 1_000 && pixels > 5_000,
             "{masked} {edged} {rejected} {pixels}"
+        );
+    }
+
+    /// Triangles of at most a few pixels (the centre-by-centre path of bounds up to
+    /// [`TINY_SIDE`] and the table path just beyond) cover exactly the centres where every
+    /// i128 edge is positive, both windings' fill rule included.
+    #[test]
+    fn tiny_triangles_cover_the_edge_definition() {
+        let mut state = 23_u64;
+        let mut next = move |range: i64| {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((state >> 20) as i64).rem_euclid(range)
+        };
+        let clip = PixelRect {
+            x0: 0,
+            y0: 0,
+            x1: 16,
+            y1: 16,
+        };
+        let (mut tiny, mut covered_tiny, mut pixels) = (0, 0, 0);
+        for k in 0..40_000 {
+            let size = [
+                SUBPIXEL_ONE / 2,
+                SUBPIXEL_ONE,
+                2 * SUBPIXEL_ONE,
+                3 * SUBPIXEL_ONE,
+            ][k % 4];
+            // Corners on pixel centres and edges through them now and then (the fill rule).
+            let snap = if k % 3 == 0 { SUBPIXEL_ONE / 2 } else { 1 };
+            let base = 4 * SUBPIXEL_ONE + next(4 * SUBPIXEL_ONE);
+            let mut xs = [0i64; 3];
+            let mut ys = [0i64; 3];
+            for i in 0..3 {
+                xs[i] = (base + next(size)) / snap * snap;
+                ys[i] = (base + next(size)) / snap * snap;
+            }
+            let area = (xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1]);
+            if area <= 0 {
+                continue;
+            }
+            let edges = reference_edges(&xs, &ys);
+            let mut expected = Vec::new();
+            for y in clip.y0..clip.y1 {
+                for x in clip.x0..clip.x1 {
+                    let inside = edges.iter().all(|e| {
+                        e.c - i128::from(e.step_x) * i128::from(x)
+                            + i128::from(e.step_y) * i128::from(y)
+                            > 0
+                    });
+                    if inside {
+                        expected.push((x, y));
+                    }
+                }
+            }
+            let mut coverage = Coverage::default();
+            let mut covered = Vec::new();
+            let any = coverage.set_narrow_triangle(xs, ys, clip);
+            if any {
+                coverage.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
+            }
+            assert_eq!(covered, expected, "k {k}: xs {xs:?} ys {ys:?}");
+            let b = coverage.bounds;
+            if b.x1 - b.x0 <= TINY_SIDE && b.y1 - b.y0 <= TINY_SIDE && b.x0 < b.x1 && b.y0 < b.y1 {
+                tiny += 1;
+                covered_tiny += usize::from(any);
+            }
+            pixels += expected.len();
+        }
+        assert!(
+            tiny > 5_000 && covered_tiny > 1_000 && pixels > 3_000,
+            "{tiny} {covered_tiny} {pixels}"
         );
     }
 

@@ -95,6 +95,26 @@ pub(super) fn depth_passes(func: DepthFunc, fragment: u32, stored: u32) -> bool 
     }
 }
 
+/// Whether any of the fragment depths `z` passes against `stored` (the function chosen
+/// outside the loop).
+#[inline(always)]
+fn any_depth_pass(func: DepthFunc, z: &[u32], stored: &[u32]) -> bool {
+    #[inline(always)]
+    fn any(z: &[u32], stored: &[u32], pass: impl Fn(u32, u32) -> bool) -> bool {
+        z.iter().zip(stored).any(|(&f, &d)| pass(f, d))
+    }
+    match func {
+        DepthFunc::Never => false,
+        DepthFunc::Less => any(z, stored, |f, d| f < d),
+        DepthFunc::Equal => any(z, stored, |f, d| f == d),
+        DepthFunc::LessEqual => any(z, stored, |f, d| f <= d),
+        DepthFunc::Greater => any(z, stored, |f, d| f > d),
+        DepthFunc::NotEqual => any(z, stored, |f, d| f != d),
+        DepthFunc::GreaterEqual => any(z, stored, |f, d| f >= d),
+        DepthFunc::Always => !z.is_empty(),
+    }
+}
+
 /// Shade pixels `x0..x1` of row `y` (all covered). The const parameters select the work:
 /// depth test (and Z16 vs Z24), smooth colour, colour sum, colour mask, fused multiply-add.
 #[inline(always)]
@@ -612,15 +632,32 @@ fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool, const SIMD:
     let fog = kernel.fog.unwrap_or(NO_FOG);
     let mut rgba = [[0u8; 4]; ops::CHUNK];
     let mut z = [0u32; ops::CHUNK];
+    // Without a stencil test a fragment failing the depth test changes nothing, so a chunk
+    // whose every fragment fails is left before its colours (fog included) are worked out,
+    // as the plain loops skip failing lanes.
+    let early_depth = kernel.depth && kernel.stencil.is_none();
     for y in area.y0..area.y1 {
         let (x0, x1) = coverage.row_span(y, area.x0, area.x1);
         let mut x = x0;
         while x < x1 {
             let n = ((x1 - x) as usize).min(ops::CHUNK);
-            colours(inputs.shading, &fog, y as usize, x, n, &mut rgba);
             if kernel.depth {
                 depths(inputs.shading, y as usize, x, n, &mut z);
+                if early_depth {
+                    let start = fb.index(x as usize, y as usize);
+                    let stored = &fb.depth[start..start + n];
+                    // (The first fragment is tested alone first: when it passes, as it
+                    // mostly does, the chunk goes on at the cost of one comparison.)
+                    let func = kernel.depth_func;
+                    if !depth_passes(func, z[0], stored[0])
+                        && !any_depth_pass(func, &z[1..n], &stored[1..])
+                    {
+                        x += n as i32;
+                        continue;
+                    }
+                }
             }
+            colours(inputs.shading, &fog, y as usize, x, n, &mut rgba);
             tail(fb, &kernel, y as usize, x, n, &rgba, &z);
             x += n as i32;
         }

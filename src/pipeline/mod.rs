@@ -228,6 +228,13 @@ impl<S: RasterSink> RasterSink for MarkingSink<'_, S> {
     }
 }
 
+/// Vertices per part of a large GL_POINTS batch: each part is transformed and drawn before
+/// the next, so its clip-space and window vertices (about 200 bytes each) are still in L2 when
+/// the points are set up, instead of a whole batch of them written out to memory and read
+/// back. Points are independent primitives drawn in order and their route does not depend on
+/// the batch, so the parts give the whole batch's pixels.
+const POINT_PART: usize = 2048;
+
 /// The whole pipeline for one batch into any raster sink.
 #[allow(clippy::too_many_arguments)]
 fn run<R: RasterSink>(
@@ -240,11 +247,60 @@ fn run<R: RasterSink>(
     material_changes: &[MaterialChange],
     sink: &mut R,
 ) {
+    // (Per-pixel lighting takes its inputs for the whole batch.)
+    if primitive == Primitive::Points
+        && vertices.len() > POINT_PART
+        && sink.per_pixel_lighting().is_none()
+    {
+        for first in (0..vertices.len()).step_by(POINT_PART) {
+            let part = &vertices[first..(first + POINT_PART).min(vertices.len())];
+            run_part(
+                scratch,
+                state,
+                plan,
+                fb_height,
+                primitive,
+                part,
+                first,
+                material_changes,
+                sink,
+            );
+        }
+        return;
+    }
+    run_part(
+        scratch,
+        state,
+        plan,
+        fb_height,
+        primitive,
+        vertices,
+        0,
+        material_changes,
+        sink,
+    );
+}
+
+/// [`run`] for `vertices`, which start at index `first` of their batch (`material_changes`
+/// are the batch's).
+#[allow(clippy::too_many_arguments)]
+fn run_part<R: RasterSink>(
+    scratch: &mut Scratch,
+    state: &State,
+    plan: &crate::raster::RasterPlan,
+    fb_height: usize,
+    primitive: Primitive,
+    vertices: &[ObjVertex],
+    first: usize,
+    material_changes: &[MaterialChange],
+    sink: &mut R,
+) {
     let viewport = ViewportTransform::new(&state.viewport, state.depth_range, fb_height);
     let user_planes = clip::user_planes(state);
     let any_clipped = transform::run(
         state,
         vertices,
+        first,
         material_changes,
         &viewport,
         &user_planes,
@@ -262,8 +318,13 @@ fn run<R: RasterSink>(
         polygon,
         snapped,
     } = scratch;
-    let snapped =
-        (!config.draw_pipeline && stage::snap_batch(window, snapped)).then_some(&snapped[..]);
+    // (Only the direct route's triangles take snapped vertices.)
+    let triangles = !matches!(
+        primitive,
+        Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
+    );
+    let snapped = (triangles && !config.draw_pipeline && stage::snap_batch(window, snapped))
+        .then_some(&snapped[..]);
     let mut stage = PrimitiveStage::new(
         &config,
         clip_vertices,
@@ -623,6 +684,102 @@ mod tests {
             start.color[0][0],
             0.5 / 16.0,
             "x = -1 is halfway from -3 to 1"
+        );
+    }
+
+    /// A GL_POINTS batch longer than a part, lit, with glMaterial calls between its vertices
+    /// (some just before and after part boundaries) and points outside the view: drawn part by
+    /// part it gives the points of the whole batch run at once, in the same order.
+    #[test]
+    fn point_batches_drawn_in_parts_give_the_whole_batch() {
+        use crate::state::lighting::{MATERIAL_DIFFUSE, MATERIAL_EMISSION, MaterialChange};
+        let mut state = State::new(SIZE as i32, SIZE as i32);
+        state.lighting.enabled = true;
+        state.lighting.lights[0].enabled = true;
+        let n = 2 * POINT_PART + 777;
+        let vertices: Vec<ObjVertex> = (0..n)
+            .map(|i| {
+                let t = i as f32 * 0.618;
+                let mut v = vertex(1.2 * (t * 1.3).sin(), 1.2 * (t * 0.7).cos(), i % 16);
+                v.normal = [t.cos(), t.sin(), 0.6 + 0.4 * (t * 0.37).sin()];
+                v
+            })
+            .collect();
+        let at = [
+            0,
+            5,
+            POINT_PART - 1,
+            POINT_PART,
+            POINT_PART + 1,
+            2 * POINT_PART + 3,
+        ];
+        let changes: Vec<MaterialChange> = at
+            .iter()
+            .enumerate()
+            .map(|(k, &vertex)| MaterialChange {
+                vertex: vertex as u32,
+                mask: if k % 2 == 0 {
+                    [MATERIAL_DIFFUSE; 2]
+                } else {
+                    [MATERIAL_EMISSION; 2]
+                },
+                values: [0.15 * k as f32, 1.0 - 0.1 * k as f32, 0.3, 1.0],
+            })
+            .collect();
+        let plan = state.raster_plan(&crate::raster::Framebuffer::new(SIZE, SIZE, 0, 0));
+        let draw = |whole: bool| {
+            let mut recorder = RasterRecorder::default();
+            let scratch = &mut Scratch::default();
+            let (points, changes) = (&vertices[..], &changes[..]);
+            if whole {
+                let primitive = Primitive::Points;
+                run_part(
+                    scratch,
+                    &state,
+                    &plan,
+                    SIZE,
+                    primitive,
+                    points,
+                    0,
+                    changes,
+                    &mut recorder,
+                );
+            } else {
+                let primitive = Primitive::Points;
+                run(
+                    scratch,
+                    &state,
+                    &plan,
+                    SIZE,
+                    primitive,
+                    points,
+                    changes,
+                    &mut recorder,
+                );
+            }
+            recorder.points
+        };
+        let (parts, whole) = (draw(false), draw(true));
+        let bits = |points: &[WindowVertex]| -> Vec<u32> {
+            let fields = |v: &WindowVertex| {
+                let mut f = vec![v.x, v.y, v.z, v.inv_w, v.fog];
+                f.extend(v.color.iter().chain(&v.specular).flatten());
+                f
+            };
+            points.iter().flat_map(fields).map(f32::to_bits).collect()
+        };
+        assert!(
+            whole.len() > n / 4 && whole.len() < n,
+            "{} of {n} inside",
+            whole.len()
+        );
+        assert_eq!(bits(&parts), bits(&whole));
+        let distinct =
+            |p: &[WindowVertex]| p.windows(2).filter(|w| w[0].color != w[1].color).count();
+        let varied = distinct(&whole);
+        assert!(
+            varied > whole.len() / 2,
+            "the material changes and normals vary the colours: {varied}"
         );
     }
 

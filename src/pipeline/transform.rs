@@ -100,9 +100,13 @@ struct BatchConstants<'a> {
 /// Run the vertex stage over `vertices` into `scratch`; returns the OR of all outcodes
 /// (non-zero when some vertex lies outside the view volume, which sends the whole batch through
 /// the draw module's pipeline in Mesa).
+///
+/// `first` is the index in its batch of `vertices[0]` (a part of a batch run on its own:
+/// `material_changes` are the whole batch's, indexed in it).
 pub(crate) fn run(
     state: &State,
     vertices: &[ObjVertex],
+    first: usize,
     material_changes: &[MaterialChange],
     viewport: &ViewportTransform,
     user_planes: &(UserPlanes, u8),
@@ -111,6 +115,7 @@ pub(crate) fn run(
     run_with(
         state,
         vertices,
+        first,
         material_changes,
         viewport,
         user_planes,
@@ -122,9 +127,11 @@ pub(crate) fn run(
 /// [`run`] under explicit options. Every vertex's results depend on that vertex (and the
 /// glMaterial calls before it) only, so a batch split into contiguous parts on several threads
 /// gives the bytes of one thread.
+#[allow(clippy::too_many_arguments)]
 pub(crate) fn run_with(
     state: &State,
     vertices: &[ObjVertex],
+    first: usize,
     material_changes: &[MaterialChange],
     viewport: &ViewportTransform,
     user_planes: &(UserPlanes, u8),
@@ -172,7 +179,7 @@ pub(crate) fn run_with(
         ..
     } = scratch;
     if threads <= 1 {
-        return batch.part(vertices, 0, clip, outcodes, window);
+        return batch.part(vertices, first, clip, outcodes, window);
     }
     // Parts of whole eight-vertex chunks keep the vector loops' partial chunk at the batch's
     // end (each lane computes its own vertex, so the bits do not depend on where parts start).
@@ -191,8 +198,9 @@ pub(crate) fn run_with(
             (clip, outcodes, window) = (c_rest, o_rest, w_rest);
             let batch = &batch;
             let part_vertices = &vertices[start..start + part];
-            let spawned = std::thread::Builder::new()
-                .spawn_scoped(scope, move || batch.part(part_vertices, start, c, o, w));
+            let spawned = std::thread::Builder::new().spawn_scoped(scope, move || {
+                batch.part(part_vertices, first + start, c, o, w)
+            });
             match spawned {
                 Ok(worker) => workers.push(worker),
                 // No thread to be had: this part runs on the calling thread after the others.
@@ -200,7 +208,7 @@ pub(crate) fn run_with(
             }
             start += part;
         }
-        any |= batch.part(&vertices[start..], start, clip, outcodes, window);
+        any |= batch.part(&vertices[start..], first + start, clip, outcodes, window);
         for worker in workers {
             any |= worker
                 .join()
@@ -211,7 +219,7 @@ pub(crate) fn run_with(
         let end = start + part;
         any |= batch.part(
             &vertices[start..end],
-            start,
+            first + start,
             &mut clip[start..end],
             &mut outcodes[start..end],
             &mut window[start..end],
@@ -236,6 +244,7 @@ pub fn vertex_stage(
     run_with(
         state,
         vertices,
+        0,
         material_changes,
         &viewport,
         &user_planes,
@@ -693,7 +702,7 @@ mod tests {
             color: [2.0, -1.0, 0.5, f32::NAN],
             normal: [0.0; 3],
         };
-        let any = run(&state, &[vertex], &[], &viewport, &NONE, &mut scratch);
+        let any = run(&state, &[vertex], 0, &[], &viewport, &NONE, &mut scratch);
         assert_eq!(any, 0);
         let expected = [1.0, 0.0, 0.5, 0.0];
         assert_eq!(scratch.vertices[0].color, [expected, expected]);
@@ -727,6 +736,7 @@ mod tests {
             run(
                 &state,
                 &[inside, inside],
+                0,
                 &[],
                 &viewport,
                 &NONE,
@@ -738,6 +748,7 @@ mod tests {
             run(
                 &state,
                 &[inside, right],
+                0,
                 &[],
                 &viewport,
                 &NONE,

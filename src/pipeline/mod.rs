@@ -248,37 +248,17 @@ fn run<R: RasterSink>(
     sink: &mut R,
 ) {
     // (Per-pixel lighting takes its inputs for the whole batch.)
-    if primitive == Primitive::Points
-        && vertices.len() > POINT_PART
-        && sink.per_pixel_lighting().is_none()
-    {
-        for first in (0..vertices.len()).step_by(POINT_PART) {
-            let part = &vertices[first..(first + POINT_PART).min(vertices.len())];
-            run_part(
-                scratch,
-                state,
-                plan,
-                fb_height,
-                primitive,
-                part,
-                first,
-                material_changes,
-                sink,
-            );
-        }
-        return;
+    let in_parts = primitive == Primitive::Points && sink.per_pixel_lighting().is_none();
+    let n = vertices.len();
+    let part = if in_parts { POINT_PART } else { n.max(1) };
+    // (An empty batch still runs once, as a part of no vertices.)
+    for first in (0..n.max(1)).step_by(part) {
+        let vertices = &vertices[first..(first + part).min(n)];
+        let changes = material_changes;
+        run_part(
+            scratch, state, plan, fb_height, primitive, vertices, first, changes, sink,
+        );
     }
-    run_part(
-        scratch,
-        state,
-        plan,
-        fb_height,
-        primitive,
-        vertices,
-        0,
-        material_changes,
-        sink,
-    );
 }
 
 /// [`run`] for `vertices`, which start at index `first` of their batch (`material_changes`
@@ -731,21 +711,13 @@ mod tests {
             let mut recorder = RasterRecorder::default();
             let scratch = &mut Scratch::default();
             let (points, changes) = (&vertices[..], &changes[..]);
+            let primitive = Primitive::Points;
             if whole {
-                let primitive = Primitive::Points;
+                let sink = &mut recorder;
                 run_part(
-                    scratch,
-                    &state,
-                    &plan,
-                    SIZE,
-                    primitive,
-                    points,
-                    0,
-                    changes,
-                    &mut recorder,
+                    scratch, &state, &plan, SIZE, primitive, points, 0, changes, sink,
                 );
             } else {
-                let primitive = Primitive::Points;
                 run(
                     scratch,
                     &state,

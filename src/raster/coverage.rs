@@ -964,6 +964,21 @@ mod tests {
         assert!(rows > 10_000, "{rows}");
     }
 
+    /// The pixel centres of `clip` where every edge is positive, row by row: the definition
+    /// the coverage paths are checked against.
+    fn centres_inside(edges: &[Edge], clip: PixelRect) -> Vec<(i32, i32)> {
+        let inside = |x: i32, y: i32| {
+            edges.iter().all(|e| {
+                e.c - i128::from(e.step_x) * i128::from(x) + i128::from(e.step_y) * i128::from(y)
+                    > 0
+            })
+        };
+        (clip.y0..clip.y1)
+            .flat_map(|y| (clip.x0..clip.x1).map(move |x| (x, y)))
+            .filter(|&(x, y)| inside(x, y))
+            .collect()
+    }
+
     /// The covered pixels (bounds, bit masks of small primitives and the row walks) are
     /// exactly the pixel centres where every i128 edge is positive, for random small and
     /// medium polygons at random sub-pixel positions, some of them cut by the clip
@@ -1019,20 +1034,7 @@ mod tests {
             if area <= 0 || (n == 4 && !convex(&xs, &ys)) {
                 continue;
             }
-            let edges = reference_edges(&xs, &ys);
-            let mut expected = Vec::new();
-            for y in clip.y0..clip.y1 {
-                for x in clip.x0..clip.x1 {
-                    let inside = edges.iter().all(|e| {
-                        e.c - i128::from(e.step_x) * i128::from(x)
-                            + i128::from(e.step_y) * i128::from(y)
-                            > 0
-                    });
-                    if inside {
-                        expected.push((x, y));
-                    }
-                }
-            }
+            let expected = centres_inside(&reference_edges(&xs, &ys), clip);
             let mut covered = Vec::new();
             match Coverage::polygon(&xs, &ys, clip) {
                 Some(cov) => {
@@ -1106,20 +1108,7 @@ mod tests {
             if area <= 0 {
                 continue;
             }
-            let edges = reference_edges(&xs, &ys);
-            let mut expected = Vec::new();
-            for y in clip.y0..clip.y1 {
-                for x in clip.x0..clip.x1 {
-                    let inside = edges.iter().all(|e| {
-                        e.c - i128::from(e.step_x) * i128::from(x)
-                            + i128::from(e.step_y) * i128::from(y)
-                            > 0
-                    });
-                    if inside {
-                        expected.push((x, y));
-                    }
-                }
-            }
+            let expected = centres_inside(&reference_edges(&xs, &ys), clip);
             let mut coverage = Coverage::default();
             let mut covered = Vec::new();
             let any = coverage.set_narrow_triangle(xs, ys, clip);

@@ -62,6 +62,15 @@ impl Primitive {
             _ => return None,
         })
     }
+
+    /// Triangles, quads or polygons (filled when the polygon mode is GL_FILL), not points or
+    /// lines.
+    pub fn is_polygonal(self) -> bool {
+        !matches!(
+            self,
+            Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
+        )
+    }
 }
 
 /// A vertex after per-vertex processing, in clip space, with its (clamped) colours.
@@ -299,12 +308,8 @@ fn run_part<R: RasterSink>(
         snapped,
     } = scratch;
     // (Only the direct route's triangles take snapped vertices.)
-    let triangles = !matches!(
-        primitive,
-        Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
-    );
-    let snapped = (triangles && !config.draw_pipeline && stage::snap_batch(window, snapped))
-        .then_some(&snapped[..]);
+    let direct_triangles = primitive.is_polygonal() && !config.draw_pipeline;
+    let snapped = (direct_triangles && stage::snap_batch(window, snapped)).then_some(&snapped[..]);
     let mut stage = PrimitiveStage::new(
         &config,
         clip_vertices,

@@ -156,11 +156,7 @@ impl StageConfig {
             caps.polygon_offset_fill || caps.polygon_offset_line || caps.polygon_offset_point;
         let float_two_side = draw_takes_more && plan.two_side;
         let need_det = unfilled || float_two_side || (draw_takes_more && offset);
-        let triangles = !matches!(
-            primitive,
-            Primitive::Points | Primitive::Lines | Primitive::LineStrip | Primitive::LineLoop
-        );
-        let draw_pipeline = triangles && (need_det || any_clipped);
+        let draw_pipeline = primitive.is_polygonal() && (need_det || any_clipped);
         let (mode_ccw, mode_cw) = if plan.front_ccw {
             (front, back)
         } else {

@@ -571,11 +571,7 @@ impl TableEdges<3> {
             step_y: [0; 3],
         };
         for i in 0..3 {
-            let j = if i == 2 { 0 } else { i + 1 };
-            let dcdx = ys[i] - ys[j];
-            let dcdy = xs[i] - xs[j];
-            let corner =
-                dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy) + i64::from(is_left_edge(dcdx, dcdy));
+            let (corner, dcdx, dcdy) = corner_edge(xs, ys, i, ox, oy);
             let step = (dcdx.unsigned_abs() | dcdy.unsigned_abs()) * SUBPIXEL_ONE as u64;
             magnitude |= corner.unsigned_abs() | (step * TABLE_ROWS as u64);
             table.corner[i] = corner as i32;
@@ -707,6 +703,19 @@ impl<const N: usize> TableEdges<N> {
     }
 }
 
+/// Edge `i` (from vertex `i` to the next) of the narrow triangle `xs`/`ys` relative to the
+/// corner `(ox, oy)` (in 1/256 pixel): its value there with the fill-rule bias (what
+/// [`narrow_edge`] gives without the absolute constant), and `dcdx`, `dcdy` (its steps per
+/// pixel column and row are these times [`SUBPIXEL_ONE`]).
+#[inline(always)]
+fn corner_edge(xs: [i64; 3], ys: [i64; 3], i: usize, ox: i64, oy: i64) -> (i64, i64, i64) {
+    let j = if i == 2 { 0 } else { i + 1 };
+    let dcdx = ys[i] - ys[j];
+    let dcdy = xs[i] - xs[j];
+    let corner = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy) + i64::from(is_left_edge(dcdx, dcdy));
+    (corner, dcdx, dcdy)
+}
+
 /// Triangles whose bounds hold at most this many pixel centres each way have their span
 /// table worked out centre by centre (setting up the eight-wide table costs more than the
 /// four centres at most).
@@ -726,17 +735,12 @@ fn tiny_triangle_spans(
         i64::from(bounds.x0) * SUBPIXEL_ONE,
         i64::from(bounds.y0) * SUBPIXEL_ONE,
     );
-    let mut corner = [0i64; 3];
-    let mut step_x = [0i64; 3];
-    let mut step_y = [0i64; 3];
-    for i in 0..3 {
-        let j = if i == 2 { 0 } else { i + 1 };
-        let dcdx = ys[i] - ys[j];
-        let dcdy = xs[i] - xs[j];
-        corner[i] = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy) + i64::from(is_left_edge(dcdx, dcdy));
-        step_x[i] = dcdx * SUBPIXEL_ONE;
-        step_y[i] = dcdy * SUBPIXEL_ONE;
-    }
+    let edges: [(i64, i64, i64); 3] = core::array::from_fn(|i| corner_edge(xs, ys, i, ox, oy));
+    let corner = edges.map(|e| e.0);
+    let (step_x, step_y) = (
+        edges.map(|e| e.1 * SUBPIXEL_ONE),
+        edges.map(|e| e.2 * SUBPIXEL_ONE),
+    );
     let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
     let mut any = 0;
     for row in 0..height {

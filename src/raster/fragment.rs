@@ -95,26 +95,6 @@ pub(super) fn depth_passes(func: DepthFunc, fragment: u32, stored: u32) -> bool 
     }
 }
 
-/// Whether any of the fragment depths `z` passes against `stored` (the function chosen
-/// outside the loop).
-#[inline(always)]
-fn any_depth_pass(func: DepthFunc, z: &[u32], stored: &[u32]) -> bool {
-    #[inline(always)]
-    fn any(z: &[u32], stored: &[u32], pass: impl Fn(u32, u32) -> bool) -> bool {
-        z.iter().zip(stored).any(|(&f, &d)| pass(f, d))
-    }
-    match func {
-        DepthFunc::Never => false,
-        DepthFunc::Less => any(z, stored, |f, d| f < d),
-        DepthFunc::Equal => any(z, stored, |f, d| f == d),
-        DepthFunc::LessEqual => any(z, stored, |f, d| f <= d),
-        DepthFunc::Greater => any(z, stored, |f, d| f > d),
-        DepthFunc::NotEqual => any(z, stored, |f, d| f != d),
-        DepthFunc::GreaterEqual => any(z, stored, |f, d| f >= d),
-        DepthFunc::Always => !z.is_empty(),
-    }
-}
-
 /// Shade pixels `x0..x1` of row `y` (all covered). The const parameters select the work:
 /// depth test (and Z16 vs Z24), smooth colour, colour sum, colour mask, fused multiply-add.
 #[inline(always)]
@@ -649,8 +629,9 @@ fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool, const SIMD:
                     // (The first fragment is tested alone first: when it passes, as it
                     // mostly does, the chunk goes on at the cost of one comparison.)
                     let func = kernel.depth_func;
+                    let passes = |(&f, &d): (&u32, &u32)| depth_passes(func, f, d);
                     if !depth_passes(func, z[0], stored[0])
-                        && !any_depth_pass(func, &z[1..n], &stored[1..])
+                        && !z[1..n].iter().zip(&stored[1..]).any(passes)
                     {
                         x += n as i32;
                         continue;

@@ -35,7 +35,7 @@ thread_local! {
 }
 
 fn current_ptr() -> *mut osmesa::OsMesaContext {
-    CURRENT.with(|c| c.get())
+    fast_current::get().unwrap_or_else(|| CURRENT.with(|c| c.get()))
 }
 
 /// A token unique to each live thread (the address of its CURRENT slot), cheaper than
@@ -46,6 +46,110 @@ fn thread_token() -> usize {
 
 fn set_current_ptr(ctx: *mut osmesa::OsMesaContext) {
     CURRENT.with(|c| c.set(ctx));
+    fast_current::set(ctx);
+}
+
+/// A copy of one thread's current context outside thread-local storage, for the per-vertex
+/// calls. A `thread_local!` in a shared library is reached through __tls_get_addr (the
+/// general-dynamic model): a call on every GL command, around which the caller spills its
+/// float arguments. The initial-exec model Mesa uses would need all of the library's
+/// thread-locals in the static TLS block, which a program that dlopens us late (PyOpenGL)
+/// may not have room for. So the first thread to make a context current owns this slot,
+/// identified by its thread pointer (one fs-relative load); it alone writes the slot, so the
+/// slot always equals its CURRENT. Once another thread makes a context current the slot is
+/// given up for good (every thread then reads CURRENT), and the owner gives it up when it
+/// exits (a later thread may reuse its thread pointer).
+#[cfg(all(target_arch = "x86_64", target_os = "linux"))]
+mod fast_current {
+    use super::osmesa::OsMesaContext;
+    use core::sync::atomic::{AtomicPtr, AtomicUsize, Ordering::Relaxed};
+
+    /// No thread owns the slot yet (no thread pointer is 0).
+    const UNCLAIMED: usize = 0;
+    /// Contexts have been current on two threads: the slot is not used again (nor is a
+    /// thread pointer ever 1: they are aligned).
+    const GIVEN_UP: usize = 1;
+
+    /// The owner's thread pointer, [`UNCLAIMED`] or [`GIVEN_UP`].
+    static OWNER: AtomicUsize = AtomicUsize::new(UNCLAIMED);
+    /// The owner's current context (written by the owner only).
+    static CONTEXT: AtomicPtr<OsMesaContext> = AtomicPtr::new(core::ptr::null_mut());
+
+    /// This thread's thread pointer: fs:0 holds the thread control block's own address on
+    /// x86_64 Linux (glibc and musl), unique to each live thread.
+    #[inline(always)]
+    fn thread_pointer() -> usize {
+        let pointer: usize;
+        // SAFETY: reads the first word of this thread's control block, which the C library
+        // keeps pointing at itself for the thread's whole life.
+        unsafe {
+            core::arch::asm!(
+                "mov {p}, qword ptr fs:[0]",
+                p = out(reg) pointer,
+                options(nostack, preserves_flags, readonly, pure),
+            );
+        }
+        pointer
+    }
+
+    /// The current context when this thread owns the slot.
+    #[inline(always)]
+    pub fn get() -> Option<*mut OsMesaContext> {
+        (OWNER.load(Relaxed) == thread_pointer()).then(|| CONTEXT.load(Relaxed))
+    }
+
+    /// This thread's CURRENT was just set to `ctx`.
+    pub fn set(ctx: *mut OsMesaContext) {
+        let me = thread_pointer();
+        let owner = OWNER.load(Relaxed);
+        if owner == me {
+            CONTEXT.store(ctx, Relaxed);
+        } else if owner == UNCLAIMED && !ctx.is_null() && OwnerExit::arm() {
+            // Claimed first: only the owner reads CONTEXT, and not before this returns.
+            if OWNER
+                .compare_exchange(UNCLAIMED, me, Relaxed, Relaxed)
+                .is_ok()
+            {
+                CONTEXT.store(ctx, Relaxed);
+            } else {
+                OWNER.store(GIVEN_UP, Relaxed);
+            }
+        } else if owner != GIVEN_UP && !ctx.is_null() {
+            OWNER.store(GIVEN_UP, Relaxed);
+        }
+    }
+
+    /// Gives the slot back when the thread that armed it exits.
+    struct OwnerExit;
+
+    impl OwnerExit {
+        /// Arm this thread's exit hook; false when its thread-locals are already gone.
+        fn arm() -> bool {
+            thread_local! {
+                static HOOK: OwnerExit = const { OwnerExit };
+            }
+            HOOK.try_with(|_| ()).is_ok()
+        }
+    }
+
+    impl Drop for OwnerExit {
+        fn drop(&mut self) {
+            let _ = OWNER.compare_exchange(thread_pointer(), UNCLAIMED, Relaxed, Relaxed);
+        }
+    }
+}
+
+/// Elsewhere every thread reads CURRENT.
+#[cfg(not(all(target_arch = "x86_64", target_os = "linux")))]
+mod fast_current {
+    use super::osmesa::OsMesaContext;
+
+    #[inline(always)]
+    pub fn get() -> Option<*mut OsMesaContext> {
+        None
+    }
+
+    pub fn set(_ctx: *mut OsMesaContext) {}
 }
 
 /// Run a GL command on the current context and record its error. Without a current context

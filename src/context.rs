@@ -273,14 +273,35 @@ impl Context {
     /// Mesa's vertex format leaves it, see [`ImmediateFormat::color`]).
     #[inline]
     pub fn vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
-        if self.begin.is_some() {
-            self.immediate.vertex();
-            self.batch.push(ObjVertex {
-                position: [x, y, z, w],
-                color: self.state.current.color,
-                normal: self.state.current.normal,
-            });
+        // The usual case inline, the rest (the first vertex of a format, a full batch) out of
+        // line: no call on this path, so the arguments need not be saved around one.
+        if self.begin.is_some()
+            && self.immediate.has_position()
+            && self.batch.len() < self.batch.capacity()
+        {
+            self.latch_vertex(x, y, z, w);
+        } else {
+            self.vertex_slow(x, y, z, w);
         }
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn vertex_slow(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        if self.begin.is_some() {
+            self.batch.reserve(1);
+            self.latch_vertex(x, y, z, w);
+        }
+    }
+
+    #[inline(always)]
+    fn latch_vertex(&mut self, x: f32, y: f32, z: f32, w: f32) {
+        self.immediate.vertex();
+        self.batch.push(ObjVertex {
+            position: [x, y, z, w],
+            color: self.state.current.color,
+            normal: self.state.current.normal,
+        });
     }
 }
 

@@ -178,6 +178,12 @@ impl ImmediateFormat {
         self.need_current = true;
     }
 
+    /// Whether the format already has its position (a glVertex adds no attribute).
+    #[inline]
+    pub fn has_position(&self) -> bool {
+        self.position
+    }
+
     /// A glVertex inside glBegin/glEnd.
     #[inline]
     pub fn vertex(&mut self) {

@@ -1,13 +1,21 @@
 //! The one switch for every vector path (vertex stage and rasterizer): which instruction sets
-//! the host has, and `FIXEDGL_SIMD=0` turning all vector code off (it gives the scalar code's
-//! bits, so the switch only shows that). Detected once per process.
+//! the host has, and `FIXEDGL_SIMD` limiting them: `0` turns all vector code off, `avx2`
+//! keeps the loops off the AVX-512 registers. Every setting gives the scalar code's bits, so
+//! the switch only shows that. Detected once per process.
 
 use std::sync::OnceLock;
 
+/// `FIXEDGL_SIMD`, read once.
+fn setting() -> Option<&'static str> {
+    static SETTING: OnceLock<Option<String>> = OnceLock::new();
+    SETTING
+        .get_or_init(|| std::env::var("FIXEDGL_SIMD").ok())
+        .as_deref()
+}
+
 /// `FIXEDGL_SIMD` is not `0`.
 fn allowed() -> bool {
-    static ALLOWED: OnceLock<bool> = OnceLock::new();
-    *ALLOWED.get_or_init(|| std::env::var_os("FIXEDGL_SIMD").is_none_or(|v| v != "0"))
+    setting() != Some("0")
 }
 
 /// AVX2 may be used.
@@ -29,6 +37,26 @@ pub(crate) fn avx2_fma() -> bool {
     {
         static FMA: OnceLock<bool> = OnceLock::new();
         *FMA.get_or_init(|| avx2() && std::arch::is_x86_feature_detected!("fma"))
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// The AVX2+FMA loops may also use AVX-512VL: the same 256-bit operations, with 32 vector
+/// registers instead of 16, so that loops holding many planes or lights keep them in
+/// registers (not `FIXEDGL_SIMD=avx2`).
+pub(crate) fn avx512() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        static AVX512: OnceLock<bool> = OnceLock::new();
+        *AVX512.get_or_init(|| {
+            avx2_fma()
+                && setting() != Some("avx2")
+                && std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx512vl")
+        })
     }
     #[cfg(not(target_arch = "x86_64"))]
     {

@@ -1,6 +1,7 @@
-//! The vector span loop (AVX2, on by default where the host has it) and the scalar loop
-//! (`FIXEDGL_SIMD=0`) give byte-identical images: a few scenes of c_tests/scenes/ are built
-//! against libfixedgl.so and rendered both ways. Needs a C compiler.
+//! The vector span loop (AVX2, on by default where the host has it, with the AVX-512
+//! registers where it has those), the same loop held to AVX2 (`FIXEDGL_SIMD=avx2`) and the
+//! scalar loop (`FIXEDGL_SIMD=0`) give byte-identical images: a few scenes of c_tests/scenes/
+//! are built against libfixedgl.so and rendered all three ways. Needs a C compiler.
 
 mod common;
 
@@ -48,14 +49,14 @@ fn build(scene: &str, out: &Path) {
     assert!(status.success(), "{scene} does not build");
 }
 
-fn render(exe: &Path, simd: bool, out: &Path) -> Vec<u8> {
+/// Render with `FIXEDGL_SIMD` set to `simd` (unset for `None`).
+fn render(exe: &Path, simd: Option<&str>, out: &Path) -> Vec<u8> {
     let mut cmd = Command::new(exe);
     cmd.args(["--frames", "1", "--out"]).arg(out);
-    if simd {
-        cmd.env_remove("FIXEDGL_SIMD");
-    } else {
-        cmd.env("FIXEDGL_SIMD", "0");
-    }
+    match simd {
+        None => cmd.env_remove("FIXEDGL_SIMD"),
+        Some(setting) => cmd.env("FIXEDGL_SIMD", setting),
+    };
     let output = cmd.output().expect("run the scene");
     assert!(
         output.status.success(),
@@ -73,12 +74,17 @@ fn scenes_are_identical_with_and_without_the_vector_loop() {
     for scene in SCENES {
         let exe = dir.join(scene);
         build(scene, &exe);
-        let vector = render(&exe, true, &dir.join(format!("{scene}.simd.pam")));
-        let scalar = render(&exe, false, &dir.join(format!("{scene}.scalar.pam")));
+        let vector = render(&exe, None, &dir.join(format!("{scene}.simd.pam")));
+        let avx2 = render(&exe, Some("avx2"), &dir.join(format!("{scene}.avx2.pam")));
+        let scalar = render(&exe, Some("0"), &dir.join(format!("{scene}.scalar.pam")));
         assert!(!vector.is_empty());
         assert!(
             vector == scalar,
             "{scene}: the vector and scalar loops differ"
+        );
+        assert!(
+            avx2 == scalar,
+            "{scene}: the AVX2-only vector loop and the scalar loop differ"
         );
     }
     let _ = std::fs::remove_dir_all(&dir);

@@ -792,6 +792,29 @@ fn rows_fma_simd<
     }
 }
 
+/// [`rows_fma_simd`] with the AVX-512 registers; the same bytes.
+#[cfg(target_arch = "x86_64")]
+fn rows_fma_simd512<
+    const DEPTH: bool,
+    const Z16: bool,
+    const SMOOTH: bool,
+    const SPEC: bool,
+    const MASKED: bool,
+>(
+    fb: &mut FramebufferRows,
+    inputs: &SpanInputs,
+    coverage: &Coverage,
+    area: PixelRect,
+) {
+    // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F and
+    // AVX-512VL.
+    unsafe {
+        super::span_simd::rows_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(
+            fb, inputs, coverage, area,
+        )
+    }
+}
+
 /// Whether plane evaluation should fuse multiply-adds: llvmpipe does exactly when the host
 /// has FMA (§0 #13), so the answer follows the host.
 pub(super) fn host_has_fma() -> bool {
@@ -817,6 +840,9 @@ fn pick_fused<
 ) -> Spans {
     #[cfg(target_arch = "x86_64")]
     if fused {
+        if simd && crate::simd::avx512() {
+            return Spans::Rows(rows_fma_simd512::<DEPTH, Z16, SMOOTH, SPEC, MASKED>);
+        }
         if simd {
             return Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED>);
         }

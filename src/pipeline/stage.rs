@@ -187,7 +187,7 @@ impl StageConfig {
 /// test but divides to NaN).
 #[inline]
 fn finite(v: &WindowVertex) -> bool {
-    v.x.is_finite() && v.y.is_finite() && v.z.is_finite() && v.inv_w.is_finite()
+    crate::raster::setup::position_finite(v)
 }
 
 /// The snapped positions of a batch's window vertices into `out` (one per vertex), when all
@@ -195,14 +195,8 @@ fn finite(v: &WindowVertex) -> bool {
 /// otherwise.
 pub(crate) fn snap_batch(window: &[WindowVertex], out: &mut Vec<[i32; 2]>) -> bool {
     out.clear();
-    out.reserve(window.len());
-    for v in window {
-        match crate::raster::setup::snap_narrow(v) {
-            Some(snapped) if finite(v) => out.push(snapped),
-            _ => return false,
-        }
-    }
-    true
+    out.resize(window.len(), [0; 2]);
+    crate::raster::setup::snap_narrow_batch(window, out)
 }
 
 /// Give `v` the colours of `provoking` (flat shading, both faces, primary and secondary).

@@ -230,6 +230,106 @@ pub fn snap_narrow(v: &WindowVertex) -> Option<[i32; 2]> {
     narrow.then_some([x as i32, y as i32])
 }
 
+/// x, y, z and 1/w are all finite.
+#[inline]
+pub fn position_finite(v: &WindowVertex) -> bool {
+    v.x.is_finite() && v.y.is_finite() && v.z.is_finite() && v.inv_w.is_finite()
+}
+
+/// [`snap_narrow`] of every vertex of `window` into the equally long `out`, when every one
+/// has it and [`position_finite`]; false (and `out` unspecified) otherwise.
+pub fn snap_narrow_batch(window: &[WindowVertex], out: &mut [[i32; 2]]) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    if crate::simd::avx2_fma() {
+        // SAFETY: AVX2 and FMA are present (checked just above).
+        return unsafe { snap_narrow_avx2(window, out) };
+    }
+    snap_narrow_scalar(window, out)
+}
+
+fn snap_narrow_scalar(window: &[WindowVertex], out: &mut [[i32; 2]]) -> bool {
+    for (v, out) in window.iter().zip(out) {
+        match snap_narrow(v) {
+            Some(snapped) if position_finite(v) => *out = snapped,
+            _ => return false,
+        }
+    }
+    true
+}
+
+/// [`snap_narrow_batch`] eight vertices at a time: the same float subtract, multiply and
+/// nearest-even conversion per lane (to i32: a value past i32 converts to i32::MIN, which
+/// the narrow limit rejects as the scalar code rejects it), the same comparisons.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn snap_narrow_avx2(window: &[WindowVertex], out: &mut [[i32; 2]]) -> bool {
+    use core::arch::x86_64::*;
+    let out = &mut out[..window.len()];
+    let mut chunks = window.chunks_exact(8);
+    let mut outs = out.chunks_exact_mut(8);
+    let sign = _mm256_set1_ps(-0.0);
+    let (max, infinity) = (
+        _mm256_set1_ps(MAX_WINDOW_COORD),
+        _mm256_set1_ps(f32::INFINITY),
+    );
+    let (half, one) = (_mm256_set1_ps(0.5), _mm256_set1_ps(SUBPIXEL_ONE as f32));
+    let limit = _mm256_set1_epi32(NARROW_COORD_LIMIT as i32);
+    let mut ok = _mm256_set1_epi32(-1);
+    for (chunk, outs) in (&mut chunks).zip(&mut outs) {
+        let lanes = |f: fn(&WindowVertex) -> f32| {
+            _mm256_setr_ps(
+                f(&chunk[0]),
+                f(&chunk[1]),
+                f(&chunk[2]),
+                f(&chunk[3]),
+                f(&chunk[4]),
+                f(&chunk[5]),
+                f(&chunk[6]),
+                f(&chunk[7]),
+            )
+        };
+        let (x, y) = (lanes(|v| v.x), lanes(|v| v.y));
+        let (z, w) = (lanes(|v| v.z), lanes(|v| v.inv_w));
+        let abs = |v: __m256| _mm256_andnot_ps(sign, v);
+        // Ordered compares: NaN fails both, as in `position_ok` and `position_finite`.
+        let within = |v: __m256, bound: __m256| _mm256_cmp_ps::<_CMP_LE_OQ>(abs(v), bound);
+        let finite = |v: __m256| _mm256_cmp_ps::<_CMP_LT_OQ>(abs(v), infinity);
+        let valid = _mm256_and_ps(
+            _mm256_and_ps(within(x, max), within(y, max)),
+            _mm256_and_ps(finite(z), finite(w)),
+        );
+        let snap = |v: __m256| _mm256_cvtps_epi32(_mm256_mul_ps(_mm256_sub_ps(v, half), one));
+        let (sx, sy) = (snap(x), snap(y));
+        // 0 <= |s| < limit: i32::MIN (out of range) fails, its absolute value staying negative.
+        let narrow = |s: __m256i| {
+            let magnitude = _mm256_abs_epi32(s);
+            _mm256_and_si256(
+                _mm256_cmpgt_epi32(limit, magnitude),
+                _mm256_cmpgt_epi32(magnitude, _mm256_set1_epi32(-1)),
+            )
+        };
+        ok = _mm256_and_si256(
+            ok,
+            _mm256_and_si256(
+                _mm256_castps_si256(valid),
+                _mm256_and_si256(narrow(sx), narrow(sy)),
+            ),
+        );
+        // Interleave to (x, y) pairs: lanes 0-1 and 4-5, then 2-3 and 6-7.
+        let low = _mm256_unpacklo_epi32(sx, sy);
+        let high = _mm256_unpackhi_epi32(sx, sy);
+        let first = _mm256_permute2x128_si256::<0x20>(low, high);
+        let second = _mm256_permute2x128_si256::<0x31>(low, high);
+        let pairs = outs.as_flattened_mut();
+        // SAFETY: `pairs` holds sixteen i32 (eight pairs); the stores need no alignment.
+        unsafe {
+            _mm256_storeu_si256(pairs.as_mut_ptr().cast::<__m256i>(), first);
+            _mm256_storeu_si256(pairs.as_mut_ptr().add(8).cast::<__m256i>(), second);
+        }
+    }
+    _mm256_movemask_epi8(ok) == -1 && snap_narrow_scalar(chunks.remainder(), outs.into_remainder())
+}
+
 /// [`setup_triangle_into`] for vertices already snapped to `xs` / `ys` (`small`: all
 /// of them below the narrow limit), as [`snap_narrow`] gives them.
 #[allow(clippy::too_many_arguments)]
@@ -767,4 +867,80 @@ pub fn setup_point_into(
     out.front_facing = true;
     out.is_polygon = false;
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The vector snapping gives the scalar code's positions and verdict on every batch:
+    /// random positions at every scale, with NaN, infinities, huge values, the narrow and
+    /// i32 limits and rounding ties mixed in (each batch long enough for vector chunks and a
+    /// scalar tail).
+    #[test]
+    fn vector_snapping_gives_the_scalar_positions() {
+        let limit = (NARROW_COORD_LIMIT / SUBPIXEL_ONE) as f32;
+        let special = [
+            f32::NAN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            MAX_WINDOW_COORD,
+            -MAX_WINDOW_COORD,
+            2.0 * MAX_WINDOW_COORD,
+            limit,
+            -limit,
+            limit + 0.5,
+            -limit + 0.5,
+            limit - 1.0,
+            (1u64 << 23) as f32,
+            -((1u64 << 23) as f32),
+            0.5 + 0.5 / 256.0,
+            0.5 + 1.5 / 256.0,
+            -0.0,
+        ];
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        let (mut accepted, mut rejected) = (0, 0);
+        for batch in 0..4000 {
+            let len = 1 + (next() % 40) as usize;
+            let window: Vec<WindowVertex> = (0..len)
+                .map(|_| {
+                    let mut coordinate = || {
+                        let r = next();
+                        // Mostly ordinary positions, so that whole batches pass.
+                        if batch % 3 != 0 || r % 29 != 0 {
+                            let scale = [1.0, 300.0, 5000.0, 1e6][(r >> 8) as usize % 4];
+                            ((r >> 16) as f32 / (1u64 << 48) as f32 - 0.5) * scale
+                        } else {
+                            special[(r >> 8) as usize % special.len()]
+                        }
+                    };
+                    WindowVertex {
+                        x: coordinate(),
+                        y: coordinate(),
+                        z: coordinate(),
+                        inv_w: coordinate(),
+                        ..WindowVertex::default()
+                    }
+                })
+                .collect();
+            let mut scalar = vec![[0; 2]; len];
+            let mut vector = vec![[0; 2]; len];
+            let want = snap_narrow_scalar(&window, &mut scalar);
+            let got = snap_narrow_batch(&window, &mut vector);
+            assert_eq!(got, want, "batch {batch}: {window:?}");
+            if want {
+                assert_eq!(vector, scalar, "batch {batch}");
+                accepted += 1;
+            } else {
+                rejected += 1;
+            }
+        }
+        assert!(accepted > 500 && rejected > 500, "{accepted} / {rejected}");
+    }
 }

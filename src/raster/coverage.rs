@@ -487,7 +487,7 @@ pub struct SpanBatch {
 impl Default for SpanBatch {
     fn default() -> SpanBatch {
         SpanBatch {
-            spans: [core::mem::MaybeUninit::uninit(); SPAN_BATCH],
+            spans: [const { core::mem::MaybeUninit::uninit() }; SPAN_BATCH],
             len: 0,
         }
     }

@@ -10,7 +10,8 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 /// Scenes covering Z16 and Z24, every depth function, colour masks, flat and smooth shading,
-/// separate specular, polygon offset and large and tiny triangles.
+/// separate specular, polygon offset, large and tiny triangles, and the fragment-op loop
+/// (fog, blending, stencil, logic ops).
 const SCENES: &[&str] = &[
     "fill_heavy_512",
     "mesh_jitter_smooth_512",
@@ -21,6 +22,11 @@ const SCENES: &[&str] = &[
     "color_mask",
     "frag_polygon_offset",
     "cull_modes",
+    "frag_lit_fog_blend",
+    "frag_fog_modes",
+    "frag_stencil",
+    "frag_blend_funcs",
+    "frag_logic_op",
 ];
 
 fn root() -> PathBuf {

@@ -465,7 +465,7 @@ fn depths<const Z16: bool, const FUSED: bool>(
 
 /// The colour stage eight fragments at a time ([`colours_simd`]); the same bytes.
 #[cfg(target_arch = "x86_64")]
-fn colours_vector<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
+fn colours_vector<const SMOOTH: bool, const SPEC: bool, const FOG: u8, const AVX512: bool>(
     s: &Shading,
     fog: &FogPlan,
     y: usize,
@@ -473,8 +473,14 @@ fn colours_vector<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
     n: usize,
     out: &mut [[u8; 4]; ops::CHUNK],
 ) {
-    // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
-    unsafe { colours_simd::colours_avx2::<SMOOTH, SPEC, FOG>(s, fog, y, x0, n, out) }
+    if AVX512 {
+        // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F
+        // and AVX-512VL.
+        unsafe { colours_simd::colours_avx512::<SMOOTH, SPEC, FOG>(s, fog, y, x0, n, out) }
+    } else {
+        // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
+        unsafe { colours_simd::colours_avx2::<SMOOTH, SPEC, FOG>(s, fog, y, x0, n, out) }
+    }
 }
 
 /// The depth stage eight fragments at a time ([`colours_simd`]); the same bytes.
@@ -497,11 +503,10 @@ fn pick_colours<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
     // Flat without fog copies the primitive's bytes: nothing to vectorise.
     #[cfg(target_arch = "x86_64")]
     if FUSED && simd && (SMOOTH || fog != 0) {
-        return match fog {
-            0 => colours_vector::<SMOOTH, SPEC, 0>,
-            ops::FOG_LINEAR => colours_vector::<SMOOTH, SPEC, { ops::FOG_LINEAR }>,
-            ops::FOG_EXP => colours_vector::<SMOOTH, SPEC, { ops::FOG_EXP }>,
-            _ => colours_vector::<SMOOTH, SPEC, { ops::FOG_EXP2 }>,
+        return if crate::simd::avx512() {
+            pick_colours_vector::<SMOOTH, SPEC, true>(fog)
+        } else {
+            pick_colours_vector::<SMOOTH, SPEC, false>(fog)
         };
     }
     let _ = simd;
@@ -513,10 +518,28 @@ fn pick_colours<const SMOOTH: bool, const SPEC: bool, const FUSED: bool>(
     }
 }
 
+#[cfg(target_arch = "x86_64")]
+fn pick_colours_vector<const SMOOTH: bool, const SPEC: bool, const AVX512: bool>(
+    fog: u8,
+) -> ColoursFn {
+    match fog {
+        0 => colours_vector::<SMOOTH, SPEC, 0, AVX512>,
+        ops::FOG_LINEAR => colours_vector::<SMOOTH, SPEC, { ops::FOG_LINEAR }, AVX512>,
+        ops::FOG_EXP => colours_vector::<SMOOTH, SPEC, { ops::FOG_EXP }, AVX512>,
+        _ => colours_vector::<SMOOTH, SPEC, { ops::FOG_EXP2 }, AVX512>,
+    }
+}
+
 /// The tail eight fragments at a time ([`colours_simd`]); the same bytes.
 #[cfg(target_arch = "x86_64")]
 #[allow(clippy::too_many_arguments)]
-fn tail_vector<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool, const COLOUR: u8>(
+fn tail_vector<
+    const ALPHA: bool,
+    const STENCIL: bool,
+    const DEPTH: bool,
+    const COLOUR: u8,
+    const AVX512: bool,
+>(
     fb: &mut FramebufferRows,
     kernel: &ops::OpsKernel,
     y: usize,
@@ -525,9 +548,19 @@ fn tail_vector<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool, const 
     rgba: &[[u8; 4]; ops::CHUNK],
     z: &[u32; ops::CHUNK],
 ) {
-    // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
-    unsafe {
-        colours_simd::tail_avx2::<ALPHA, STENCIL, DEPTH, COLOUR>(fb, kernel, y, x0, n, rgba, z)
+    if AVX512 {
+        // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F
+        // and AVX-512VL.
+        unsafe {
+            colours_simd::tail_avx512::<ALPHA, STENCIL, DEPTH, COLOUR>(
+                fb, kernel, y, x0, n, rgba, z,
+            )
+        }
+    } else {
+        // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
+        unsafe {
+            colours_simd::tail_avx2::<ALPHA, STENCIL, DEPTH, COLOUR>(fb, kernel, y, x0, n, rgba, z)
+        }
     }
 }
 
@@ -535,13 +568,31 @@ fn tail_vector<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool, const 
 fn pick_tail_vector<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool>(
     colour: u8,
 ) -> ops::TailFn {
+    if crate::simd::avx512() {
+        pick_tail_vector_with::<ALPHA, STENCIL, DEPTH, true>(colour)
+    } else {
+        pick_tail_vector_with::<ALPHA, STENCIL, DEPTH, false>(colour)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn pick_tail_vector_with<
+    const ALPHA: bool,
+    const STENCIL: bool,
+    const DEPTH: bool,
+    const AVX512: bool,
+>(
+    colour: u8,
+) -> ops::TailFn {
     match colour {
-        ops::COLOUR_DISCARD => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_DISCARD }>,
-        ops::COLOUR_OVER => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_OVER }>,
-        ops::COLOUR_ADD => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_ADD }>,
-        ops::COLOUR_LOGIC => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_LOGIC }>,
-        ops::COLOUR_BLEND => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_BLEND }>,
-        _ => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_STORE }>,
+        ops::COLOUR_DISCARD => {
+            tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_DISCARD }, AVX512>
+        }
+        ops::COLOUR_OVER => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_OVER }, AVX512>,
+        ops::COLOUR_ADD => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_ADD }, AVX512>,
+        ops::COLOUR_LOGIC => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_LOGIC }, AVX512>,
+        ops::COLOUR_BLEND => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_BLEND }, AVX512>,
+        _ => tail_vector::<ALPHA, STENCIL, DEPTH, { ops::COLOUR_STORE }, AVX512>,
     }
 }
 

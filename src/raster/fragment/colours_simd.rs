@@ -48,86 +48,97 @@ fn exp_fog_factors<const FOG: u8>(fog: &FogPlan, coord: __m256) -> __m256 {
     clamp_unit(exp2(_mm256_xor_ps(arg, sign)))
 }
 
-/// Colours of the `n` fragments from `(x0, y)` into `out` as `colours_body::<SMOOTH, SPEC,
-/// FOG, true>` computes them (lanes past `n` up to the next multiple of eight are written
-/// too and never read).
-#[target_feature(enable = "avx2,fma")]
-pub(super) fn colours_avx2<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
-    s: &Shading,
-    fog: &FogPlan,
-    y: usize,
-    x0: i32,
-    n: usize,
-    out: &mut [[u8; 4]; CHUNK],
-) {
-    let yv = _mm256_set1_ps(y as f32);
-    let inv_w = VPlane::new(&s.inv_w);
-    let color = [
-        VPlane::new(&s.color.channel(0)),
-        VPlane::new(&s.color.channel(1)),
-        VPlane::new(&s.color.channel(2)),
-        VPlane::new(&s.color.channel(3)),
-    ];
-    let specular = [
-        VPlane::new(&s.specular.channel(0)),
-        VPlane::new(&s.specular.channel(1)),
-        VPlane::new(&s.specular.channel(2)),
-    ];
-    let fog_plane = VPlane::new(&s.fog);
-    let flat = s.flat_color.map(|v| _mm256_set1_ps(v));
-    let fog_color = fog.color.map(|v| _mm256_set1_ps(v));
-    let (fog_scale, fog_bias) = (_mm256_set1_ps(fog.params[0]), _mm256_set1_ps(fog.params[1]));
-    let one = _mm256_set1_ps(1.0);
-    // 1/w exactly 1 everywhere: the divide gives 1 and each product is its plane, bit for
-    // bit, so both are left out.
-    let unit_w = s.unit_w();
-    for (step, chunk) in out.chunks_exact_mut(LANES).enumerate() {
-        let start = step * LANES;
-        if start >= n {
-            break;
-        }
-        let xv = lanes_x(x0 + start as i32);
-        let oow = if unit_w {
-            one
-        } else {
-            _mm256_div_ps(one, inv_w.at(xv, yv))
-        };
-        let divided = |v: __m256| if unit_w { v } else { _mm256_mul_ps(v, oow) };
-        let mut c = flat;
-        if SMOOTH {
-            for ch in 0..4 {
-                c[ch] = divided(color[ch].at(xv, yv));
-            }
-            if SPEC {
-                for ch in 0..3 {
-                    c[ch] = _mm256_add_ps(c[ch], divided(specular[ch].at(xv, yv)));
+/// Defines the colour stage for one set of target features (the same source, so the same
+/// operations; with AVX-512VL the compiler has 32 vector registers for them).
+macro_rules! colours_variant {
+    ($name:ident, $features:literal) => {
+        /// Colours of the `n` fragments from `(x0, y)` into `out` as `colours_body::<SMOOTH, SPEC,
+        /// FOG, true>` computes them (lanes past `n` up to the next multiple of eight are written
+        /// too and never read).
+        #[target_feature(enable = $features)]
+        pub(super) fn $name<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
+            s: &Shading,
+            fog: &FogPlan,
+            y: usize,
+            x0: i32,
+            n: usize,
+            out: &mut [[u8; 4]; CHUNK],
+        ) {
+            let yv = _mm256_set1_ps(y as f32);
+            let inv_w = VPlane::new(&s.inv_w);
+            let color = [
+                VPlane::new(&s.color.channel(0)),
+                VPlane::new(&s.color.channel(1)),
+                VPlane::new(&s.color.channel(2)),
+                VPlane::new(&s.color.channel(3)),
+            ];
+            let specular = [
+                VPlane::new(&s.specular.channel(0)),
+                VPlane::new(&s.specular.channel(1)),
+                VPlane::new(&s.specular.channel(2)),
+            ];
+            let fog_plane = VPlane::new(&s.fog);
+            let flat = s.flat_color.map(|v| _mm256_set1_ps(v));
+            let fog_color = fog.color.map(|v| _mm256_set1_ps(v));
+            let (fog_scale, fog_bias) =
+                (_mm256_set1_ps(fog.params[0]), _mm256_set1_ps(fog.params[1]));
+            let one = _mm256_set1_ps(1.0);
+            // 1/w exactly 1 everywhere: the divide gives 1 and each product is its plane, bit for
+            // bit, so both are left out.
+            let unit_w = s.unit_w();
+            for (step, chunk) in out.chunks_exact_mut(LANES).enumerate() {
+                let start = step * LANES;
+                if start >= n {
+                    break;
                 }
+                let xv = lanes_x(x0 + start as i32);
+                let oow = if unit_w {
+                    one
+                } else {
+                    _mm256_div_ps(one, inv_w.at(xv, yv))
+                };
+                let divided = |v: __m256| if unit_w { v } else { _mm256_mul_ps(v, oow) };
+                let mut c = flat;
+                if SMOOTH {
+                    for ch in 0..4 {
+                        c[ch] = divided(color[ch].at(xv, yv));
+                    }
+                    if SPEC {
+                        for ch in 0..3 {
+                            c[ch] = _mm256_add_ps(c[ch], divided(specular[ch].at(xv, yv)));
+                        }
+                    }
+                }
+                if FOG != 0 {
+                    let coord = divided(fog_plane.at(xv, yv));
+                    let f = if FOG == FOG_LINEAR {
+                        // saturate(c·scale + bias), unfused as in `fog_factor_of`.
+                        clamp_unit(_mm256_add_ps(_mm256_mul_ps(coord, fog_scale), fog_bias))
+                    } else {
+                        exp_fog_factors::<FOG>(fog, coord)
+                    };
+                    let g = _mm256_sub_ps(one, f);
+                    for ch in 0..3 {
+                        c[ch] =
+                            _mm256_add_ps(_mm256_mul_ps(fog_color[ch], g), _mm256_mul_ps(c[ch], f));
+                    }
+                }
+                let packed = _mm256_or_si256(
+                    _mm256_or_si256(unorm8(c[0]), _mm256_slli_epi32(unorm8(c[1]), 8)),
+                    _mm256_or_si256(
+                        _mm256_slli_epi32(unorm8(c[2]), 16),
+                        _mm256_slli_epi32(unorm8(c[3]), 24),
+                    ),
+                );
+                // SAFETY: `chunk` is eight `[u8; 4]`, 32 bytes; the store needs no alignment.
+                unsafe { _mm256_storeu_si256(chunk.as_mut_ptr().cast::<__m256i>(), packed) };
             }
         }
-        if FOG != 0 {
-            let coord = divided(fog_plane.at(xv, yv));
-            let f = if FOG == FOG_LINEAR {
-                // saturate(c·scale + bias), unfused as in `fog_factor_of`.
-                clamp_unit(_mm256_add_ps(_mm256_mul_ps(coord, fog_scale), fog_bias))
-            } else {
-                exp_fog_factors::<FOG>(fog, coord)
-            };
-            let g = _mm256_sub_ps(one, f);
-            for ch in 0..3 {
-                c[ch] = _mm256_add_ps(_mm256_mul_ps(fog_color[ch], g), _mm256_mul_ps(c[ch], f));
-            }
-        }
-        let packed = _mm256_or_si256(
-            _mm256_or_si256(unorm8(c[0]), _mm256_slli_epi32(unorm8(c[1]), 8)),
-            _mm256_or_si256(
-                _mm256_slli_epi32(unorm8(c[2]), 16),
-                _mm256_slli_epi32(unorm8(c[3]), 24),
-            ),
-        );
-        // SAFETY: `chunk` is eight `[u8; 4]`, 32 bytes; the store needs no alignment.
-        unsafe { _mm256_storeu_si256(chunk.as_mut_ptr().cast::<__m256i>(), packed) };
-    }
+    };
 }
+
+colours_variant!(colours_avx2, "avx2,fma");
+colours_variant!(colours_avx512, "avx2,fma,avx512f,avx512vl");
 
 /// Converted depths of the `n` fragments from `(x0, y)` as `depths_body::<Z16, true>`.
 #[target_feature(enable = "avx2,fma")]
@@ -182,192 +193,205 @@ fn mul8_bytes(a: __m256i, b: __m256i) -> __m256i {
     _mm256_packus_epi16(lo, hi)
 }
 
-/// The specialised tail ([`ops::OpsKernel::tail`]) eight fragments at a time: stipple, the
-/// alpha range, the stencil test, the depth test and write, the stencil updates, and the
-/// colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add, logic op, any
-/// blend) with the colour mask. Each lane is one pixel and nothing depends on another, so the
-/// bytes are those of the scalar tail.
-#[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-pub(super) fn tail_avx2<
-    const ALPHA: bool,
-    const STENCIL: bool,
-    const DEPTH: bool,
-    const COLOUR: u8,
->(
-    fb: &mut FramebufferRows,
-    k: &OpsKernel,
-    y: usize,
-    x0: i32,
-    n: usize,
-    rgba: &[[u8; 4]; CHUNK],
-    z: &[u32; CHUNK],
-) {
-    let n = n.min(CHUNK);
-    let start = (y - fb.y0) * fb.width + x0 as usize;
-    // The pixels from `x0` to the end of the row, up to the last step's eighth lane: a step
-    // whose eight lanes lie there reads and writes all eight (the others as they were read),
-    // as masked loads and stores are slow on AMD; the row is this thread's (tiles are bands
-    // of whole rows). A step running past the row's end is masked.
-    let room = (fb.width - x0 as usize)
-        .min(n.next_multiple_of(LANES))
-        .max(n);
-    let colour = &mut fb.color[start..start + room];
-    let depth: &mut [u32] = if DEPTH {
-        &mut fb.depth[start..start + room]
-    } else {
-        &mut []
-    };
-    let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-    let stipple = k
-        .stipple
-        .map(|p| _mm256_set1_epi32(p[(fb.height - 1 - y) & 31] as i32));
-    let alpha = k.alpha.unwrap_or(ops::AlphaRange {
-        lo: 0,
-        span: 255,
-        invert: false,
-    });
-    let (alpha_lo, alpha_span) = (
-        _mm256_set1_epi32(i32::from(alpha.lo)),
-        _mm256_set1_epi32(i32::from(alpha.span)),
-    );
-    let alpha_invert = _mm256_set1_epi32(if alpha.invert { -1 } else { 0 });
-    let mask = _mm256_set1_epi32(k.byte_mask as i32);
-    let alpha_bytes = _mm256_setr_epi8(
-        3, 3, 3, 3, 7, 7, 7, 7, 11, 11, 11, 11, 15, 15, 15, 15, 3, 3, 3, 3, 7, 7, 7, 7, 11, 11, 11,
-        11, 15, 15, 15, 15,
-    );
-    let ones = _mm256_set1_epi32(-1);
-    let stencil: &mut [u8] = if STENCIL {
-        &mut fb.stencil[start..start + n]
-    } else {
-        &mut []
-    };
-    let st = k.stencil.unwrap_or(StencilPlan {
-        func: DepthFunc::Always,
-        reference: 0,
-        value_mask: 0,
-        write_mask: 0,
-        fail: StencilOp::Keep,
-        zfail: StencilOp::Keep,
-        zpass: StencilOp::Keep,
-    });
-    let stencil_reference = _mm256_set1_epi32(i32::from(st.reference));
-    let stencil_value_mask = _mm256_set1_epi32(i32::from(st.value_mask));
-    let stencil_write_mask = _mm256_set1_epi32(i32::from(st.write_mask));
-    let stencil_fragment = _mm256_set1_epi32(i32::from(st.reference & st.value_mask));
-    let mut i = 0;
-    while i < n {
-        let live = _mm256_cmpgt_epi32(_mm256_set1_epi32((n - i) as i32), lane);
-        let whole = i + LANES <= room;
-        // SAFETY: `rgba` and `z` hold CHUNK entries and `i + 8 <= CHUNK`.
-        let src = unsafe { _mm256_loadu_si256(rgba.as_ptr().add(i).cast::<__m256i>()) };
-        let mut pass = live;
-        if let Some(bits) = stipple {
-            let column = _mm256_and_si256(
-                _mm256_add_epi32(_mm256_set1_epi32(x0.wrapping_add(i as i32)), lane),
-                _mm256_set1_epi32(31),
-            );
-            let shifted = _mm256_srlv_epi32(bits, _mm256_sub_epi32(_mm256_set1_epi32(31), column));
-            let on = _mm256_and_si256(shifted, _mm256_set1_epi32(1));
-            pass = _mm256_and_si256(pass, _mm256_cmpeq_epi32(on, _mm256_set1_epi32(1)));
-        }
-        if ALPHA {
-            let a = _mm256_srli_epi32(src, 24);
-            let offset = _mm256_and_si256(_mm256_sub_epi32(a, alpha_lo), _mm256_set1_epi32(0xff));
-            let inside = _mm256_cmpeq_epi32(_mm256_min_epu32(offset, alpha_span), offset);
-            pass = _mm256_and_si256(pass, _mm256_xor_si256(inside, alpha_invert));
-        }
-        if STENCIL {
-            let count = (n - i).min(LANES);
-            let mut bytes = [0u8; LANES];
-            if count == LANES {
-                bytes.copy_from_slice(&stencil[i..i + LANES]);
+/// Defines the tail for one set of target features (as [`colours_variant`]).
+macro_rules! tail_variant {
+    ($name:ident, $features:literal) => {
+        /// The specialised tail ([`ops::OpsKernel::tail`]) eight fragments at a time: stipple, the
+        /// alpha range, the stencil test, the depth test and write, the stencil updates, and the
+        /// colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add, logic op, any
+        /// blend) with the colour mask. Each lane is one pixel and nothing depends on another, so the
+        /// bytes are those of the scalar tail.
+        #[target_feature(enable = $features)]
+        #[allow(clippy::too_many_arguments)]
+        pub(super) fn $name<
+            const ALPHA: bool,
+            const STENCIL: bool,
+            const DEPTH: bool,
+            const COLOUR: u8,
+        >(
+            fb: &mut FramebufferRows,
+            k: &OpsKernel,
+            y: usize,
+            x0: i32,
+            n: usize,
+            rgba: &[[u8; 4]; CHUNK],
+            z: &[u32; CHUNK],
+        ) {
+            let n = n.min(CHUNK);
+            let start = (y - fb.y0) * fb.width + x0 as usize;
+            // The pixels from `x0` to the end of the row, up to the last step's eighth lane: a step
+            // whose eight lanes lie there reads and writes all eight (the others as they were read),
+            // as masked loads and stores are slow on AMD; the row is this thread's (tiles are bands
+            // of whole rows). A step running past the row's end is masked.
+            let room = (fb.width - x0 as usize)
+                .min(n.next_multiple_of(LANES))
+                .max(n);
+            let colour = &mut fb.color[start..start + room];
+            let depth: &mut [u32] = if DEPTH {
+                &mut fb.depth[start..start + room]
             } else {
-                for (b, v) in bytes.iter_mut().zip(&stencil[i..i + count]) {
-                    *b = *v;
-                }
-            }
-            let stored = _mm256_cvtepu8_epi32(_mm_set_epi64x(0, i64::from_le_bytes(bytes)));
-            let stored_masked = _mm256_and_si256(stored, stencil_value_mask);
-            let test = depth_mask(st.func, stencil_fragment, stored_masked);
-            let fail = _mm256_andnot_si256(test, pass);
-            pass = _mm256_and_si256(pass, test);
-            let depth_ok = if DEPTH {
-                // SAFETY: `i + 8 <= CHUNK`; with `whole` the eight lanes are pixels of the
-                // `depth` slice, else the masked load and store touch only the live lanes,
-                // pixels `i..n` of it.
-                unsafe {
-                    let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
-                    let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
-                    let stored_depth = load_lanes(ptr, !whole, live);
-                    let ok = depth_mask(k.depth_func, fragment, stored_depth);
-                    if k.depth_write {
-                        let written = _mm256_and_si256(pass, ok);
-                        store_lanes(ptr, stored_depth, whole, written, fragment);
-                    }
-                    ok
-                }
-            } else {
-                ones
+                &mut []
             };
-            let zfail = _mm256_andnot_si256(depth_ok, pass);
-            pass = _mm256_and_si256(pass, depth_ok);
-            let update = |op| stencil_update(op, stored, stencil_reference, stencil_write_mask);
-            let mut value = stored;
-            value = _mm256_blendv_epi8(value, update(st.fail), fail);
-            value = _mm256_blendv_epi8(value, update(st.zfail), zfail);
-            value = _mm256_blendv_epi8(value, update(st.zpass), pass);
-            // Lanes hold bytes: pack them (in lane order within each half) to eight bytes.
-            let words = _mm256_packus_epi32(value, value);
-            let packed = _mm256_packus_epi16(words, words);
-            let low = _mm_cvtsi128_si32(_mm256_castsi256_si128(packed)) as u32;
-            let high = _mm_cvtsi128_si32(_mm256_extracti128_si256::<1>(packed)) as u32;
-            let bytes = (u64::from(low) | (u64::from(high) << 32)).to_le_bytes();
-            if count == LANES {
-                stencil[i..i + LANES].copy_from_slice(&bytes);
+            let lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+            let stipple = k
+                .stipple
+                .map(|p| _mm256_set1_epi32(p[(fb.height - 1 - y) & 31] as i32));
+            let alpha = k.alpha.unwrap_or(ops::AlphaRange {
+                lo: 0,
+                span: 255,
+                invert: false,
+            });
+            let (alpha_lo, alpha_span) = (
+                _mm256_set1_epi32(i32::from(alpha.lo)),
+                _mm256_set1_epi32(i32::from(alpha.span)),
+            );
+            let alpha_invert = _mm256_set1_epi32(if alpha.invert { -1 } else { 0 });
+            let mask = _mm256_set1_epi32(k.byte_mask as i32);
+            let alpha_bytes = _mm256_setr_epi8(
+                3, 3, 3, 3, 7, 7, 7, 7, 11, 11, 11, 11, 15, 15, 15, 15, 3, 3, 3, 3, 7, 7, 7, 7, 11,
+                11, 11, 11, 15, 15, 15, 15,
+            );
+            let ones = _mm256_set1_epi32(-1);
+            let stencil: &mut [u8] = if STENCIL {
+                &mut fb.stencil[start..start + n]
             } else {
-                for (dst, v) in stencil[i..i + count].iter_mut().zip(bytes) {
-                    *dst = v;
+                &mut []
+            };
+            let st = k.stencil.unwrap_or(StencilPlan {
+                func: DepthFunc::Always,
+                reference: 0,
+                value_mask: 0,
+                write_mask: 0,
+                fail: StencilOp::Keep,
+                zfail: StencilOp::Keep,
+                zpass: StencilOp::Keep,
+            });
+            let stencil_reference = _mm256_set1_epi32(i32::from(st.reference));
+            let stencil_value_mask = _mm256_set1_epi32(i32::from(st.value_mask));
+            let stencil_write_mask = _mm256_set1_epi32(i32::from(st.write_mask));
+            let stencil_fragment = _mm256_set1_epi32(i32::from(st.reference & st.value_mask));
+            let mut i = 0;
+            while i < n {
+                let live = _mm256_cmpgt_epi32(_mm256_set1_epi32((n - i) as i32), lane);
+                let whole = i + LANES <= room;
+                // SAFETY: `rgba` and `z` hold CHUNK entries and `i + 8 <= CHUNK`.
+                let src = unsafe { _mm256_loadu_si256(rgba.as_ptr().add(i).cast::<__m256i>()) };
+                let mut pass = live;
+                if let Some(bits) = stipple {
+                    let column = _mm256_and_si256(
+                        _mm256_add_epi32(_mm256_set1_epi32(x0.wrapping_add(i as i32)), lane),
+                        _mm256_set1_epi32(31),
+                    );
+                    let shifted =
+                        _mm256_srlv_epi32(bits, _mm256_sub_epi32(_mm256_set1_epi32(31), column));
+                    let on = _mm256_and_si256(shifted, _mm256_set1_epi32(1));
+                    pass = _mm256_and_si256(pass, _mm256_cmpeq_epi32(on, _mm256_set1_epi32(1)));
                 }
-            }
-        } else if DEPTH {
-            // SAFETY: `i + 8 <= CHUNK`; with `whole` the eight lanes are pixels of the `depth`
-            // slice, else the masked load and store touch only the live lanes, pixels `i..n`.
-            unsafe {
-                let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
-                let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
-                let stored = load_lanes(ptr, !whole, live);
-                pass = _mm256_and_si256(pass, depth_mask(k.depth_func, fragment, stored));
-                if k.depth_write {
-                    store_lanes(ptr, stored, whole, pass, fragment);
+                if ALPHA {
+                    let a = _mm256_srli_epi32(src, 24);
+                    let offset =
+                        _mm256_and_si256(_mm256_sub_epi32(a, alpha_lo), _mm256_set1_epi32(0xff));
+                    let inside = _mm256_cmpeq_epi32(_mm256_min_epu32(offset, alpha_span), offset);
+                    pass = _mm256_and_si256(pass, _mm256_xor_si256(inside, alpha_invert));
                 }
-            }
-        }
-        if COLOUR != COLOUR_DISCARD && _mm256_testz_si256(pass, pass) == 0 {
-            // SAFETY: as for the depth, within the `colour` slice.
-            unsafe {
-                let ptr = colour.as_mut_ptr().add(i).cast::<i32>();
-                let dst = load_lanes(ptr, !whole, live);
-                let out = match COLOUR {
-                    COLOUR_OVER => {
-                        let a = _mm256_shuffle_epi8(src, alpha_bytes);
-                        let inv = _mm256_xor_si256(a, ones);
-                        _mm256_adds_epu8(mul8_bytes(src, a), mul8_bytes(dst, inv))
+                if STENCIL {
+                    let count = (n - i).min(LANES);
+                    let mut bytes = [0u8; LANES];
+                    if count == LANES {
+                        bytes.copy_from_slice(&stencil[i..i + LANES]);
+                    } else {
+                        for (b, v) in bytes.iter_mut().zip(&stencil[i..i + count]) {
+                            *b = *v;
+                        }
                     }
-                    COLOUR_ADD => _mm256_adds_epu8(src, dst),
-                    COLOUR_LOGIC => logic(k.logic, src, dst),
-                    COLOUR_BLEND => blend(&k.blend, src, dst),
-                    _ => src,
-                };
-                let merged =
-                    _mm256_or_si256(_mm256_and_si256(out, mask), _mm256_andnot_si256(mask, dst));
-                store_lanes(ptr, dst, whole, pass, merged);
+                    let stored = _mm256_cvtepu8_epi32(_mm_set_epi64x(0, i64::from_le_bytes(bytes)));
+                    let stored_masked = _mm256_and_si256(stored, stencil_value_mask);
+                    let test = depth_mask(st.func, stencil_fragment, stored_masked);
+                    let fail = _mm256_andnot_si256(test, pass);
+                    pass = _mm256_and_si256(pass, test);
+                    let depth_ok = if DEPTH {
+                        // SAFETY: `i + 8 <= CHUNK`; with `whole` the eight lanes are pixels of the
+                        // `depth` slice, else the masked load and store touch only the live lanes,
+                        // pixels `i..n` of it.
+                        unsafe {
+                            let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
+                            let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
+                            let stored_depth = load_lanes(ptr, !whole, live);
+                            let ok = depth_mask(k.depth_func, fragment, stored_depth);
+                            if k.depth_write {
+                                let written = _mm256_and_si256(pass, ok);
+                                store_lanes(ptr, stored_depth, whole, written, fragment);
+                            }
+                            ok
+                        }
+                    } else {
+                        ones
+                    };
+                    let zfail = _mm256_andnot_si256(depth_ok, pass);
+                    pass = _mm256_and_si256(pass, depth_ok);
+                    let update =
+                        |op| stencil_update(op, stored, stencil_reference, stencil_write_mask);
+                    let mut value = stored;
+                    value = _mm256_blendv_epi8(value, update(st.fail), fail);
+                    value = _mm256_blendv_epi8(value, update(st.zfail), zfail);
+                    value = _mm256_blendv_epi8(value, update(st.zpass), pass);
+                    // Lanes hold bytes: pack them (in lane order within each half) to eight bytes.
+                    let words = _mm256_packus_epi32(value, value);
+                    let packed = _mm256_packus_epi16(words, words);
+                    let low = _mm_cvtsi128_si32(_mm256_castsi256_si128(packed)) as u32;
+                    let high = _mm_cvtsi128_si32(_mm256_extracti128_si256::<1>(packed)) as u32;
+                    let bytes = (u64::from(low) | (u64::from(high) << 32)).to_le_bytes();
+                    if count == LANES {
+                        stencil[i..i + LANES].copy_from_slice(&bytes);
+                    } else {
+                        for (dst, v) in stencil[i..i + count].iter_mut().zip(bytes) {
+                            *dst = v;
+                        }
+                    }
+                } else if DEPTH {
+                    // SAFETY: `i + 8 <= CHUNK`; with `whole` the eight lanes are pixels of the `depth`
+                    // slice, else the masked load and store touch only the live lanes, pixels `i..n`.
+                    unsafe {
+                        let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
+                        let ptr = depth.as_mut_ptr().add(i).cast::<i32>();
+                        let stored = load_lanes(ptr, !whole, live);
+                        pass = _mm256_and_si256(pass, depth_mask(k.depth_func, fragment, stored));
+                        if k.depth_write {
+                            store_lanes(ptr, stored, whole, pass, fragment);
+                        }
+                    }
+                }
+                if COLOUR != COLOUR_DISCARD && _mm256_testz_si256(pass, pass) == 0 {
+                    // SAFETY: as for the depth, within the `colour` slice.
+                    unsafe {
+                        let ptr = colour.as_mut_ptr().add(i).cast::<i32>();
+                        let dst = load_lanes(ptr, !whole, live);
+                        let out = match COLOUR {
+                            COLOUR_OVER => {
+                                let a = _mm256_shuffle_epi8(src, alpha_bytes);
+                                let inv = _mm256_xor_si256(a, ones);
+                                _mm256_adds_epu8(mul8_bytes(src, a), mul8_bytes(dst, inv))
+                            }
+                            COLOUR_ADD => _mm256_adds_epu8(src, dst),
+                            COLOUR_LOGIC => logic(k.logic, src, dst),
+                            COLOUR_BLEND => blend(&k.blend, src, dst),
+                            _ => src,
+                        };
+                        let merged = _mm256_or_si256(
+                            _mm256_and_si256(out, mask),
+                            _mm256_andnot_si256(mask, dst),
+                        );
+                        store_lanes(ptr, dst, whole, pass, merged);
+                    }
+                }
+                i += LANES;
             }
         }
-        i += LANES;
-    }
+    };
 }
+
+tail_variant!(tail_avx2, "avx2,fma");
+tail_variant!(tail_avx512, "avx2,fma,avx512f,avx512vl");
 
 /// `ops::stencil_update` on lanes of u32 holding bytes: `op` on `old`, through the write mask.
 #[target_feature(enable = "avx2,fma")]

@@ -823,7 +823,8 @@ fn span_fma<
     unsafe { span_fma_inner::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, y, x0, x1) }
 }
 
-/// The fused loop eight pixels at a time ([`super::span_simd`]); the same bytes.
+/// The fused loop eight pixels at a time ([`super::span_simd`]), with the AVX-512 registers
+/// when `AVX512`; the same bytes.
 #[cfg(target_arch = "x86_64")]
 fn rows_fma_simd<
     const DEPTH: bool,
@@ -831,38 +832,21 @@ fn rows_fma_simd<
     const SMOOTH: bool,
     const SPEC: bool,
     const MASKED: bool,
+    const AVX512: bool,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     coverage: &Coverage,
     area: PixelRect,
 ) {
-    // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
-    unsafe {
-        super::span_simd::rows_avx2::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area)
-    }
-}
-
-/// [`rows_fma_simd`] with the AVX-512 registers; the same bytes.
-#[cfg(target_arch = "x86_64")]
-fn rows_fma_simd512<
-    const DEPTH: bool,
-    const Z16: bool,
-    const SMOOTH: bool,
-    const SPEC: bool,
-    const MASKED: bool,
->(
-    fb: &mut FramebufferRows,
-    inputs: &SpanInputs,
-    coverage: &Coverage,
-    area: PixelRect,
-) {
-    // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F and
-    // AVX-512VL.
-    unsafe {
-        super::span_simd::rows_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(
-            fb, inputs, coverage, area,
-        )
+    use super::span_simd::{rows_avx2, rows_avx512};
+    if AVX512 {
+        // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F
+        // and AVX-512VL.
+        unsafe { rows_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area) }
+    } else {
+        // SAFETY: only selected after `simd_available()` confirmed AVX2 and FMA.
+        unsafe { rows_avx2::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area) }
     }
 }
 
@@ -892,10 +876,10 @@ fn pick_fused<
     #[cfg(target_arch = "x86_64")]
     if fused {
         if simd && crate::simd::avx512() {
-            return Spans::Rows(rows_fma_simd512::<DEPTH, Z16, SMOOTH, SPEC, MASKED>);
+            return Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>);
         }
         if simd {
-            return Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED>);
+            return Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, false>);
         }
         return Spans::Span(span_fma::<DEPTH, Z16, SMOOTH, SPEC, MASKED>);
     }

@@ -68,6 +68,22 @@ pub(super) fn depth_mask(func: DepthFunc, fragment: __m256i, stored: __m256i) ->
     }
 }
 
+/// Clamped depth lanes (`z` in [0, 1]) as the buffer stores them: `depth16` or `depth24`
+/// per lane.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+pub(super) fn depth_value<const Z16: bool>(zc: __m256) -> __m256i {
+    if Z16 {
+        let biased = _mm256_add_ps(
+            _mm256_mul_ps(zc, _mm256_set1_ps(65535.0 / 65536.0)),
+            _mm256_set1_ps(128.0),
+        );
+        _mm256_and_si256(_mm256_castps_si256(biased), _mm256_set1_epi32(0xffff))
+    } else {
+        _mm256_cvtps_epi32(_mm256_mul_ps(zc, _mm256_set1_ps(16_777_215.0)))
+    }
+}
+
 /// Float colour lanes to unorm8 lanes (0..=255 in each u32), as `unorm8`.
 /// CVTPS2DQ rounds with MXCSR, nearest-even, as `rint_i32`.
 #[target_feature(enable = "avx2,fma")]

@@ -14,7 +14,7 @@ use super::coverage::Coverage;
 use super::coverage::{SPAN_BATCH, SpanBatch};
 use super::fragment::{SpanInputs, span_body};
 use super::framebuffer::FramebufferRows;
-use super::lanes::{VPlane, clamp_unit, depth_mask, load_lanes, store_lanes, unorm8};
+use super::lanes::{VPlane, clamp_unit, depth_mask, depth_value, load_lanes, store_lanes, unorm8};
 use super::plan::PixelRect;
 
 /// Pixels per vector step.
@@ -63,17 +63,7 @@ impl ChunkPlanes {
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     fn depth<const Z16: bool>(&self, xv: __m256, yv: __m256) -> __m256i {
-        let z = _mm256_add_ps(self.z.at(xv, yv), self.z_offset);
-        let zc = clamp_unit(z);
-        if Z16 {
-            let biased = _mm256_add_ps(
-                _mm256_mul_ps(zc, _mm256_set1_ps(65535.0 / 65536.0)),
-                _mm256_set1_ps(128.0),
-            );
-            _mm256_and_si256(_mm256_castps_si256(biased), _mm256_set1_epi32(0xffff))
-        } else {
-            _mm256_cvtps_epi32(_mm256_mul_ps(zc, _mm256_set1_ps(16_777_215.0)))
-        }
+        depth_value::<Z16>(clamp_unit(_mm256_add_ps(self.z.at(xv, yv), self.z_offset)))
     }
 
     /// The fragments' colours, packed RGBA.

@@ -10,7 +10,9 @@ use std::arch::x86_64::*;
 use super::super::framebuffer::FramebufferRows;
 use crate::pipeline::lighting::simd::exp2;
 
-use super::super::lanes::{VPlane, clamp_unit, depth_mask, load_lanes, store_lanes, unorm8};
+use super::super::lanes::{
+    VPlane, clamp_unit, depth_mask, depth_value, load_lanes, store_lanes, unorm8,
+};
 use super::super::ops::{
     self, CHUNK, COLOUR_ADD, COLOUR_BLEND, COLOUR_DISCARD, COLOUR_LOGIC, COLOUR_OVER, FOG_LINEAR,
     FUNC_ADD, FUNC_MAX, FUNC_MIN, FUNC_SUBTRACT, OpsKernel,
@@ -158,16 +160,7 @@ pub(super) fn depths_avx2<const Z16: bool>(
             break;
         }
         let xv = lanes_x(x0 + start as i32);
-        let zc = clamp_unit(_mm256_add_ps(z_plane.at(xv, yv), z_offset));
-        let depth = if Z16 {
-            let biased = _mm256_add_ps(
-                _mm256_mul_ps(zc, _mm256_set1_ps(65535.0 / 65536.0)),
-                _mm256_set1_ps(128.0),
-            );
-            _mm256_and_si256(_mm256_castps_si256(biased), _mm256_set1_epi32(0xffff))
-        } else {
-            _mm256_cvtps_epi32(_mm256_mul_ps(zc, _mm256_set1_ps(16_777_215.0)))
-        };
+        let depth = depth_value::<Z16>(clamp_unit(_mm256_add_ps(z_plane.at(xv, yv), z_offset)));
         // SAFETY: `chunk` is eight u32, 32 bytes; the store needs no alignment.
         unsafe { _mm256_storeu_si256(chunk.as_mut_ptr().cast::<__m256i>(), depth) };
     }
@@ -197,10 +190,10 @@ fn mul8_bytes(a: __m256i, b: __m256i) -> __m256i {
 macro_rules! tail_variant {
     ($name:ident, $features:literal) => {
         /// The specialised tail ([`ops::OpsKernel::tail`]) eight fragments at a time: stipple, the
-        /// alpha range, the stencil test, the depth test and write, the stencil updates, and the
-        /// colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add, logic op, any
-        /// blend) with the colour mask. Each lane is one pixel and nothing depends on another, so the
-        /// bytes are those of the scalar tail.
+        /// alpha range, the stencil test, the depth test and write, the stencil updates, and
+        /// the colour operation `COLOUR` (discard, store, SRC_ALPHA over, ONE/ONE add, logic
+        /// op, any blend) with the colour mask. Each lane is one pixel and nothing depends on
+        /// another, so the bytes are those of the scalar tail.
         #[target_feature(enable = $features)]
         #[allow(clippy::too_many_arguments)]
         pub(super) fn $name<
@@ -219,10 +212,10 @@ macro_rules! tail_variant {
         ) {
             let n = n.min(CHUNK);
             let start = (y - fb.y0) * fb.width + x0 as usize;
-            // The pixels from `x0` to the end of the row, up to the last step's eighth lane: a step
-            // whose eight lanes lie there reads and writes all eight (the others as they were read),
-            // as masked loads and stores are slow on AMD; the row is this thread's (tiles are bands
-            // of whole rows). A step running past the row's end is masked.
+            // The pixels from `x0` to the end of the row, up to the last step's eighth lane: a
+            // step whose eight lanes lie there reads and writes all eight (the others as they
+            // were read), as masked loads and stores are slow on AMD; the row is this thread's
+            // (tiles are bands of whole rows). A step running past the row's end is masked.
             let room = (fb.width - x0 as usize)
                 .min(n.next_multiple_of(LANES))
                 .max(n);
@@ -349,8 +342,9 @@ macro_rules! tail_variant {
                         }
                     }
                 } else if DEPTH {
-                    // SAFETY: `i + 8 <= CHUNK`; with `whole` the eight lanes are pixels of the `depth`
-                    // slice, else the masked load and store touch only the live lanes, pixels `i..n`.
+                    // SAFETY: `i + 8 <= CHUNK`; with `whole` the eight lanes are pixels of the
+                    // `depth` slice, else the masked load and store touch only the live lanes,
+                    // pixels `i..n`.
                     unsafe {
                         let fragment = _mm256_loadu_si256(z.as_ptr().add(i).cast::<__m256i>());
                         let ptr = depth.as_mut_ptr().add(i).cast::<i32>();

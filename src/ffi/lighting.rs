@@ -7,7 +7,7 @@ use crate::context::GlError;
 use crate::ffi::{read_params, submit, with_context, write_params};
 use crate::state::display_list::Command;
 use crate::state::lighting::{
-    light_index, light_model_param_count, light_param_count, material_param_count,
+    MaterialProperty, light_index, light_model_param_count, light_param_count, material_param_count,
 };
 use crate::types::{GLenum, GLfloat, GLint};
 
@@ -126,11 +126,11 @@ pub extern "C" fn glMateriali(face: GLenum, pname: GLenum, param: GLint) {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn glMaterialfv(face: GLenum, pname: GLenum, params: *const GLfloat) {
     with_context(|ctx| {
-        let count = material_param_count(pname).ok_or(GlError::InvalidEnum)?;
+        let property = MaterialProperty::from_gl(pname).ok_or(GlError::InvalidEnum)?;
         // SAFETY: GL requires `params` to hold the pname's values.
-        let values =
-            unsafe { read_params::<GLfloat, 4>(params, count) }.ok_or(GlError::InvalidValue)?;
-        ctx.submit_material(face, pname, values)
+        let values = unsafe { read_params::<GLfloat, 4>(params, property.count()) }
+            .ok_or(GlError::InvalidValue)?;
+        ctx.submit_material_decoded(face, pname, property, values)
     });
 }
 
@@ -178,4 +178,94 @@ pub unsafe extern "C" fn glGetMaterialiv(face: GLenum, pname: GLenum, params: *m
 #[unsafe(no_mangle)]
 pub extern "C" fn glColorMaterial(face: GLenum, mode: GLenum) {
     submit(Command::ColorMaterial(face, mode));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::enums::*;
+    use crate::ffi::gl::{glBegin, glEnd, glGetError};
+    use crate::ffi::lists::{glCallList, glEndList, glNewList};
+    use crate::ffi::osmesa::{
+        OSMESA_RGBA, OSMesaCreateContextExt, OSMesaDestroyContext, OSMesaMakeCurrent,
+    };
+    use crate::ffi::vertex::glVertex3f;
+
+    fn front(pname: GLenum) -> [f32; 4] {
+        let mut got = [-1.0f32; 4];
+        // SAFETY: four floats, at least as many as any pname writes.
+        unsafe { glGetMaterialfv(GL_FRONT, pname, got.as_mut_ptr()) };
+        got
+    }
+
+    /// glMaterialfv decodes its pname once (to know how many values to read) and passes the
+    /// property on: its errors, their order and its effects outside and inside glBegin/glEnd
+    /// and in a display list are those of the general path.
+    #[test]
+    fn glmaterialfv_errors_and_effects() {
+        let mut buffer = vec![0u8; 8 * 8 * 4];
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, core::ptr::null_mut());
+        // SAFETY: a live context and an 8x8 RGBA buffer.
+        let bound =
+            unsafe { OSMesaMakeCurrent(ctx, buffer.as_mut_ptr().cast(), GL_UNSIGNED_BYTE, 8, 8) };
+        assert_eq!(bound, GL_TRUE);
+        let diffuse = [0.25f32, 0.5, 0.75, 1.0];
+        let call = |face: GLenum, pname: GLenum, params: *const f32| {
+            // SAFETY: null or four floats.
+            unsafe { glMaterialfv(face, pname, params) };
+            glGetError()
+        };
+        assert_eq!(call(GL_FRONT, GL_LIGHT0, diffuse.as_ptr()), GL_INVALID_ENUM);
+        assert_eq!(
+            call(GL_LIGHT0, GL_DIFFUSE, diffuse.as_ptr()),
+            GL_INVALID_ENUM
+        );
+        // The values are read before the face is checked, as before.
+        assert_eq!(
+            call(GL_LIGHT0, GL_DIFFUSE, core::ptr::null()),
+            GL_INVALID_VALUE
+        );
+        assert_eq!(
+            call(GL_FRONT, GL_SHININESS, [200.0f32].as_ptr()),
+            GL_INVALID_VALUE
+        );
+        assert_eq!(
+            front(GL_DIFFUSE),
+            [0.8, 0.8, 0.8, 1.0],
+            "errors change nothing"
+        );
+        assert_eq!(call(GL_FRONT, GL_DIFFUSE, diffuse.as_ptr()), GL_NO_ERROR);
+        assert_eq!(front(GL_DIFFUSE), diffuse);
+        assert_eq!(
+            call(GL_FRONT, GL_SHININESS, [42.0f32].as_ptr()),
+            GL_NO_ERROR
+        );
+        assert_eq!(front(GL_SHININESS)[0], 42.0);
+        // Inside glBegin/glEnd: current after glEnd.
+        let specular = [0.1f32, 0.2, 0.3, 0.4];
+        glBegin(GL_TRIANGLES);
+        glVertex3f(0.0, 0.0, 0.0);
+        // SAFETY: four floats.
+        unsafe { glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, specular.as_ptr()) };
+        glVertex3f(1.0, 0.0, 0.0);
+        glVertex3f(0.0, 1.0, 0.0);
+        glEnd();
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert_eq!(front(GL_SPECULAR), specular);
+        // Compiled into a list: nothing changes until the list is called.
+        let emission = [0.5f32, 0.0, 0.25, 1.0];
+        glNewList(1, GL_COMPILE);
+        // SAFETY: four floats.
+        unsafe { glMaterialfv(GL_FRONT, GL_EMISSION, emission.as_ptr()) };
+        glEndList();
+        assert_eq!(front(GL_EMISSION), [0.0, 0.0, 0.0, 1.0]);
+        glCallList(1);
+        assert_eq!(glGetError(), GL_NO_ERROR);
+        assert_eq!(front(GL_EMISSION), emission);
+        // SAFETY: null context and buffer unbind; then the context is destroyed once.
+        unsafe {
+            OSMesaMakeCurrent(core::ptr::null_mut(), core::ptr::null_mut(), 0, 0, 0);
+            OSMesaDestroyContext(ctx);
+        }
+    }
 }

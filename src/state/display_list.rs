@@ -284,6 +284,23 @@ impl Context {
         self.material(face, pname, &values)
     }
 
+    /// [`Context::submit_material`] for glMaterialfv, which has decoded `pname` into
+    /// `property` to read its values.
+    #[inline(always)]
+    pub fn submit_material_decoded(
+        &mut self,
+        face: GLenum,
+        pname: GLenum,
+        property: crate::state::lighting::MaterialProperty,
+        values: [f32; 4],
+    ) -> GlResult {
+        if self.lists.compiling() {
+            return self.compile(Command::Material(face, pname, values));
+        }
+        let faces = crate::state::lighting::faces_from_gl(face).ok_or(GlError::InvalidEnum)?;
+        self.material_decoded(faces, property, values)
+    }
+
     /// While compiling: record `command` without running it (array draws record their
     /// dereferenced vertices, and run as array draws in GL_COMPILE_AND_EXECUTE).
     pub fn record_only(&mut self, command: Command) {

@@ -875,7 +875,22 @@ impl Context {
     /// where it takes effect from the next vertex on. Attributes that colour material is
     /// tracking are left alone, as in Mesa.
     pub fn material(&mut self, face: GLenum, pname: GLenum, params: &[f32]) -> GlResult {
-        let (mask, p) = self.material_update(face, pname, params)?;
+        let faces = faces_from_gl(face).ok_or(GlError::InvalidEnum)?;
+        let property = MaterialProperty::from_gl(pname).ok_or(GlError::InvalidEnum)?;
+        let values = need(params, property.count())?;
+        self.material_decoded(faces, property, values)
+    }
+
+    /// [`Context::material`] with the face and property decoded and the property's values
+    /// read (the rest zero): glMaterialfv decodes its pname once, to know how many values to
+    /// read, and passes it on.
+    pub fn material_decoded(
+        &mut self,
+        faces: [bool; 2],
+        property: MaterialProperty,
+        values: [f32; 4],
+    ) -> GlResult {
+        let (mask, p) = self.material_mask(faces, property, values)?;
         // Mesa stores materials like vertex attributes, in its vertex format.
         self.immediate.material(mask);
         if self.in_begin_end() {
@@ -898,9 +913,7 @@ impl Context {
     }
 
     /// What a glMaterial call sets, validated: the attributes per face (without those colour
-    /// material tracks, which Mesa leaves alone) and the values. Always inlined: returned
-    /// through memory, the small fields written one by one and read back as a vector stalled
-    /// store forwarding on every glMaterial inside glBegin/glEnd.
+    /// material tracks, which Mesa leaves alone) and the values.
     #[inline(always)]
     pub fn material_update(
         &self,
@@ -910,7 +923,20 @@ impl Context {
     ) -> GlResult<(MaterialMask, [f32; 4])> {
         let faces = faces_from_gl(face).ok_or(GlError::InvalidEnum)?;
         let property = MaterialProperty::from_gl(pname).ok_or(GlError::InvalidEnum)?;
-        let p = need(params, property.count())?;
+        let values = need(params, property.count())?;
+        self.material_mask(faces, property, values)
+    }
+
+    /// [`Context::material_update`] of decoded arguments. Always inlined: returned through
+    /// memory, the small fields written one by one and read back as a vector stalled store
+    /// forwarding on every glMaterial inside glBegin/glEnd.
+    #[inline(always)]
+    fn material_mask(
+        &self,
+        faces: [bool; 2],
+        property: MaterialProperty,
+        p: [f32; 4],
+    ) -> GlResult<(MaterialMask, [f32; 4])> {
         if property == MaterialProperty::Shininess && !(p[0] >= 0.0 && p[0] <= MAX_SHININESS) {
             return Err(GlError::InvalidValue);
         }

@@ -9,6 +9,7 @@ use super::lighting::PixelLighting;
 use super::viewport::ViewportTransform;
 use super::{ClipVertex, Primitive};
 use crate::enums::*;
+use crate::raster::setup::position_finite;
 use crate::raster::{CullMode, RasterPlan, TargetDraw, WindowVertex};
 use crate::state::State;
 use crate::types::GLenum;
@@ -183,13 +184,6 @@ impl StageConfig {
     }
 }
 
-/// All coordinates usable by the rasterizer (a w = 0 vertex at the origin passes the outcode
-/// test but divides to NaN).
-#[inline]
-fn finite(v: &WindowVertex) -> bool {
-    crate::raster::setup::position_finite(v)
-}
-
 /// The snapped positions of a batch's window vertices into `out` (one per vertex), when all
 /// of them are finite and setup takes them on its narrow path; false (and `out` unspecified)
 /// otherwise.
@@ -340,7 +334,7 @@ impl<'a, R: RasterSink> PrimitiveStage<'a, R> {
     /// A triangle after clipping, on the draw-pipeline route: the cull, twoside and unfilled
     /// stages. `edges` are the primitive's edge flags, `vertex_edges` the per-vertex ones.
     fn finish_triangle(&mut self, mut v: [WindowVertex; 3], edges: u8, vertex_edges: [bool; 3]) {
-        if !v.iter().all(finite) {
+        if !v.iter().all(position_finite) {
             return;
         }
         let config = self.config;
@@ -460,7 +454,7 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
             return;
         }
         let vertex = &self.window[v as usize];
-        if finite(vertex) {
+        if position_finite(vertex) {
             self.raster.point(vertex);
         }
     }
@@ -475,7 +469,7 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
         let codes = [self.outcodes[v[0] as usize], self.outcodes[v[1] as usize]];
         let reset = self.config.stipple_reset_per_line;
         if codes[0] | codes[1] == 0 {
-            if w.iter().all(finite) {
+            if w.iter().all(position_finite) {
                 self.emit_line(&w, reset);
             }
             return;
@@ -490,7 +484,7 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
             codes,
             &self.config.viewport,
             &self.config.user_planes,
-        ) && clipped.iter().all(finite)
+        ) && clipped.iter().all(position_finite)
         {
             self.emit_line(&clipped, reset);
         }
@@ -515,7 +509,7 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
                     snapped[v[2] as usize],
                 ];
                 self.raster.snapped_triangle(w, flat_from, s);
-            } else if w.into_iter().all(finite) {
+            } else if w.into_iter().all(position_finite) {
                 self.raster.triangle(w, flat_from);
             }
             return;

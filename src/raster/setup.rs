@@ -230,7 +230,8 @@ pub fn snap_narrow(v: &WindowVertex) -> Option<[i32; 2]> {
     narrow.then_some([x as i32, y as i32])
 }
 
-/// x, y, z and 1/w are all finite.
+/// x, y, z and 1/w are all finite: the coordinates the rasterizer can use (a w = 0 vertex
+/// at the origin passes the outcode test but divides to NaN).
 #[inline]
 pub fn position_finite(v: &WindowVertex) -> bool {
     v.x.is_finite() && v.y.is_finite() && v.z.is_finite() && v.inv_w.is_finite()

@@ -149,6 +149,9 @@ macro_rules! rows_variant {
                             && row + (x0 + HALF) as usize <= fb.color.len()
                             && (!DEPTH || row + (x0 + HALF) as usize <= fb.depth.len())
                     };
+                    // (Two spans of one row could overlap, and the second store would undo the
+                    // first: convex coverages give one span per row, and one compare makes
+                    // sure.)
                     if x1 - x0 <= HALF
                         && let Some(&(y_b, x0_b, x1_b)) = spans.get(next)
                         && x1_b - x0_b <= HALF
@@ -158,16 +161,8 @@ macro_rules! rows_variant {
                         if half_fits(row, x0) && half_fits(row_b, x0_b) {
                             next += 1;
                             let starts = _mm256_setr_epi32(x0, x0, x0, x0, x0_b, x0_b, x0_b, x0_b);
-                            let widths = _mm256_setr_epi32(
-                                x1 - x0,
-                                x1 - x0,
-                                x1 - x0,
-                                x1 - x0,
-                                x1_b - x0_b,
-                                x1_b - x0_b,
-                                x1_b - x0_b,
-                                x1_b - x0_b,
-                            );
+                            let (a, b) = (x1 - x0, x1_b - x0_b);
+                            let widths = _mm256_setr_epi32(a, a, a, a, b, b, b, b);
                             let live = _mm256_cmpgt_epi32(widths, half_lane);
                             let xv = _mm256_cvtepi32_ps(_mm256_add_epi32(starts, half_lane));
                             let (ya, yb) = (y as f32, y_b as f32);

@@ -875,6 +875,8 @@ impl Context {
     /// where it takes effect from the next vertex on. Attributes that colour material is
     /// tracking are left alone, as in Mesa.
     pub fn material(&mut self, face: GLenum, pname: GLenum, params: &[f32]) -> GlResult {
+        // (The decoding of `material_update`, repeated: going through it and a shared store
+        // measured 1 % more instructions on light_material_in_begin_end.)
         let faces = faces_from_gl(face).ok_or(GlError::InvalidEnum)?;
         let property = MaterialProperty::from_gl(pname).ok_or(GlError::InvalidEnum)?;
         let values = need(params, property.count())?;

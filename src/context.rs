@@ -481,7 +481,8 @@ mod tests {
             ];
             for x in 0..width {
                 let bit = 1u64 << (x / known.color.dirty().chunk);
-                let i = y * width + x;
+                // (The marks count rows from the top; the planes store them bottom first.)
+                let i = (fb.height - 1 - y) * width + x;
                 if let Some(v) = known.color.value
                     && marks[0] & bit == 0
                 {

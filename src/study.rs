@@ -426,15 +426,8 @@ impl StudyScene {
         }
         times.sort_by(f64::total_cmp);
         let fb = &gl.ctx.framebuffer;
-        // The framebuffer is top-first; flip to the reference's bottom-first rows.
-        let pixels = (0..fb.height)
-            .rev()
-            .flat_map(|row| {
-                fb.color[row * fb.width..(row + 1) * fb.width]
-                    .iter()
-                    .copied()
-            })
-            .collect();
+        // The framebuffer's rows are bottom first, as the reference's.
+        let pixels = fb.color[..fb.width * fb.height].to_vec();
         Rendered {
             width: fb.width,
             height: fb.height,

@@ -70,7 +70,7 @@ fn vertex(ctx: &mut Context, p: [f32; 3], normal: [f32; 3], color: [f32; 4]) {
 
 fn pixels(ctx: &mut Context) -> Vec<[u8; 4]> {
     ctx.finish().unwrap();
-    ctx.framebuffer.color.clone()
+    ctx.framebuffer.color.to_vec()
 }
 
 /// Random triangles (some partly outside the view volume, so they are clipped) under a
@@ -234,8 +234,8 @@ struct PixelInputs {
     ccw: bool,
 }
 
-/// The inputs at the centre of memory pixel (x, row) from `scene`'s last triangle covering
-/// it (clear of its edges, where coverage decides which triangle owns the pixel).
+/// The inputs at the centre of pixel (x, row), row counted from the top, from `scene`'s last
+/// triangle covering it (clear of its edges, where coverage decides which triangle owns it).
 fn inputs_at(scene: &Scene, x: usize, row: usize) -> Option<PixelInputs> {
     let ndc_x = (x as f64 + 0.5) / SIZE as f64 * 2.0 - 1.0;
     let ndc_y = 1.0 - (row as f64 + 0.5) / SIZE as f64 * 2.0;
@@ -319,7 +319,8 @@ fn compare_with_reference(
                 }
             }
             let expected = unorm8x4(lighting.shade(&materials, &point).fragment());
-            let got = image[row * SIZE + x];
+            // (`row` counts from the top; the framebuffer stores rows bottom first.)
+            let got = image[(SIZE - 1 - row) * SIZE + x];
             for ch in 0..4 {
                 worst = worst.max(expected[ch].abs_diff(got[ch]));
             }

@@ -398,11 +398,9 @@ fn draw_points(scene: &StudyScene, z: f64, normal: &dyn Fn(usize, usize) -> DVec
     let r = ctx.finish();
     ctx.record(r);
     assert_eq!(ctx.take_error(), None);
+    // The framebuffer's rows are bottom first.
     let fb = &ctx.framebuffer;
-    (0..fb.height)
-        .rev()
-        .flat_map(|row| fb.color[row * fb.width..(row + 1) * fb.width].to_vec())
-        .collect()
+    fb.color[..fb.width * fb.height].to_vec()
 }
 
 /// A unit normal at polar angle `theta` from +z and azimuth `phi`.
@@ -599,10 +597,7 @@ fn torrance_sparrow_per_pixel_matches_the_formulas() {
         ctx.record(r);
         assert_eq!(ctx.take_error(), None);
         let fb = &ctx.framebuffer;
-        let image: Vec<[u8; 4]> = (0..fb.height)
-            .rev()
-            .flat_map(|row| fb.color[row * fb.width..(row + 1) * fb.width].to_vec())
-            .collect();
+        let image: Vec<[u8; 4]> = fb.color[..fb.width * fb.height].to_vec();
         let at = |i: usize, j: usize| {
             let (x, y) = (i as f64 + 0.5, j as f64 + 0.5);
             (DVec3::new(x, y, z_at(x, y)), normal)

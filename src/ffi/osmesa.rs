@@ -1,11 +1,13 @@
 //! The 13 functions of Mesa 22.3's `GL/osmesa.h`, with the same signatures and semantics:
-//! contexts drawing into a caller's buffer, copied there at glFinish/glFlush.
+//! contexts drawing into a caller's buffer: in it directly when it is RGBA with rows bottom first
+//! (OSMesa's default), else copied there at glFinish/glFlush.
 
 #![allow(non_snake_case)]
 
 use super::{current_ptr, set_current_ptr, thread_token};
 use crate::context::Context;
 use crate::enums::*;
+use crate::raster::framebuffer::{ColorPlane, ExternalPixels};
 use crate::types::{GLboolean, GLenum, GLint, GLsizei};
 use core::ffi::{c_char, c_int, c_uint, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -239,9 +241,13 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
         if current_ptr() != ctx {
             release_current();
         }
+        let in_place = context.gl.framebuffer.color.is_external();
         if context.width != width || context.height != height {
-            // What was drawn for the old buffer is done first, as if drawn immediately.
-            context.gl.framebuffer.flush();
+            // What was drawn for the old buffer is done first, as if drawn immediately (not
+            // when that is the old buffer itself, which may be gone by now).
+            if !in_place {
+                context.gl.framebuffer.flush();
+            }
             context.gl.framebuffer = crate::raster::Framebuffer::new(
                 width as usize,
                 height as usize,
@@ -249,6 +255,13 @@ pub unsafe extern "C" fn OSMesaMakeCurrent(
                 context.stencil_bits,
             )
             .into();
+        } else if in_place && context.buffer != buffer.cast() {
+            // The old buffer may be gone, so its pixels cannot come along: the new buffer's
+            // stand (classic OSMesa's behaviour; Mesa 22.3 keeps the old pixels).
+            // SAFETY: the caller's contract above; the buffer is RGBA in rows of `width` as
+            // the old one was (same format, size and pixel-store state).
+            let plane = unsafe { external_plane(buffer.cast(), width, height) };
+            context.gl.framebuffer.replace_color(plane, false);
         }
         context.buffer = buffer.cast();
         context.width = width;
@@ -274,8 +287,12 @@ fn release_current() {
     if !previous.is_null() {
         // SAFETY: CURRENT holds a live context.
         let context = unsafe { &mut *previous };
-        // Its recorded rasterization is done while its buffer is still bound.
-        context.gl.framebuffer.flush();
+        // Its recorded rasterization is done while its buffer is still bound (unless it
+        // draws in the buffer itself: that may be gone before it is bound again, so the
+        // work waits for the next flush).
+        if !context.gl.framebuffer.color.is_external() {
+            context.gl.framebuffer.flush();
+        }
         context.current_on = None;
     }
     set_current_ptr(core::ptr::null_mut());
@@ -299,8 +316,37 @@ pub extern "C" fn OSMesaPixelStore(pname: GLint, value: GLint) {
     match pname {
         OSMESA_ROW_LENGTH if value >= 0 => context.row_length = value,
         OSMESA_Y_UP => context.y_up = value != 0,
-        _ => context.gl.record(Err(crate::context::GlError::InvalidEnum)),
+        _ => return context.gl.record(Err(crate::context::GlError::InvalidEnum)),
     }
+    if !draws_in_place(context) && context.gl.framebuffer.color.is_external() {
+        // Into the framebuffer's own memory, with the pixels (the buffer is bound, so it can
+        // be read; its new layout is used from the next copy on).
+        let pixels = context.width as usize * context.height as usize;
+        let plane = ColorPlane::Owned(vec![[0; 4]; pixels]);
+        context.gl.framebuffer.replace_color(plane, true);
+    }
+}
+
+/// Whether the context's colour plane can be the user's buffer itself: RGBA bytes in rows of
+/// the buffer's width, bottom first (OSMESA_Y_UP), the framebuffer's own layout. It then
+/// needs no copy at glFinish.
+fn draws_in_place(context: &OsMesaContext) -> bool {
+    context.format == OSMESA_RGBA
+        && (context.row_length == 0 || context.row_length == context.width)
+        && context.y_up
+        && !context.buffer.is_null()
+}
+
+/// The colour plane in the user's `buffer` of `width` x `height` RGBA pixels.
+///
+/// # Safety
+/// `buffer` must be non-null and hold `width` x `height` RGBA pixels in rows of `width`,
+/// valid while the context draws into it (MakeCurrent's contract). fixedgl touches them only
+/// inside GL calls, when the caller does not.
+unsafe fn external_plane(buffer: *mut u8, width: GLsizei, height: GLsizei) -> ColorPlane {
+    let pixels = width as usize * height as usize;
+    // SAFETY: the function's contract.
+    ColorPlane::External(unsafe { ExternalPixels::new(buffer, pixels) })
 }
 
 /// OSMesaGetIntegerv.
@@ -396,7 +442,7 @@ pub unsafe extern "C" fn OSMesaGetDepthBuffer(
 fn fill_depth_copy(gl: &mut Context, copy: &mut Vec<u8>) {
     let fb = gl.framebuffer.pixels();
     copy.clear();
-    for row in (0..fb.height).rev() {
+    for row in 0..fb.height {
         for &value in &fb.depth[row * fb.width..(row + 1) * fb.width] {
             if fb.depth_bits == 16 {
                 copy.extend_from_slice(&(value as u16).to_ne_bytes());
@@ -527,7 +573,21 @@ pub fn flush_current() {
         return;
     }
     context.gl.rendered = false;
-    copy_to_user(context);
+    if context.gl.framebuffer.color.is_external() {
+        // The pixels are in the user's buffer already. The user may change them before the
+        // next frame, so what the framebuffer knew of them no longer holds.
+        context.gl.framebuffer.forget_color();
+    } else {
+        copy_to_user(context);
+        if draws_in_place(context) {
+            // The buffer now holds every pixel (written in the layout the pixel store gives
+            // at this point, which MakeCurrent could not know yet): from here on the plane is
+            // the buffer.
+            // SAFETY: `draws_in_place`: the bound buffer, RGBA in rows of `width`.
+            let plane = unsafe { external_plane(context.buffer, context.width, context.height) };
+            context.gl.framebuffer.replace_color(plane, false);
+        }
+    }
     if let Some(copy) = context.depth_copy.as_mut() {
         fill_depth_copy(&mut context.gl, copy);
     }
@@ -583,16 +643,17 @@ fn copy_to_user(context: &mut OsMesaContext) {
         .color
         .value
         .map(|rgba| user_pixel(context.format, rgba));
+    // The framebuffer's rows are bottom first, as the user's with OSMESA_Y_UP.
     for mem_row in 0..height {
         let user_row = if context.y_up {
-            height - 1 - mem_row
-        } else {
             mem_row
+        } else {
+            height - 1 - mem_row
         };
         // SAFETY: MakeCurrent's contract: the buffer holds `height` rows of `stride` bytes.
         let dest_row = unsafe { context.buffer.add(user_row * stride) };
         if let Some(pixel) = uniform
-            && known.color.dirty().row(mem_row) == 0
+            && known.color.dirty().row(height - 1 - mem_row) == 0
         {
             if pixel_bytes == 4 {
                 // SAFETY: as above; [u8; 4] has alignment 1, so any address is aligned.
@@ -674,10 +735,18 @@ mod tests {
                     let (fb, known) = context.gl.framebuffer.pixels_and_known();
                     let lit = fb.color.iter().filter(|&&p| p != fb.color[0]).count();
                     assert!(lit > 0, "the point is drawn");
-                    let marked = (0..h).filter(|&y| known.color.dirty().row(y) != 0).count();
-                    assert!(marked > 0 && marked < h, "rows both filled and copied");
+                    let in_place = format == OSMESA_RGBA && y_up && row_length == 0;
+                    assert_eq!(fb.color.is_external(), in_place);
+                    if in_place {
+                        // The plane is the buffer, and what it held is forgotten at glFinish.
+                        assert_eq!(fb.color.as_ptr().cast::<u8>(), buffer.as_ptr());
+                        assert_eq!(known.color.value, None);
+                    } else {
+                        let marked = (0..h).filter(|&y| known.color.dirty().row(y) != 0).count();
+                        assert!(marked > 0 && marked < h, "rows both filled and copied");
+                    }
                     for mem_row in 0..h {
-                        let user_row = if y_up { h - 1 - mem_row } else { mem_row };
+                        let user_row = if y_up { mem_row } else { h - 1 - mem_row };
                         let row = &buffer[user_row * stride..(user_row + 1) * stride];
                         for x in 0..w {
                             let [r, g, b, a] = fb.color[mem_row * w + x];
@@ -706,5 +775,136 @@ mod tests {
                 }
             }
         }
+    }
+
+    const W: usize = 64;
+    const H: usize = 48;
+
+    /// An RGBA context (16-bit depth) current on `buffer` (W x H pixels).
+    fn bind_rgba(ctx: OSMesaContext, buffer: &mut [u8]) {
+        assert_eq!(buffer.len(), W * H * 4);
+        // SAFETY: a live context and a buffer of W x H RGBA pixels, alive while bound (each
+        // test unbinds before dropping it).
+        let bound = unsafe {
+            OSMesaMakeCurrent(
+                ctx,
+                buffer.as_mut_ptr().cast(),
+                GL_UNSIGNED_BYTE,
+                W as GLsizei,
+                H as GLsizei,
+            )
+        };
+        assert_eq!(bound, GL_TRUE);
+    }
+
+    fn unbind_and_destroy(ctx: OSMesaContext) {
+        // SAFETY: unbinding, then destroying a context made by the test.
+        unsafe {
+            OSMesaMakeCurrent(
+                core::ptr::null_mut(),
+                core::ptr::null_mut(),
+                GL_UNSIGNED_BYTE,
+                0,
+                0,
+            );
+            OSMesaDestroyContext(ctx);
+        }
+    }
+
+    /// A point of colour `rgb` at the window pixel (x, y) (y from the bottom).
+    fn point(rgb: [f32; 3], x: usize, y: usize) {
+        crate::ffi::gl::glBegin(GL_POINTS);
+        crate::ffi::vertex::glColor3f(rgb[0], rgb[1], rgb[2]);
+        let ndc = |v: usize, n: usize| (2.0 * v as f32 + 1.0) / n as f32 - 1.0;
+        glVertex2f(ndc(x, W), ndc(y, H));
+        crate::ffi::gl::glEnd();
+    }
+
+    fn pixel(buffer: &[u8], x: usize, y: usize) -> [u8; 4] {
+        let i = (y * W + x) * 4;
+        buffer[i..i + 4].try_into().unwrap()
+    }
+
+    /// A frame: a grey clear and a red point at (2, 1), then glFinish.
+    fn frame() {
+        glClearColor(0.5, 0.5, 0.5, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        point([1.0, 0.0, 0.0], 2, 1);
+        glFinish();
+    }
+
+    /// What the user writes into an in-place buffer between frames is gone after the next
+    /// frame's clear, as with a copy at glFinish (the clear does not count on the pixels it
+    /// stored the frame before).
+    #[test]
+    fn an_in_place_clear_overwrites_what_the_user_wrote() {
+        let mut buffer = vec![0u8; W * H * 4];
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, core::ptr::null_mut());
+        bind_rgba(ctx, &mut buffer);
+        // (The first glFinish copies; the plane is the buffer from then on.)
+        frame();
+        frame();
+        let first = buffer.clone();
+        assert_eq!(pixel(&first, 2, 1), [255, 0, 0, 255]);
+        assert_eq!(pixel(&first, 5, 4), [128, 128, 128, 255]);
+        buffer.fill(0x11);
+        frame();
+        assert_eq!(buffer, first);
+        unbind_and_destroy(ctx);
+    }
+
+    /// A new buffer starts black (llvmpipe's fresh render target), whatever it held, and the
+    /// row order can change while it is bound: the pixels come along either way.
+    #[test]
+    fn in_place_pixels_start_black_and_survive_a_change_of_row_order() {
+        let mut buffer = vec![0xa5u8; W * H * 4];
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, core::ptr::null_mut());
+        bind_rgba(ctx, &mut buffer);
+        point([0.0, 1.0, 0.0], 1, 0);
+        glFinish();
+        assert_eq!(pixel(&buffer, 1, 0), [0, 255, 0, 255]);
+        assert!(
+            (0..W * H)
+                .filter(|&i| i != 1)
+                .all(|i| pixel(&buffer, i % W, i / W) == [0; 4])
+        );
+        // Rows top first: the plane moves into the framebuffer's memory with its pixels.
+        OSMesaPixelStore(OSMESA_Y_UP, 0);
+        point([0.0, 0.0, 1.0], 3, 2);
+        glFinish();
+        assert_eq!(pixel(&buffer, 1, H - 1), [0, 255, 0, 255]);
+        assert_eq!(pixel(&buffer, 3, H - 1 - 2), [0, 0, 255, 255]);
+        // And back into the buffer, bottom first again.
+        OSMesaPixelStore(OSMESA_Y_UP, 1);
+        point([1.0, 1.0, 0.0], 4, 4);
+        glFinish();
+        assert_eq!(pixel(&buffer, 1, 0), [0, 255, 0, 255]);
+        assert_eq!(pixel(&buffer, 3, 2), [0, 0, 255, 255]);
+        assert_eq!(pixel(&buffer, 4, 4), [255, 255, 0, 255]);
+        unbind_and_destroy(ctx);
+    }
+
+    /// Binding another buffer of the same size leaves the old one alone (it may be freed by
+    /// then): work drawn but not yet finished goes to the new buffer at its glFinish.
+    #[test]
+    fn rebinding_an_in_place_context_leaves_the_old_buffer_alone() {
+        let mut old = vec![0u8; W * H * 4];
+        let mut new = vec![0x33u8; W * H * 4];
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, core::ptr::null_mut());
+        bind_rgba(ctx, &mut old);
+        frame();
+        // Drawn for the old buffer, not finished.
+        glClearColor(0.0, 0.0, 1.0, 1.0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        point([0.0, 1.0, 0.0], 0, 0);
+        let kept = old.clone();
+        bind_rgba(ctx, &mut new);
+        old.fill(0x77);
+        glFinish();
+        assert!(old.iter().all(|&b| b == 0x77), "the old buffer was touched");
+        assert_eq!(pixel(&new, 0, 0), [0, 255, 0, 255]);
+        assert_eq!(pixel(&new, 5, 5), [0, 0, 255, 255]);
+        assert_eq!(pixel(&kept, 2, 1), [255, 0, 0, 255]);
+        unbind_and_destroy(ctx);
     }
 }

@@ -39,18 +39,20 @@ pub fn clear_rows(fb: &mut FramebufferRows, params: &ClearParams, limit: PixelRe
         return;
     };
     let pixels = fb.pixels();
-    let (width, y0) = (fb.width, fb.y0);
+    let width = fb.width;
     // The plane index ranges of `rect`: one range when it spans whole rows (the usual clear
-    // without a scissor: one fill at memory bandwidth), else one per row.
-    let rows = (rect.y0 as usize - y0)..(rect.y1 as usize - y0);
+    // without a scissor: one fill at memory bandwidth), else one per row. The planes hold
+    // the rows bottom first, so the last row of `rect` starts the range.
     let (x0, x1) = (rect.x0 as usize, rect.x1 as usize);
+    let (y0, y1) = (rect.y0 as usize, rect.y1 as usize);
+    let (first, last) = (fb.row_start(y1 - 1), fb.row_start(y0));
     let spans = || {
-        let (step, rows) = if x0 == 0 && x1 == width {
-            (rows.len(), rows.start..rows.start + 1)
+        let (step, starts) = if x0 == 0 && x1 == width {
+            (last - first + width, (first..first + 1).step_by(1))
         } else {
-            (1, rows.clone())
+            (x1 - x0, (first..last + 1).step_by(width))
         };
-        rows.map(move |row| row * width + x0..(row + step - 1) * width + x1)
+        starts.map(move |start| start + x0..start + x0 + step)
     };
 
     if let Some((rgba, mask)) = color_value(params)
@@ -140,12 +142,19 @@ pub fn stencil_value(params: &ClearParams, stencil_bits: u32) -> Option<(u8, u8)
 /// one piece from its first marked chunk to the end of its last (the chunks between hold the
 /// value already: rewriting them is harmless, and one vectorised fill costs fewer
 /// instructions than a fill per run of chunks).
-pub fn fill_dirty<T: Copy>(plane: &mut [T], width: usize, dirty: &DirtyChunks, value: T) {
+pub fn fill_dirty<T: Copy>(
+    plane: &mut [T],
+    (width, height): (usize, usize),
+    dirty: &DirtyChunks,
+    value: T,
+) {
     for y in dirty.marked_rows() {
         let Some((x0, x1)) = dirty.row_extent(y) else {
             continue;
         };
-        if let Some(pixels) = plane.get_mut(y * width + x0..y * width + x1) {
+        // (The marks count rows from the top; the plane stores them bottom first.)
+        let start = (height - 1 - y) * width;
+        if let Some(pixels) = plane.get_mut(start + x0..start + x1) {
             fill(pixels, value);
         }
     }

@@ -15,7 +15,7 @@ use std::sync::{Mutex, OnceLock};
 use super::clear::clear_rows;
 use super::coverage::intersect;
 use super::fragment::PreparedPlan;
-use super::framebuffer::{Framebuffer, FramebufferRows};
+use super::framebuffer::{ColorPlane, Framebuffer, FramebufferRows};
 use super::plan::{PixelRect, RasterPlan};
 use super::setup::{self, SetupTriangle};
 use super::{ClearParams, WindowVertex};
@@ -247,6 +247,12 @@ impl RenderTarget {
     pub fn pixels(&mut self) -> &Framebuffer {
         self.flush();
         &self.fb
+    }
+
+    /// Put `plane` in place of the colour plane and return the old one, recorded work left
+    /// waiting (it is plain data and runs on whichever plane is in place at the flush).
+    pub fn replace_color(&mut self, plane: ColorPlane) -> ColorPlane {
+        core::mem::replace(&mut self.fb.color, plane)
     }
 
     /// The pixels for direct writing, with all recorded work done.

@@ -113,7 +113,7 @@ pub(super) fn span_body<
     x1: i32,
 ) {
     let s = inputs.shading;
-    let row = (y - fb.y0) * fb.width;
+    let row = fb.row_start(y);
     let yf = y as f32;
     // The primitive's constants in locals: the stores to the buffer below might otherwise
     // alias them, and each pixel would load them again.
@@ -245,7 +245,7 @@ fn span_ops_body<const SMOOTH: bool, const SPEC: bool, const FOG: bool, const FU
 ) {
     let s = inputs.shading;
     let ops = inputs.fragment;
-    let row = (y - fb.y0) * fb.width;
+    let row = fb.row_start(y);
     let yf = y as f32;
     let gl_row = fb.height - 1 - y;
     let z16 = fb.depth_bits == 16;

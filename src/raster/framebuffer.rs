@@ -1,6 +1,7 @@
 //! The render target: colour (RGBA8), depth (Z16 or Z24 stored in u32) and stencil (S8),
-//! in memory orientation (row 0 = top), like llvmpipe's internal texture that OSMesa copies
-//! to the user's buffer at glFinish. Also what is known of the planes' contents without
+//! rows stored bottom first (memory row = GL window y), the order of an OSMesa user's buffer
+//! with OSMESA_Y_UP (its default), so that the colour can live in that buffer. The raster
+//! works in rows counted from the top (row y is memory row height - 1 - y). Also what is known of the planes' contents without
 //! reading them ([`KnownContents`], kept by [`TrackedTarget`]): after a clear a plane holds
 //! one value except where draws may have written since, so the next clear to that value only
 //! rewrites those parts, and the copy to the user's buffer fills the untouched rows.
@@ -10,13 +11,126 @@ use super::deferred::{RenderTarget, TargetDraw};
 use super::plan::{PixelRect, RasterPlan};
 use super::{ClearParams, WindowVertex};
 
+/// The colour plane's memory: the buffer's own, or a caller's buffer it draws into directly
+/// (an OSMesa user's RGBA buffer, which then needs no copy at glFinish).
+pub enum ColorPlane {
+    Owned(Vec<[u8; 4]>),
+    External(ExternalPixels),
+}
+
+/// Pixels in memory the buffer does not own, held as exclusively as a `&mut` slice.
+pub struct ExternalPixels {
+    start: core::ptr::NonNull<[u8; 4]>,
+    len: usize,
+}
+
+// SAFETY: an ExternalPixels is used as a `&mut [[u8; 4]]` (see `ExternalPixels::new`), which
+// is Send and Sync.
+unsafe impl Send for ExternalPixels {}
+// SAFETY: as above.
+unsafe impl Sync for ExternalPixels {}
+
+impl ExternalPixels {
+    /// The `len` pixels from `start`.
+    ///
+    /// # Safety
+    /// `start` must be non-null and point to `len` pixels (4 bytes each, any alignment) that
+    /// stay valid, and are neither read nor written other than through the returned value,
+    /// until it is dropped.
+    pub unsafe fn new(start: *mut u8, len: usize) -> ExternalPixels {
+        ExternalPixels {
+            start: core::ptr::NonNull::new(start.cast()).expect("a non-null buffer"),
+            len,
+        }
+    }
+}
+
+impl core::ops::Deref for ColorPlane {
+    type Target = [[u8; 4]];
+    #[inline(always)]
+    fn deref(&self) -> &[[u8; 4]] {
+        match self {
+            ColorPlane::Owned(pixels) => pixels,
+            // SAFETY: `ExternalPixels::new`'s contract ([u8; 4] has alignment 1).
+            ColorPlane::External(pixels) => unsafe {
+                core::slice::from_raw_parts(pixels.start.as_ptr(), pixels.len)
+            },
+        }
+    }
+}
+
+impl core::ops::DerefMut for ColorPlane {
+    #[inline(always)]
+    fn deref_mut(&mut self) -> &mut [[u8; 4]] {
+        match self {
+            ColorPlane::Owned(pixels) => pixels,
+            // SAFETY: as for `deref`; `&mut self` makes the borrow exclusive.
+            ColorPlane::External(pixels) => unsafe {
+                core::slice::from_raw_parts_mut(pixels.start.as_ptr(), pixels.len)
+            },
+        }
+    }
+}
+
+impl Default for ColorPlane {
+    fn default() -> ColorPlane {
+        ColorPlane::Owned(Vec::new())
+    }
+}
+
+/// A copy is the buffer's own (two planes must not share a caller's memory).
+impl Clone for ColorPlane {
+    fn clone(&self) -> ColorPlane {
+        ColorPlane::Owned(self.to_vec())
+    }
+}
+
+impl core::fmt::Debug for ColorPlane {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        let kind = match self {
+            ColorPlane::Owned(_) => "owned",
+            ColorPlane::External(_) => "external",
+        };
+        write!(f, "ColorPlane({kind}, {} pixels)", self.len())
+    }
+}
+
+impl PartialEq for ColorPlane {
+    fn eq(&self, other: &ColorPlane) -> bool {
+        **self == **other
+    }
+}
+
+impl<'a> IntoIterator for &'a ColorPlane {
+    type Item = &'a [u8; 4];
+    type IntoIter = core::slice::Iter<'a, [u8; 4]>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
+impl<'a> IntoIterator for &'a mut ColorPlane {
+    type Item = &'a mut [u8; 4];
+    type IntoIter = core::slice::IterMut<'a, [u8; 4]>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter_mut()
+    }
+}
+
+impl ColorPlane {
+    /// The plane lives in a caller's buffer.
+    pub fn is_external(&self) -> bool {
+        matches!(self, ColorPlane::External(_))
+    }
+}
+
 /// Colour, depth and stencil planes of one context's drawing buffer.
 #[derive(Clone, Debug, Default)]
 pub struct Framebuffer {
     pub width: usize,
     pub height: usize,
-    /// RGBA8 bytes per pixel, row 0 = top.
-    pub color: Vec<[u8; 4]>,
+    /// RGBA8 bytes per pixel, row 0 = bottom.
+    pub color: ColorPlane,
     /// Depth values in the low `depth_bits` bits; empty when `depth_bits == 0`.
     pub depth: Vec<u32>,
     /// 0, 16 or 24.
@@ -35,7 +149,7 @@ impl Framebuffer {
         Framebuffer {
             width,
             height,
-            color: vec![[0; 4]; pixels],
+            color: ColorPlane::Owned(vec![[0; 4]; pixels]),
             depth: if depth_bits > 0 {
                 vec![0; pixels]
             } else {
@@ -52,9 +166,10 @@ impl Framebuffer {
     }
 }
 
-/// Rows `y0..y0 + rows` of a [`Framebuffer`], borrowed mutably: what the span loops write.
-/// Coordinates stay absolute (row `y` of the buffer is row `y - y0` of the planes), so a
-/// horizontal band of tiles can be rasterized on its own thread with the same arithmetic.
+/// Rows `y0..y0 + rows` (counted from the top) of a [`Framebuffer`], borrowed mutably: what
+/// the span loops write. Coordinates stay absolute (row `y` of the buffer is row
+/// `y0 + rows - 1 - y` of the planes, which hold the rows bottom first), so a horizontal band
+/// of tiles can be rasterized on its own thread with the same arithmetic.
 #[derive(Debug)]
 pub struct FramebufferRows<'a> {
     /// Width and height of the whole buffer.
@@ -76,7 +191,14 @@ impl FramebufferRows<'_> {
     /// The index of pixel `(x, y)` in the planes (`y` absolute, inside the rows held).
     #[inline(always)]
     pub fn index(&self, x: usize, y: usize) -> usize {
-        (y - self.y0) * self.width + x
+        self.row_start(y) + x
+    }
+
+    /// The index of the first pixel of row `y` in the planes (`y` absolute, inside the rows
+    /// held).
+    #[inline(always)]
+    pub fn row_start(&self, y: usize) -> usize {
+        (self.y0 + self.rows - 1 - y) * self.width
     }
 
     /// The pixels held (the length every complete plane has).
@@ -97,11 +219,13 @@ impl Framebuffer {
         } else {
             self.color.len().checked_div(self.width).unwrap_or(0)
         };
+        let rows = rows.min(self.height);
+        // A short plane holds the bottom rows.
         FramebufferRows {
             width: self.width,
             height: self.height,
-            y0: 0,
-            rows: rows.min(self.height),
+            y0: self.height - rows,
+            rows,
             color: &mut self.color,
             depth: &mut self.depth,
             depth_bits: self.depth_bits,
@@ -110,7 +234,8 @@ impl Framebuffer {
         }
     }
 
-    /// The buffer cut into bands of `band_rows` rows (the last may be shorter), top first.
+    /// The buffer cut into bands of `band_rows` rows (the last may be shorter), top first
+    /// (the planes' last rows first).
     pub fn bands(&mut self, band_rows: usize) -> Vec<FramebufferRows<'_>> {
         let (width, height) = (self.width, self.height);
         let band_rows = band_rows.max(1);
@@ -122,7 +247,7 @@ impl Framebuffer {
             if plane.len() < pixels || chunk == 0 {
                 return (0..count).map(|_| <&mut [T]>::default()).collect();
             }
-            plane[..pixels].chunks_mut(chunk).collect()
+            plane[..pixels].rchunks_mut(chunk).collect()
         }
         let chunk = width * band_rows;
         let colors = split(&mut self.color, pixels, chunk, count);
@@ -581,6 +706,24 @@ impl TrackedTarget {
         self.target.is_flushed()
     }
 
+    /// Put `plane` in place of the colour plane, recorded work left waiting; the old plane's
+    /// pixels are copied into it when `carry` (same length), else its contents are taken as
+    /// unknown. Returns the old plane.
+    pub fn replace_color(&mut self, mut plane: ColorPlane, carry: bool) -> ColorPlane {
+        if carry {
+            plane.copy_from_slice(&self.target.color);
+        } else {
+            self.forget_color();
+        }
+        self.target.replace_color(plane)
+    }
+
+    /// Take the colour plane's contents as unknown (its memory may have been written by
+    /// someone else).
+    pub fn forget_color(&mut self) {
+        self.known.color = KnownPlane::new(self.target.width, self.target.height);
+    }
+
     /// Run all recorded work on the pixels.
     pub fn flush(&mut self) {
         self.target.flush();
@@ -637,17 +780,22 @@ impl TrackedTarget {
             let fb = self.target.pixels_mut();
             if let Some(rgba) = fill_color {
                 known.color.settle();
-                clear::fill_dirty(&mut fb.color, width, known.color.dirty(), rgba);
+                clear::fill_dirty(&mut fb.color, (width, height), known.color.dirty(), rgba);
                 known.color.reset();
             }
             if let Some(value) = fill_depth {
                 known.depth.settle();
-                clear::fill_dirty(&mut fb.depth, width, known.depth.dirty(), value);
+                clear::fill_dirty(&mut fb.depth, (width, height), known.depth.dirty(), value);
                 known.depth.reset();
             }
             if let Some(value) = fill_stencil {
                 known.stencil.settle();
-                clear::fill_dirty(&mut fb.stencil, width, known.stencil.dirty(), value);
+                clear::fill_dirty(
+                    &mut fb.stencil,
+                    (width, height),
+                    known.stencil.dirty(),
+                    value,
+                );
                 known.stencil.reset();
             }
         }

@@ -441,7 +441,7 @@ fn tail<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool, const COLOUR:
     z: &[u32; CHUNK],
 ) {
     let n = n.min(CHUNK);
-    let start = (y - fb.y0) * fb.width + x0 as usize;
+    let start = fb.index(x0 as usize, y);
     let stipple_row = k.stipple.map(|p| p[(fb.height - 1 - y) & 31]);
     let colour = &mut fb.color[start..start + n];
     let depth: &mut [u32] = if DEPTH {

@@ -172,7 +172,7 @@ fn span_body<
 ) {
     let s = inputs.shading;
     let ops = inputs.fragment;
-    let row = (y - fb.y0) * fb.width;
+    let row = fb.row_start(y);
     let yf = y as f32;
     let gl_row = fb.height - 1 - y;
     let z16 = fb.depth_bits == 16;

@@ -141,7 +141,7 @@ macro_rules! rows_variant {
                     let (y, x0, x1) = spans[next];
                     next += 1;
                     let y = y as usize;
-                    let row = (y - fb.y0) * fb.width;
+                    let row = fb.row_start(y);
                     // Four pixels from x0 lie in the row and in the buffer.
                     let half_fits = |row: usize, x0: i32| {
                         x0 >= 0
@@ -157,7 +157,7 @@ macro_rules! rows_variant {
                         && x1_b - x0_b <= HALF
                         && y_b as usize != y
                     {
-                        let row_b = (y_b as usize - fb.y0) * fb.width;
+                        let row_b = fb.row_start(y_b as usize);
                         if half_fits(row, x0) && half_fits(row_b, x0_b) {
                             next += 1;
                             let starts = _mm256_setr_epi32(x0, x0, x0, x0, x0_b, x0_b, x0_b, x0_b);

@@ -66,7 +66,7 @@ fn lit(fb: &Framebuffer) -> BTreeSet<(i32, i32)> {
     for row in 0..fb.height {
         for x in 0..fb.width {
             if fb.color[row * fb.width + x] != [0; 4] {
-                set.insert((x as i32, (fb.height - 1 - row) as i32));
+                set.insert((x as i32, row as i32));
             }
         }
     }
@@ -121,7 +121,7 @@ fn point_fb(size: f32, x: f32, y: f32) -> Framebuffer {
     fb
 }
 
-/// Pixels covered by one triangle (GL coordinates in, memory pixels out).
+/// Pixels covered by one triangle (GL coordinates in, pixels out, rows counted from the top).
 fn coverage_of(plan: &RasterPlan, w: usize, h: usize, v: [(f32, f32); 3]) -> Vec<(i32, i32)> {
     let verts = v.map(|(x, y)| gl_vertex_h(x, y, h));
     let mut out = Vec::new();
@@ -354,10 +354,10 @@ fn culling_and_two_sided_colour_follow_the_winding() {
     };
     let mut fb = Framebuffer::new(W, H, 0, 0);
     triangle(&mut fb, &p, cw[0], cw[1], cw[2]);
-    assert_eq!(fb.color[(H - 1 - 2) * W + 2], [0, 0, 255, 255]);
+    assert_eq!(fb.color[2 * W + 2], [0, 0, 255, 255]);
     let mut fb = Framebuffer::new(W, H, 0, 0);
     triangle(&mut fb, &p, ccw[0], ccw[1], ccw[2]);
-    assert_eq!(fb.color[(H - 1 - 2) * W + 2], [255, 255, 255, 255]);
+    assert_eq!(fb.color[2 * W + 2], [255, 255, 255, 255]);
 }
 
 #[test]
@@ -470,7 +470,7 @@ fn non_finite_and_huge_triangles_are_safe() {
     for row in 0..h {
         for x in 0..w {
             let inside = (3..9).contains(&x) && (4..7).contains(&row);
-            assert_eq!(fb.color[row * w + x] != [0; 4], inside);
+            assert_eq!(fb.color[(h - 1 - row) * w + x] != [0; 4], inside);
         }
     }
     // A clip rectangle reaching past the buffer is cut to it.
@@ -613,7 +613,7 @@ fn colours_are_perspective_correct() {
             .sum();
         let den: f64 = (0..3).map(|i| bs[i] / f64::from(ws[i])).sum();
         let expected = (num / den * 255.0).round() as i32;
-        let got = i32::from(fb.color[(h - 1 - gy) * w + px][0]);
+        let got = i32::from(fb.color[gy * w + px][0]);
         assert!(
             (got - expected).abs() <= 1,
             "pixel ({px},{gy}): {got} vs {expected}"
@@ -638,7 +638,7 @@ fn flat_colour_sum_and_mask() {
     };
     let mut fb = Framebuffer::new(W, H, 0, 0);
     draw_triangle(&mut fb, &p, &v);
-    assert_eq!(fb.color[(H - 1) * W], [0, 2, 128, 0]);
+    assert_eq!(fb.color[0], [0, 2, 128, 0]);
     let p = RasterPlan {
         flat: true,
         color_sum: true,
@@ -646,10 +646,7 @@ fn flat_colour_sum_and_mask() {
     };
     let mut fb = Framebuffer::new(W, H, 0, 0);
     draw_triangle(&mut fb, &p, &v);
-    assert_eq!(
-        fb.color[(H - 1) * W],
-        [unorm(0.5 / 255.0 + 0.25), 2, 255, 0]
-    );
+    assert_eq!(fb.color[0], [unorm(0.5 / 255.0 + 0.25), 2, 255, 0]);
     let p = RasterPlan {
         color_mask: [true, false, true, false],
         ..plan()
@@ -657,7 +654,7 @@ fn flat_colour_sum_and_mask() {
     let mut fb = Framebuffer::new(W, H, 0, 0);
     fb.color.fill([9, 9, 9, 9]);
     draw_triangle(&mut fb, &RasterPlan { flat: true, ..p }, &v);
-    assert_eq!(fb.color[(H - 1) * W], [0, 9, 128, 9]);
+    assert_eq!(fb.color[0], [0, 9, 128, 9]);
     // Smooth with colour sum: a constant colour stays constant.
     let mut v2 = v;
     for vert in &mut v2 {
@@ -673,7 +670,7 @@ fn flat_colour_sum_and_mask() {
         },
         &v2,
     );
-    assert_eq!(fb.color[(H - 1) * W + 1], [unorm(0.75), 255, 0, 255]);
+    assert_eq!(fb.color[1], [unorm(0.75), 255, 0, 255]);
 }
 
 fn unorm(c: f32) -> u8 {
@@ -848,7 +845,7 @@ fn lines_are_front_facing_and_interpolate() {
         },
         &v,
     );
-    let row = H - 1 - 2;
+    let row = 2;
     let reds: Vec<u8> = (0..7).map(|x| fb.color[row * W + x][0]).collect();
     assert_eq!(reds, [0, 36, 73, 109, 146, 182, 219]);
     // Flat: the provoking (second) vertex's colour.
@@ -950,7 +947,7 @@ fn points_are_front_facing_and_flat() {
         },
         &v,
     );
-    let got = fb.color[(H - 1 - 3) * W + 3];
+    let got = fb.color[3 * W + 3];
     assert_eq!(got, [51, 102, 153, 204]);
 }
 
@@ -986,7 +983,7 @@ fn clear_colour_depth_and_stencil() {
     for y in 0..H {
         for x in 0..W {
             let inside = (2..5).contains(&x) && y >= 3;
-            let i = y * W + x;
+            let i = (H - 1 - y) * W + x;
             assert_eq!(
                 fb.color[i],
                 if inside {
@@ -1016,7 +1013,7 @@ fn clear_colour_depth_and_stencil() {
     params.color = None;
     params.stencil = None;
     clear::clear(&mut fb, &params);
-    assert_eq!(fb.depth[3 * W + 2], quad);
+    assert_eq!(fb.depth[(H - 1 - 3) * W + 2], quad);
     params.clip_rect = full_rect(W, H);
     clear::clear(&mut fb, &params);
     assert!(fb.depth.iter().all(|&d| d == direct));

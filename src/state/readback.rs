@@ -128,7 +128,7 @@ impl Context {
             if gl_y < 0 || gl_y >= fb_h {
                 continue;
             }
-            let mem_row = (fb_h - 1 - gl_y) as usize;
+            let mem_row = gl_y as usize;
             for col in 0..width as i64 {
                 let gl_x = x as i64 + col;
                 if gl_x < 0 || gl_x >= fb_w {

@@ -211,7 +211,7 @@ macro_rules! tail_variant {
             z: &[u32; CHUNK],
         ) {
             let n = n.min(CHUNK);
-            let start = (y - fb.y0) * fb.width + x0 as usize;
+            let start = fb.index(x0 as usize, y);
             // The pixels from `x0` to the end of the row, up to the last step's eighth lane: a
             // step whose eight lanes lie there reads and writes all eight (the others as they
             // were read), as masked loads and stores are slow on AMD; the row is this thread's

@@ -261,9 +261,27 @@ pub unsafe extern "C" fn glReadPixels(
         if pixels.is_null() {
             return Err(GlError::InvalidValue);
         }
+        let region = (x, y, width, height);
+        let out_start = pixels.cast::<u8>();
+        // The destination may be the colour plane's own memory (an OSMesa buffer drawn in
+        // place, read back into itself): then the pixels go through a copy, so that they are
+        // read as they were, and no two slices share memory.
+        let plane = ctx.framebuffer.color.as_ptr_range();
+        let out_range = out_start as usize..out_start as usize + layout.total;
+        if out_range.start < plane.end as usize && (plane.start as usize) < out_range.end {
+            // (The recorded work first: it writes the plane, and so maybe the bytes copied.)
+            ctx.framebuffer.flush();
+            let mut copy = vec![0u8; layout.total];
+            // SAFETY: the caller provides `layout.total` bytes (GL's contract); `copy` is ours.
+            unsafe { core::ptr::copy_nonoverlapping(out_start, copy.as_mut_ptr(), layout.total) };
+            let result = ctx.read_pixels(region, format, type_, &layout, &mut copy);
+            // SAFETY: as above, writable.
+            unsafe { core::ptr::copy_nonoverlapping(copy.as_ptr(), out_start, layout.total) };
+            return result;
+        }
         // SAFETY: the caller provides `layout.total` writable bytes (GL's contract).
-        let out = unsafe { core::slice::from_raw_parts_mut(pixels.cast::<u8>(), layout.total) };
-        ctx.read_pixels((x, y, width, height), format, type_, &layout, out)
+        let out = unsafe { core::slice::from_raw_parts_mut(out_start, layout.total) };
+        ctx.read_pixels(region, format, type_, &layout, out)
     })
 }
 

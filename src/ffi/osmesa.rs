@@ -556,7 +556,8 @@ pub unsafe extern "C" fn OSMesaPostprocess(
     let _ = (osmesa, filter, enable_value);
 }
 
-/// Copy the framebuffer to the user's buffer if anything was rendered since the last copy
+/// Run the recorded work and, if anything was rendered since the last time, bring the user's
+/// buffer up to date: copy the framebuffer there, unless its colour plane is that buffer
 /// (glFinish and glFlush call this).
 pub fn flush_current() {
     let ctx = current_ptr();
@@ -881,6 +882,37 @@ mod tests {
         assert_eq!(pixel(&buffer, 1, 0), [0, 255, 0, 255]);
         assert_eq!(pixel(&buffer, 3, 2), [0, 0, 255, 255]);
         assert_eq!(pixel(&buffer, 4, 4), [255, 255, 0, 255]);
+        unbind_and_destroy(ctx);
+    }
+
+    /// glReadPixels into the buffer that is the colour plane reads the pixels as they were
+    /// before it wrote any: here rows 0..H-1 into rows 1..H of the buffer, which read in
+    /// place would copy row 0 upwards.
+    #[test]
+    fn reading_an_in_place_buffer_into_itself_reads_the_pixels_as_they_were() {
+        let mut buffer = vec![0u8; W * H * 4];
+        let ctx = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, core::ptr::null_mut());
+        bind_rgba(ctx, &mut buffer);
+        frame();
+        frame();
+        let image = buffer.clone();
+        let row = W * 4;
+        // SAFETY: from the second row on, the buffer holds the (H - 1) rows read.
+        unsafe {
+            crate::ffi::gl::glReadPixels(
+                0,
+                0,
+                W as GLsizei,
+                (H - 1) as GLsizei,
+                GL_RGBA,
+                GL_UNSIGNED_BYTE,
+                buffer.as_mut_ptr().add(row).cast(),
+            );
+        }
+        assert_eq!(crate::ffi::gl::glGetError(), GL_NO_ERROR);
+        assert_eq!(buffer[..row], image[..row]);
+        assert_eq!(buffer[row..], image[..(H - 1) * row]);
+        assert_eq!(pixel(&buffer, 2, 2), [255, 0, 0, 255]);
         unbind_and_destroy(ctx);
     }
 

@@ -9,7 +9,7 @@ use super::lighting::PixelLighting;
 use super::viewport::ViewportTransform;
 use super::{ClipVertex, Primitive};
 use crate::enums::*;
-use crate::raster::setup::position_finite;
+use crate::raster::setup::{self, position_finite};
 use crate::raster::{CullMode, RasterPlan, TargetDraw, WindowVertex};
 use crate::state::State;
 use crate::types::GLenum;
@@ -508,6 +508,17 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
                     snapped[v[1] as usize],
                     snapped[v[2] as usize],
                 ];
+                // With culling on, the triangles setup drops first (zero area or a culled
+                // facing, by its own test) go no further: about half of a closed mesh's.
+                if self.config.cull != CullMode::None {
+                    let (xs, ys) = (s.map(|p| i64::from(p[0])), s.map(|p| i64::from(p[1])));
+                    let sign = setup::narrow_area_sign(xs, ys);
+                    if sign == 0
+                        || setup::culls(self.config.cull, (sign > 0) == self.config.front_ccw)
+                    {
+                        return;
+                    }
+                }
                 self.raster.snapped_triangle(w, flat_from, s);
             } else if w.into_iter().all(position_finite) {
                 self.raster.triangle(w, flat_from);
@@ -613,6 +624,62 @@ pub(crate) mod tests {
         assert!(float_det(&ccw_triangle(0.0, 0.0)) < 0.0);
         let [a, b, c] = ccw_triangle(0.0, 0.0);
         assert!(float_det(&[b, a, c]) > 0.0);
+    }
+
+    /// On the direct route with culling on, a snapped triangle reaches the rasterizer exactly
+    /// when setup keeps it (every cull mode and winding, and zero area); without culling, every
+    /// one does.
+    #[test]
+    fn direct_triangles_reach_the_rasterizer_when_setup_keeps_them() {
+        let [a, b, c] = ccw_triangle(1.0, 0.0);
+        let cases = [[a, b, c], [b, a, c], [a, b, a]];
+        for (cull_face, mode) in [(false, GL_BACK), (true, GL_BACK), (true, GL_FRONT)]
+            .into_iter()
+            .chain([(true, GL_FRONT_AND_BACK)])
+        {
+            for front_face in [GL_CCW, GL_CW] {
+                let mut state = State::new(100, 100);
+                state.caps.cull_face = cull_face;
+                state.cull_face_mode = mode;
+                state.front_face = front_face;
+                let config = config(&state, Primitive::Triangles);
+                let fb = crate::raster::Framebuffer::new(100, 100, 0, 0);
+                let plan = state.raster_plan(&fb);
+                for v in cases {
+                    let mut snapped = Vec::new();
+                    assert!(snap_batch(&v, &mut snapped));
+                    let (outcodes, mut polygon) = ([0u16; 3], ClippedPolygon::default());
+                    let mut recorder = RasterRecorder::default();
+                    let mut stage = PrimitiveStage::new(
+                        &config,
+                        &[],
+                        &v,
+                        &outcodes,
+                        &mut polygon,
+                        &mut recorder,
+                        Some(&snapped),
+                    );
+                    stage.triangle([0, 1, 2], EDGE_01 | EDGE_12 | EDGE_20);
+                    let xs = [0, 1, 2].map(|i| i64::from(snapped[i][0]));
+                    let ys = [0, 1, 2].map(|i| i64::from(snapped[i][1]));
+                    let mut out = crate::raster::SetupTriangle::default();
+                    let kept = setup::setup_snapped_triangle_into(
+                        &mut out,
+                        &plan,
+                        [&v[0], &v[1], &v[2]],
+                        &v[2],
+                        setup::clip_rect(&plan, 100, 100),
+                        xs,
+                        ys,
+                        true,
+                    );
+                    // (Without culling every triangle goes on; setup drops zero area.)
+                    let expected = kept || !cull_face;
+                    let what = format!("cull {cull_face} {mode:#x} front {front_face:#x}");
+                    assert_eq!(recorder.triangles.len(), usize::from(expected), "{what}");
+                }
+            }
+        }
     }
 
     #[test]

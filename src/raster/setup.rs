@@ -331,6 +331,25 @@ fn snap_narrow_avx2(window: &[WindowVertex], out: &mut [[i32; 2]]) -> bool {
     _mm256_movemask_epi8(ok) == -1 && snap_narrow_scalar(chunks.remainder(), outs.into_remainder())
 }
 
+/// The sign of twice the signed area of a triangle snapped to `xs` / `ys`, all below the
+/// narrow limit (so the products fit in i64): positive is counter-clockwise in GL window
+/// coordinates (y up), zero is a triangle setup drops.
+#[inline(always)]
+pub fn narrow_area_sign(xs: [i64; 3], ys: [i64; 3]) -> i64 {
+    ((xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1])).signum()
+}
+
+/// Whether `cull` drops a triangle that is front-facing (`front`) or not.
+#[inline(always)]
+pub fn culls(cull: CullMode, front: bool) -> bool {
+    match cull {
+        CullMode::None => false,
+        CullMode::Back => !front,
+        CullMode::Front => front,
+        CullMode::FrontAndBack => true,
+    }
+}
+
 /// [`setup_triangle_into`] for vertices already snapped to `xs` / `ys` (`small`: all
 /// of them below the narrow limit), as [`snap_narrow`] gives them.
 #[allow(clippy::too_many_arguments)]
@@ -346,7 +365,7 @@ pub fn setup_snapped_triangle_into(
     small: bool,
 ) -> bool {
     let area_sign = if small {
-        ((xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1])).signum()
+        narrow_area_sign(xs, ys)
     } else {
         let wide = |a: i64| i128::from(a);
         let area = (wide(xs[0]) - wide(xs[1])) * (wide(ys[2]) - wide(ys[0]))
@@ -361,13 +380,7 @@ pub fn setup_snapped_triangle_into(
     // convention, so that the edge and plane arithmetic always sees a positive area.
     let ccw = area_sign > 0;
     let front = ccw == plan.front_ccw;
-    let culled = match plan.cull {
-        CullMode::None => false,
-        CullMode::Back => !front,
-        CullMode::Front => front,
-        CullMode::FrontAndBack => true,
-    };
-    if culled {
+    if culls(plan.cull, front) {
         return false;
     }
     let (ordered, xs, ys) = if ccw {

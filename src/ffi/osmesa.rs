@@ -708,17 +708,7 @@ mod tests {
                     let stride = if row_length > 0 { row_length } else { w } * bytes;
                     let mut buffer = vec![0xa5u8; stride * h];
                     let ctx = OSMesaCreateContextExt(format, 16, 0, 0, core::ptr::null_mut());
-                    // SAFETY: a live context and a buffer of `h` rows of `stride` bytes.
-                    let bound = unsafe {
-                        OSMesaMakeCurrent(
-                            ctx,
-                            buffer.as_mut_ptr().cast(),
-                            GL_UNSIGNED_BYTE,
-                            w as GLsizei,
-                            h as GLsizei,
-                        )
-                    };
-                    assert_eq!(bound, GL_TRUE);
+                    bind(ctx, &mut buffer, (w, h));
                     OSMesaPixelStore(OSMESA_ROW_LENGTH, row_length as GLint);
                     OSMesaPixelStore(OSMESA_Y_UP, GLint::from(y_up));
                     // Twice: the second clear repeats the known colour.
@@ -762,17 +752,7 @@ mod tests {
                         }
                         assert!(row[w * bytes..].iter().all(|&b| b == 0xa5), "padding");
                     }
-                    // SAFETY: unbinding, then destroying the context made above.
-                    unsafe {
-                        OSMesaMakeCurrent(
-                            core::ptr::null_mut(),
-                            core::ptr::null_mut(),
-                            GL_UNSIGNED_BYTE,
-                            0,
-                            0,
-                        );
-                        OSMesaDestroyContext(ctx);
-                    }
+                    unbind_and_destroy(ctx);
                 }
             }
         }
@@ -781,21 +761,27 @@ mod tests {
     const W: usize = 64;
     const H: usize = 48;
 
-    /// An RGBA context (16-bit depth) current on `buffer` (W x H pixels).
-    fn bind_rgba(ctx: OSMesaContext, buffer: &mut [u8]) {
-        assert_eq!(buffer.len(), W * H * 4);
-        // SAFETY: a live context and a buffer of W x H RGBA pixels, alive while bound (each
+    /// `ctx` current on `buffer`, `w` x `h` pixels of its format (in rows of the row length
+    /// the test sets, which `buffer` is long enough for).
+    fn bind(ctx: OSMesaContext, buffer: &mut [u8], (w, h): (usize, usize)) {
+        // SAFETY: a live context and a buffer of `w` x `h` pixels, alive while bound (each
         // test unbinds before dropping it).
         let bound = unsafe {
             OSMesaMakeCurrent(
                 ctx,
                 buffer.as_mut_ptr().cast(),
                 GL_UNSIGNED_BYTE,
-                W as GLsizei,
-                H as GLsizei,
+                w as GLsizei,
+                h as GLsizei,
             )
         };
         assert_eq!(bound, GL_TRUE);
+    }
+
+    /// An RGBA context current on `buffer` (W x H pixels).
+    fn bind_rgba(ctx: OSMesaContext, buffer: &mut [u8]) {
+        assert_eq!(buffer.len(), W * H * 4);
+        bind(ctx, buffer, (W, H));
     }
 
     fn unbind_and_destroy(ctx: OSMesaContext) {

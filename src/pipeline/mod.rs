@@ -214,9 +214,10 @@ impl<S: RasterSink> RasterSink for MarkingSink<'_, S> {
         v: [&WindowVertex; 3],
         flat_from: Option<&WindowVertex>,
         snapped: [[i32; 2]; 3],
+        ccw: bool,
     ) {
         self.mark_triangle(v);
-        self.inner.snapped_triangle(v, flat_from, snapped);
+        self.inner.snapped_triangle(v, flat_from, snapped, ccw);
     }
     #[inline]
     fn line(&mut self, v: &[WindowVertex; 2]) {

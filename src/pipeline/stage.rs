@@ -20,15 +20,17 @@ pub(crate) trait RasterSink {
     /// from this vertex (otherwise the vertices carry the colours to draw).
     fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>);
     /// [`RasterSink::triangle`] for finite vertices that setup can take, already snapped
-    /// ([`crate::raster::setup::snap_narrow`]).
+    /// ([`crate::raster::setup::snap_narrow`]), of non-zero snapped area and a facing the
+    /// plan does not cull (`ccw`: counter-clockwise in GL window coordinates).
     #[inline]
     fn snapped_triangle(
         &mut self,
         v: [&WindowVertex; 3],
         flat_from: Option<&WindowVertex>,
         snapped: [[i32; 2]; 3],
+        ccw: bool,
     ) {
-        let _ = snapped;
+        let _ = (snapped, ccw);
         self.triangle(v, flat_from);
     }
     fn line(&mut self, v: &[WindowVertex; 2]);
@@ -64,13 +66,14 @@ impl RasterSink for TargetSink<'_> {
         v: [&WindowVertex; 3],
         flat_from: Option<&WindowVertex>,
         snapped: [[i32; 2]; 3],
+        ccw: bool,
     ) {
         if self.phong.is_some() {
             return self.triangle(v, flat_from);
         }
         let provoking = flat_from.unwrap_or(v[0]);
         self.draw
-            .snapped_triangle_refs(v[0], v[1], v[2], provoking, snapped);
+            .snapped_triangle_refs(v[0], v[1], v[2], provoking, snapped, ccw);
     }
     #[inline]
     fn line(&mut self, v: &[WindowVertex; 2]) {
@@ -508,18 +511,16 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
                     snapped[v[1] as usize],
                     snapped[v[2] as usize],
                 ];
-                // With culling on, the triangles setup drops first (zero area or a culled
-                // facing, by its own test) go no further: about half of a closed mesh's.
-                if self.config.cull != CullMode::None {
-                    let (xs, ys) = (s.map(|p| i64::from(p[0])), s.map(|p| i64::from(p[1])));
-                    let sign = setup::narrow_area_sign(xs, ys);
-                    if sign == 0
-                        || setup::culls(self.config.cull, (sign > 0) == self.config.front_ccw)
-                    {
-                        return;
-                    }
+                // Setup's first test, done here once: triangles of zero area or a culled
+                // facing (about half of a closed mesh's) go no further, and setup takes the
+                // facing of the others.
+                let (xs, ys) = (s.map(|p| i64::from(p[0])), s.map(|p| i64::from(p[1])));
+                let sign = setup::narrow_area_sign(xs, ys);
+                let ccw = sign > 0;
+                if sign == 0 || setup::culls(self.config.cull, ccw == self.config.front_ccw) {
+                    return;
                 }
-                self.raster.snapped_triangle(w, flat_from, s);
+                self.raster.snapped_triangle(w, flat_from, s, ccw);
             } else if w.into_iter().all(position_finite) {
                 self.raster.triangle(w, flat_from);
             }
@@ -626,9 +627,9 @@ pub(crate) mod tests {
         assert!(float_det(&[b, a, c]) > 0.0);
     }
 
-    /// On the direct route with culling on, a snapped triangle reaches the rasterizer exactly
-    /// when setup keeps it (every cull mode and winding, and zero area); without culling, every
-    /// one does.
+    /// On the direct route, a snapped triangle reaches the rasterizer exactly when setup
+    /// would keep it (culling off and every cull mode, both front faces, both windings and
+    /// zero area).
     #[test]
     fn direct_triangles_reach_the_rasterizer_when_setup_keeps_them() {
         let [a, b, c] = ccw_triangle(1.0, 0.0);
@@ -673,10 +674,8 @@ pub(crate) mod tests {
                         ys,
                         true,
                     );
-                    // (Without culling every triangle goes on; setup drops zero area.)
-                    let expected = kept || !cull_face;
                     let what = format!("cull {cull_face} {mode:#x} front {front_face:#x}");
-                    assert_eq!(recorder.triangles.len(), usize::from(expected), "{what}");
+                    assert_eq!(recorder.triangles.len(), usize::from(kept), "{what}");
                 }
             }
         }

@@ -419,7 +419,8 @@ impl TargetDraw<'_> {
     }
 
     /// [`TargetDraw::triangle_refs`] for vertices already snapped to `snapped` by
-    /// [`setup::snap_narrow`] (a batch snapped once, each vertex once).
+    /// [`setup::snap_narrow`] (a batch snapped once, each vertex once), of non-zero area and
+    /// a facing the plan does not cull (`ccw`: counter-clockwise in GL window coordinates).
     pub fn snapped_triangle_refs(
         &mut self,
         a: &WindowVertex,
@@ -427,11 +428,13 @@ impl TargetDraw<'_> {
         c: &WindowVertex,
         provoking: &WindowVertex,
         snapped: [[i32; 2]; 3],
+        ccw: bool,
     ) {
         let xs = snapped.map(|s| i64::from(s[0]));
         let ys = snapped.map(|s| i64::from(s[1]));
         self.record(move |out, plan, clip| {
-            setup::setup_snapped_triangle_into(out, plan, [a, b, c], provoking, clip, xs, ys, true)
+            let v = [a, b, c];
+            setup::setup_facing_triangle_into(out, plan, v, provoking, clip, xs, ys, true, ccw)
         });
     }
 

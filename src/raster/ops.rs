@@ -226,6 +226,13 @@ pub struct AlphaRange {
 }
 
 impl AlphaRange {
+    /// Every alpha passes: what the tails read when the alpha test is off (compiled out).
+    pub(super) const ALL: AlphaRange = AlphaRange {
+        lo: 0,
+        span: 255,
+        invert: false,
+    };
+
     pub fn new(a: &AlphaPlan) -> AlphaRange {
         let r = a.reference;
         let (lo, hi, invert) = match a.func {
@@ -454,20 +461,8 @@ fn tail<const ALPHA: bool, const STENCIL: bool, const DEPTH: bool, const COLOUR:
     } else {
         &mut []
     };
-    let alpha = k.alpha.unwrap_or(AlphaRange {
-        lo: 0,
-        span: 255,
-        invert: false,
-    });
-    let st = k.stencil.unwrap_or(StencilPlan {
-        func: CompareFunc::Always,
-        reference: 0,
-        value_mask: 0,
-        write_mask: 0,
-        fail: StencilOp::Keep,
-        zfail: StencilOp::Keep,
-        zpass: StencilOp::Keep,
-    });
+    let alpha = k.alpha.unwrap_or(AlphaRange::ALL);
+    let st = k.stencil.unwrap_or(StencilPlan::KEEP);
     let mask = k.byte_mask;
     for i in 0..n {
         if let Some(bits) = stipple_row

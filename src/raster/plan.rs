@@ -123,6 +123,20 @@ pub struct StencilPlan {
     pub zpass: StencilOp,
 }
 
+impl StencilPlan {
+    /// Every fragment passes and nothing is written: what the fragment-op tails read when
+    /// the stencil test is off (compiled out).
+    pub const KEEP: StencilPlan = StencilPlan {
+        func: CompareFunc::Always,
+        reference: 0,
+        value_mask: 0,
+        write_mask: 0,
+        fail: StencilOp::Keep,
+        zfail: StencilOp::Keep,
+        zpass: StencilOp::Keep,
+    };
+}
+
 /// Blend factors.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BlendFactor {

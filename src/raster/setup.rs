@@ -375,14 +375,33 @@ pub fn setup_snapped_triangle_into(
     if area_sign == 0 {
         return false;
     }
-    // A positive snapped area is counter-clockwise in GL window coordinates (y up). The
-    // other winding is set up with v0 and v1 exchanged, as llvmpipe does under the last-vertex
-    // convention, so that the edge and plane arithmetic always sees a positive area.
+    // A positive snapped area is counter-clockwise in GL window coordinates (y up).
     let ccw = area_sign > 0;
-    let front = ccw == plan.front_ccw;
-    if culls(plan.cull, front) {
+    if culls(plan.cull, ccw == plan.front_ccw) {
         return false;
     }
+    setup_facing_triangle_into(out, plan, v, provoking, clip, xs, ys, small, ccw)
+}
+
+/// The rest of [`setup_snapped_triangle_into`] for a triangle of non-zero area, counter-clockwise
+/// in GL window coordinates when `ccw`, that `plan` does not cull (the direct route's
+/// primitive stage decides both with [`narrow_area_sign`] and [`culls`] before it calls this).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub fn setup_facing_triangle_into(
+    out: &mut SetupTriangle,
+    plan: &RasterPlan,
+    v: [&WindowVertex; 3],
+    provoking: &WindowVertex,
+    clip: PixelRect,
+    xs: [i64; 3],
+    ys: [i64; 3],
+    small: bool,
+    ccw: bool,
+) -> bool {
+    let front = ccw == plan.front_ccw;
+    // The clockwise winding is set up with v0 and v1 exchanged, as llvmpipe does under the
+    // last-vertex convention, so that the edge and plane arithmetic always sees a positive area.
     let (ordered, xs, ys) = if ccw {
         (v, xs, ys)
     } else {

@@ -17,9 +17,7 @@ use super::super::ops::{
     self, CHUNK, COLOUR_ADD, COLOUR_BLEND, COLOUR_DISCARD, COLOUR_LOGIC, COLOUR_OVER, FOG_LINEAR,
     FUNC_ADD, FUNC_MAX, FUNC_MIN, FUNC_SUBTRACT, OpsKernel,
 };
-use super::super::plan::{
-    BlendFactor, BlendPlan, DepthFunc, FogPlan, LogicOp, StencilOp, StencilPlan,
-};
+use super::super::plan::{BlendFactor, BlendPlan, FogPlan, LogicOp, StencilOp, StencilPlan};
 use super::super::setup::Shading;
 
 /// Fragments per vector step; `CHUNK` is a multiple of it.
@@ -229,11 +227,7 @@ macro_rules! tail_variant {
             let stipple = k
                 .stipple
                 .map(|p| _mm256_set1_epi32(p[(fb.height - 1 - y) & 31] as i32));
-            let alpha = k.alpha.unwrap_or(ops::AlphaRange {
-                lo: 0,
-                span: 255,
-                invert: false,
-            });
+            let alpha = k.alpha.unwrap_or(ops::AlphaRange::ALL);
             let (alpha_lo, alpha_span) = (
                 _mm256_set1_epi32(i32::from(alpha.lo)),
                 _mm256_set1_epi32(i32::from(alpha.span)),
@@ -250,15 +244,7 @@ macro_rules! tail_variant {
             } else {
                 &mut []
             };
-            let st = k.stencil.unwrap_or(StencilPlan {
-                func: DepthFunc::Always,
-                reference: 0,
-                value_mask: 0,
-                write_mask: 0,
-                fail: StencilOp::Keep,
-                zfail: StencilOp::Keep,
-                zpass: StencilOp::Keep,
-            });
+            let st = k.stencil.unwrap_or(StencilPlan::KEEP);
             let stencil_reference = _mm256_set1_epi32(i32::from(st.reference));
             let stencil_value_mask = _mm256_set1_epi32(i32::from(st.value_mask));
             let stencil_write_mask = _mm256_set1_epi32(i32::from(st.write_mask));

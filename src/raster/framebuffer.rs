@@ -24,12 +24,6 @@ pub struct ExternalPixels {
     len: usize,
 }
 
-// SAFETY: an ExternalPixels is used as a `&mut [[u8; 4]]` (see `ExternalPixels::new`), which
-// is Send and Sync.
-unsafe impl Send for ExternalPixels {}
-// SAFETY: as above.
-unsafe impl Sync for ExternalPixels {}
-
 impl ExternalPixels {
     /// The `len` pixels from `start`.
     ///

@@ -722,8 +722,9 @@ fn corner_edge(xs: [i64; 3], ys: [i64; 3], i: usize, ox: i64, oy: i64) -> (i64, 
 const TINY_SIDE: i32 = 2;
 
 /// The span table of a narrow triangle whose `bounds` are at most [`TINY_SIDE`] pixels each
-/// way: [`TableEdges::triangle`]'s edge values at each centre, in i64 (the coordinates span a
-/// few pixels, so nothing comes near overflowing); false when no centre is covered.
+/// way: [`TableEdges::triangle`]'s edge values at each centre, in i64 (the values of
+/// [`narrow_edge`] relative to the corner, which fit as its own do); false when no centre is
+/// covered.
 #[inline(always)]
 fn tiny_triangle_spans(
     xs: [i64; 3],
@@ -735,26 +736,31 @@ fn tiny_triangle_spans(
         i64::from(bounds.x0) * SUBPIXEL_ONE,
         i64::from(bounds.y0) * SUBPIXEL_ONE,
     );
-    let edges: [(i64, i64, i64); 3] = core::array::from_fn(|i| corner_edge(xs, ys, i, ox, oy));
-    let corner = edges.map(|e| e.0);
-    let (step_x, step_y) = (
-        edges.map(|e| e.1 * SUBPIXEL_ONE),
-        edges.map(|e| e.2 * SUBPIXEL_ONE),
-    );
-    let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
-    let mut any = 0;
-    for row in 0..height {
-        let mut bits = 0;
-        for column in 0..width {
-            let value =
-                |i: usize| corner[i] - step_x[i] * i64::from(column) + step_y[i] * i64::from(row);
-            let inside = value(0) > 0 && value(1) > 0 && value(2) > 0;
-            bits |= u32::from(inside) << column;
-        }
-        any |= bits;
-        table.set_row(row as usize, bits);
+    // The four centres of a 2x2 block from the corner, whatever the bounds: each edge's
+    // value there is the corner's plus its steps (column 1 subtracts step_x, row 1 adds
+    // step_y), tested without branches; the centres outside the bounds are masked off after.
+    let mut inside = [true; 4];
+    for i in 0..3 {
+        let (corner, dcdx, dcdy) = corner_edge(xs, ys, i, ox, oy);
+        let (step_x, step_y) = (dcdx * SUBPIXEL_ONE, dcdy * SUBPIXEL_ONE);
+        let next_row = corner + step_y;
+        inside[0] &= corner > 0;
+        inside[1] &= corner - step_x > 0;
+        inside[2] &= next_row > 0;
+        inside[3] &= next_row - step_x > 0;
     }
-    any != 0
+    let (width, height) = (bounds.x1 - bounds.x0, bounds.y1 - bounds.y0);
+    // Columns 0..width of a row; a second row only when the bounds have one.
+    let columns = if width == 2 { 0b11 } else { 0b01 };
+    let first = (u32::from(inside[0]) | u32::from(inside[1]) << 1) & columns;
+    let second = if height == 2 {
+        (u32::from(inside[2]) | u32::from(inside[3]) << 1) & columns
+    } else {
+        0
+    };
+    table.set_row(0, first);
+    table.set_row(1, second);
+    (first | second) != 0
 }
 
 /// The row spans of a table primitive (see [`Coverage`]).
@@ -1130,6 +1136,46 @@ mod tests {
         assert!(
             tiny > 5_000 && covered_tiny > 1_000 && pixels > 3_000,
             "{tiny} {covered_tiny} {pixels}"
+        );
+        // Large triangles whose bounds the clip rectangle cuts to a tiny block: the centres'
+        // values are far from the corner's, near the narrow coordinate limit.
+        let clip = PixelRect {
+            x0: 5,
+            y0: 5,
+            x1: 7,
+            y1: 7,
+        };
+        let limit = NARROW_COORD_LIMIT / 2;
+        let (mut clipped, mut covered_clipped) = (0, 0);
+        for k in 0..20_000 {
+            let mut xs = [0i64; 3];
+            let mut ys = [0i64; 3];
+            for i in 0..3 {
+                xs[i] = next(2 * limit) - limit;
+                ys[i] = next(2 * limit) - limit;
+            }
+            // Now and then an edge through the block's centres.
+            if k % 4 == 0 {
+                xs[0] = 5 * SUBPIXEL_ONE + SUBPIXEL_ONE / 2;
+                ys[0] = 6 * SUBPIXEL_ONE + SUBPIXEL_ONE / 2;
+            }
+            let area = (xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1]);
+            if area <= 0 {
+                continue;
+            }
+            let expected = centres_inside(&reference_edges(&xs, &ys), clip);
+            let mut coverage = Coverage::default();
+            let mut covered = Vec::new();
+            if coverage.set_narrow_triangle(xs, ys, clip) {
+                coverage.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
+            }
+            assert_eq!(covered, expected, "clipped k {k}: xs {xs:?} ys {ys:?}");
+            clipped += 1;
+            covered_clipped += usize::from(!expected.is_empty());
+        }
+        assert!(
+            clipped > 5_000 && covered_clipped > 500,
+            "{clipped} {covered_clipped}"
         );
     }
 

@@ -2,12 +2,13 @@
 //! over many random lighting states: every light type, 1-8 lights, local viewer, two-sided,
 //! separate specular, colour material, glMaterial changes inside the batch, shininess and spot
 //! exponents from 0 to 128 and beyond, NaN/inf/denormal inputs, degenerate normals and batch
-//! lengths 1..40 (so every tail length is padded).
+//! lengths 1..40 (so every tail length is padded), at eight lanes (AVX2) and at sixteen
+//! (AVX-512, where the host has it).
 
 mod random_lighting;
 
 use fixedgl::enums::*;
-use fixedgl::pipeline::lighting::{light_vertices_with, simd_available};
+use fixedgl::pipeline::lighting::{light_vertices_lanes, light_vertices_with, simd_available};
 use fixedgl::pipeline::{ClipVertex, ObjVertex};
 use fixedgl::state::State;
 use fixedgl::state::lighting::MaterialChange;
@@ -28,23 +29,31 @@ fn bits(out: &[ClipVertex]) -> Vec<[u32; 16]> {
         .collect()
 }
 
+/// The vector loop as chosen for the host, and at eight and sixteen lanes for any length
+/// (sixteen only where the host has AVX-512), against the scalar loop.
 fn compare(state: &State, vertices: &[ObjVertex], changes: &[MaterialChange], what: &str) {
-    let mut vector = vec![ClipVertex::default(); vertices.len()];
     let mut scalar = vec![ClipVertex::default(); vertices.len()];
-    light_vertices_with(state, vertices, changes, &mut vector, true);
     light_vertices_with(state, vertices, changes, &mut scalar, false);
-    let (v, s) = (bits(&vector), bits(&scalar));
-    for (i, (a, b)) in v.iter().zip(&s).enumerate() {
-        assert_eq!(
-            a,
-            b,
-            "{what}: vertex {i} of {}: vector {:?} scalar {:?}\nvertex {:?}\nlighting {:#?}\nchanges {changes:?}",
-            vertices.len(),
-            vector[i],
-            scalar[i],
-            vertices[i],
-            state.lighting
-        );
+    let s = bits(&scalar);
+    for width in ["chosen", "eight lanes", "sixteen lanes"] {
+        let mut vector = vec![ClipVertex::default(); vertices.len()];
+        match width {
+            "chosen" => light_vertices_with(state, vertices, changes, &mut vector, true),
+            w => light_vertices_lanes(state, vertices, changes, &mut vector, w == "sixteen lanes"),
+        }
+        let v = bits(&vector);
+        for (i, (a, b)) in v.iter().zip(&s).enumerate() {
+            assert_eq!(
+                a,
+                b,
+                "{what} ({width}): vertex {i} of {}: vector {:?} scalar {:?}\nvertex {:?}\nlighting {:#?}\nchanges {changes:?}",
+                vertices.len(),
+                vector[i],
+                scalar[i],
+                vertices[i],
+                state.lighting
+            );
+        }
     }
 }
 

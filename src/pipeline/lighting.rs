@@ -722,6 +722,28 @@ pub fn light_vertices_with(
     );
 }
 
+/// [`light_vertices`] through the vector loop at a given width (`sixteen`: the AVX-512 one,
+/// where the host has it, for any batch length; else the AVX2 one), for tests that compare
+/// both widths with the scalar loop. Without AVX2 it is the scalar loop.
+#[doc(hidden)]
+pub fn light_vertices_lanes(
+    state: &State,
+    vertices: &[ObjVertex],
+    material_changes: &[MaterialChange],
+    out: &mut [ClipVertex],
+    sixteen: bool,
+) {
+    let p = prepare(state, material_changes);
+    #[cfg(target_arch = "x86_64")]
+    if !p.plan.microfacet && crate::simd::avx2() {
+        // SAFETY: `crate::simd::avx2` checked AVX2.
+        unsafe { simd::light_lanes(&p, vertices, material_changes, out, sixteen) };
+        return;
+    }
+    let _ = sixteen;
+    light_prepared(&p, vertices, material_changes, out, false);
+}
+
 /// A batch's lighting constants, prepared once and shared by the threads that light
 /// contiguous parts of the batch.
 pub(crate) struct BatchLighting {

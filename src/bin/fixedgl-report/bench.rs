@@ -5,11 +5,16 @@
 //! parametrised programs of `c_tests/bench/bench.c` (scaling mesh, fixed per-frame cost,
 //! immediate-mode call cost, leave-out variants). llvmpipe runs twice per measurement, with
 //! its default thread count (`LP_NUM_THREADS` unset) and with `LP_NUM_THREADS=0`; the
-//! baseline of a round is the faster of the two. Runs are interleaved: every round visits
-//! every measurement, and within a measurement the order of the implementations rotates
-//! from round to round, so slow drifts of the shared machine's load hit all of them alike.
-//! A measurement's figure is the median over rounds (for ratios: the median of the
-//! per-round ratios).
+//! baseline of a measurement is the faster of the two configurations (the lower median over
+//! rounds), as issue #7 defines it. Runs are interleaved: every round visits every
+//! measurement, and within a measurement the order of the implementations rotates from round
+//! to round, so slow drifts of the shared machine's load hit all of them alike. A
+//! measurement's figure is the median over rounds (for ratios: the median of the per-round
+//! ratios against the baseline configuration's run of the same round).
+//!
+//! The corpus table also gives the stricter ratio against the faster llvmpipe run of each
+//! round: on a loaded machine the better of two noisy runs is faster than either
+//! configuration's typical run, so that figure leans against fixedgl, which runs once.
 
 use std::collections::hash_map::DefaultHasher;
 use std::fmt::Write as _;
@@ -281,8 +286,21 @@ impl Timing {
             .unwrap_or_default()
     }
 
+    /// The llvmpipe configuration of the baseline: the one with the lower median over rounds
+    /// (the default thread count on a tie or when only it ran).
+    fn baseline(&self, job: &Job) -> Impl {
+        match (
+            self.median(job, Impl::LlvmDefault),
+            self.median(job, Impl::LlvmSingle),
+        ) {
+            (Some(d), Some(s)) if s < d => Impl::LlvmSingle,
+            (None, Some(_)) => Impl::LlvmSingle,
+            _ => Impl::LlvmDefault,
+        }
+    }
+
     /// Per round: the faster of the two llvmpipe runs.
-    fn llvm_best_rounds(&self, job: &Job) -> Vec<Option<f64>> {
+    fn llvm_fastest_rounds(&self, job: &Job) -> Vec<Option<f64>> {
         let d = self.rounds(job, Impl::LlvmDefault);
         let s = self.rounds(job, Impl::LlvmSingle);
         (0..d.len().max(s.len()))
@@ -297,19 +315,25 @@ impl Timing {
             .collect()
     }
 
-    /// The per-round ratios fixedgl / faster llvmpipe.
+    /// The per-round ratios fixedgl / the baseline configuration's run.
     fn ratios(&self, job: &Job) -> Vec<f64> {
-        let fx = self.rounds(job, Impl::Fixedgl);
-        let lp = self.llvm_best_rounds(job);
-        fx.iter()
-            .zip(&lp)
-            .filter_map(|(f, l)| Some(f.as_ref()? / l.filter(|l| *l > 0.0)?))
-            .collect()
+        per_round_ratios(
+            &self.rounds(job, Impl::Fixedgl),
+            &self.rounds(job, self.baseline(job)),
+        )
     }
 
     /// Median of the per-round ratios.
     fn ratio(&self, job: &Job) -> Option<f64> {
         median(self.ratios(job))
+    }
+
+    /// Median of the per-round ratios fixedgl / the faster llvmpipe run of the round.
+    fn strict_ratio(&self, job: &Job) -> Option<f64> {
+        median(per_round_ratios(
+            &self.rounds(job, Impl::Fixedgl),
+            &self.llvm_fastest_rounds(job),
+        ))
     }
 
     /// "min-max" of the per-round ratios.
@@ -336,37 +360,34 @@ impl Timing {
             .ok()
     }
 
-    /// Median over rounds of a stdout value of fixedgl (`llvm`: of the llvmpipe
-    /// configuration that was faster in that round).
+    /// Median over rounds of a stdout value of fixedgl (`llvm`: of the baseline llvmpipe
+    /// configuration).
     fn extra_median(&self, job: &Job, llvm: bool, key: &str) -> Option<f64> {
         let rounds = self.ms.first().map(Vec::len).unwrap_or(0);
+        let which = if llvm {
+            self.baseline(job)
+        } else {
+            Impl::Fixedgl
+        };
         median(
             (0..rounds)
-                .filter_map(|r| {
-                    let which = if !llvm {
-                        Impl::Fixedgl
-                    } else {
-                        let d = self
-                            .rounds(job, Impl::LlvmDefault)
-                            .get(r)
-                            .copied()
-                            .flatten();
-                        let s = self.rounds(job, Impl::LlvmSingle).get(r).copied().flatten();
-                        match (d, s) {
-                            (Some(d), Some(s)) if s < d => Impl::LlvmSingle,
-                            (None, Some(_)) => Impl::LlvmSingle,
-                            _ => Impl::LlvmDefault,
-                        }
-                    };
-                    self.extra_value(job, which, r, key)
-                })
+                .filter_map(|r| self.extra_value(job, which, r, key))
                 .collect(),
         )
     }
 
+    /// The baseline configuration's median.
     fn llvm_best(&self, job: &Job) -> Option<f64> {
-        median(self.llvm_best_rounds(job).into_iter().flatten().collect())
+        self.median(job, self.baseline(job))
     }
+}
+
+/// `a / b` for the rounds where both ran (and `b` is positive).
+fn per_round_ratios(a: &[Option<f64>], b: &[Option<f64>]) -> Vec<f64> {
+    a.iter()
+        .zip(b)
+        .filter_map(|(a, b)| Some(a.as_ref()? / b.filter(|b| *b > 0.0)?))
+        .collect()
 }
 
 pub fn median(mut v: Vec<f64>) -> Option<f64> {
@@ -626,13 +647,14 @@ fn corpus_part(
     let timings = measure(ctx, "corpus", &mut jobs);
     let mut md = String::new();
     let mut tsv = String::from(
-        "scene\twidth\theight\tframes\tfixedgl_ms\tllvmpipe_ms\tllvmpipe_t0_ms\tratio\tratio_range\tsame_bytes\n",
+        "scene\twidth\theight\tframes\tfixedgl_ms\tllvmpipe_ms\tllvmpipe_t0_ms\tratio\tratio_range\tsame_bytes\tratio_faster_run\n",
     );
     let _ = writeln!(
         md,
-        "| # | scene | size | frames | fixedgl ms | llvmpipe ms (default threads) | llvmpipe ms (LP_NUM_THREADS=0) | ratio | ratio range | same bytes |\n|---|---|---|---|---|---|---|---|---|---|"
+        "| # | scene | size | frames | fixedgl ms | llvmpipe ms (default threads) | llvmpipe ms (LP_NUM_THREADS=0) | ratio | ratio range | same bytes | ratio against the faster run of each round |\n|---|---|---|---|---|---|---|---|---|---|---|"
     );
     let mut ratios = Vec::new();
+    let mut strict_ratios = Vec::new();
     for (i, (job, t)) in jobs.iter().zip(&timings).enumerate() {
         let s = all.iter().find(|s| s.name == job.name);
         let (w, h) = s.map(|s| (s.width, s.height)).unwrap_or((0, 0));
@@ -640,6 +662,8 @@ fn corpus_part(
         if let Some(r) = ratio {
             ratios.push((job.name.clone(), r));
         }
+        let strict = t.strict_ratio(job);
+        strict_ratios.extend(strict);
         let same = match (t.image_hash[0], t.image_hash[1]) {
             (Some(a), Some(b)) if a == b => "yes",
             (Some(_), Some(_)) => "NO",
@@ -654,7 +678,7 @@ fn corpus_part(
         ];
         let _ = writeln!(
             md,
-            "| {} | {} | {w}x{h} | {} | {} | {} | {} | {} | {} | {same} |",
+            "| {} | {} | {w}x{h} | {} | {} | {} | {} | {} | {} | {same} | {} |",
             i + 1,
             job.name,
             job.frames,
@@ -662,12 +686,20 @@ fn corpus_part(
             cells[1],
             cells[2],
             cells[3],
-            cells[4]
+            cells[4],
+            fmt_ratio(strict)
         );
         let _ = writeln!(
             tsv,
-            "{}\t{w}\t{h}\t{}\t{}\t{}\t{}\t{}\t{}\t{same}",
-            job.name, job.frames, cells[0], cells[1], cells[2], cells[3], cells[4]
+            "{}\t{w}\t{h}\t{}\t{}\t{}\t{}\t{}\t{}\t{same}\t{}",
+            job.name,
+            job.frames,
+            cells[0],
+            cells[1],
+            cells[2],
+            cells[3],
+            cells[4],
+            fmt_ratio(strict)
         );
     }
     write(&out.join("bench.tsv"), &tsv)?;
@@ -680,6 +712,8 @@ fn corpus_part(
             _ => Some(r),
         });
     let above = ratios.iter().filter(|r| r.1 > 0.5).count();
+    let strict_g = geomean(strict_ratios.iter().copied());
+    let strict_above = strict_ratios.iter().filter(|&&r| r > 0.5).count();
     let mut head = String::new();
     let _ = writeln!(
         head,
@@ -699,7 +733,8 @@ fn corpus_part(
     );
     let _ = writeln!(
         head,
-        "* ratio = median over rounds of fixedgl ms / min(llvmpipe default, llvmpipe LP_NUM_THREADS=0) ms of the same round; ms columns are medians over rounds. \"same bytes\": fixedgl's final image equals llvmpipe's (round 0).\n"
+        "* ratio = median over rounds of fixedgl ms / the ms of the same round's run of the faster llvmpipe configuration (default threads or LP_NUM_THREADS=0, whichever has the lower median); ms columns are medians over rounds. \"same bytes\": fixedgl's final image equals llvmpipe's (round 0).\n* Stricter, against the faster of the two llvmpipe runs in each round (the better of two noisy runs against one of fixedgl): geometric mean **{}**, scenes above 0.5: {strict_above}.\n",
+        fmt_ratio(strict_g)
     );
     for e in &failed {
         eprintln!("bench: {e}");
@@ -1476,9 +1511,27 @@ mod tests {
             ],
             ..Default::default()
         };
-        // rounds: 1/min(4,2) = 0.5, 2/min(2,8) = 1, 9/min(3,30) = 3
+        // The default configuration's median (3) is below the single-threaded one's (8): the
+        // rounds' ratios against it are 1/4, 2/2 and 9/3.
         assert_eq!(t.ratio(&j), Some(1.0));
-        assert_eq!(t.llvm_best(&j), Some(2.0));
+        assert_eq!(t.llvm_best(&j), Some(3.0));
+        // Against the faster run of each round: 1/min(4,2) = 0.5, 2/min(2,8) = 1, 9/min(3,30) = 3.
+        assert_eq!(t.strict_ratio(&j), Some(1.0));
+        // The baseline is one configuration for every round; the stricter figure takes the
+        // faster run of each round. Single-threaded: median 3 against 4.
+        let t = Timing {
+            ms: vec![
+                vec![Some(2.0), Some(2.0), Some(2.0)],
+                vec![Some(4.0), Some(1.0), Some(5.0)],
+                vec![Some(3.0), Some(4.0), Some(2.0)],
+            ],
+            ..Default::default()
+        };
+        assert_eq!(t.baseline(&j), Impl::LlvmSingle);
+        // 2/3, 2/4, 2/2 against min(4,3), min(1,4), min(5,2): 2/3, 2, 1.
+        assert_eq!(t.ratio(&j), Some(2.0 / 3.0));
+        assert_eq!(t.strict_ratio(&j), Some(1.0));
+        assert_eq!(t.llvm_best(&j), Some(3.0));
         assert_eq!(t.median(&j, Impl::Fixedgl), Some(2.0));
         assert_eq!(geomean([0.5, 2.0, 1.0].into_iter()), Some(1.0));
     }

@@ -1,7 +1,8 @@
 //! The one switch for every vector path (vertex stage and rasterizer): which instruction sets
 //! the host has, and `FIXEDGL_SIMD` limiting them: `0` turns all vector code off, `avx2`
 //! keeps the loops off the AVX-512 registers. Every setting gives the scalar code's bits, so
-//! the switch only shows that. Detected once per process.
+//! the switch only shows that. Detected once per process. Also the lane shuffle the vertex
+//! loops share.
 
 use std::sync::OnceLock;
 
@@ -62,4 +63,24 @@ pub(crate) fn avx512() -> bool {
     {
         false
     }
+}
+
+/// Four rows of eight lanes to eight quads and back: row `k` lane `j` moves to quad `j`
+/// element `k`, quads `j` and `j + 4` sharing a register (low and high half). The vertex
+/// loops turn a chunk of vertices (structures of four floats) into lanes and back with it.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+#[inline]
+pub(crate) fn transpose(a: [core::arch::x86_64::__m256; 4]) -> [core::arch::x86_64::__m256; 4] {
+    use core::arch::x86_64::*;
+    let t0 = _mm256_unpacklo_ps(a[0], a[1]);
+    let t1 = _mm256_unpackhi_ps(a[0], a[1]);
+    let t2 = _mm256_unpacklo_ps(a[2], a[3]);
+    let t3 = _mm256_unpackhi_ps(a[2], a[3]);
+    [
+        _mm256_shuffle_ps::<0x44>(t0, t2),
+        _mm256_shuffle_ps::<0xee>(t0, t2),
+        _mm256_shuffle_ps::<0x44>(t1, t3),
+        _mm256_shuffle_ps::<0xee>(t1, t3),
+    ]
 }

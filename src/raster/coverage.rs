@@ -1079,6 +1079,33 @@ mod tests {
         );
     }
 
+    /// The coverage of the counter-clockwise narrow triangle `xs`/`ys` within `clip`, whether
+    /// it covers any centre, and how many: asserted equal to the centres where every i128 edge
+    /// is positive. `None` for a triangle of zero or negative area.
+    fn narrow_against_definition(
+        xs: [i64; 3],
+        ys: [i64; 3],
+        clip: PixelRect,
+        k: usize,
+    ) -> Option<(Coverage, bool, usize)> {
+        let area = (xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1]);
+        if area <= 0 {
+            return None;
+        }
+        let expected = centres_inside(&reference_edges(&xs, &ys), clip);
+        let mut coverage = Coverage::default();
+        let mut covered = Vec::new();
+        let any = coverage.set_narrow_triangle(xs, ys, clip);
+        if any {
+            coverage.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
+        }
+        assert_eq!(
+            covered, expected,
+            "k {k}: xs {xs:?} ys {ys:?} clip {clip:?}"
+        );
+        Some((coverage, any, expected.len()))
+    }
+
     /// Triangles of at most a few pixels (the centre-by-centre path of bounds up to
     /// [`TINY_SIDE`] and the table path just beyond) cover exactly the centres where every
     /// i128 edge is positive, both windings' fill rule included.
@@ -1114,24 +1141,15 @@ mod tests {
                 xs[i] = (base + next(size)) / snap * snap;
                 ys[i] = (base + next(size)) / snap * snap;
             }
-            let area = (xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1]);
-            if area <= 0 {
+            let Some((coverage, any, expected)) = narrow_against_definition(xs, ys, clip, k) else {
                 continue;
-            }
-            let expected = centres_inside(&reference_edges(&xs, &ys), clip);
-            let mut coverage = Coverage::default();
-            let mut covered = Vec::new();
-            let any = coverage.set_narrow_triangle(xs, ys, clip);
-            if any {
-                coverage.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
-            }
-            assert_eq!(covered, expected, "k {k}: xs {xs:?} ys {ys:?}");
+            };
             let b = coverage.bounds;
             if b.x1 - b.x0 <= TINY_SIDE && b.y1 - b.y0 <= TINY_SIDE && b.x0 < b.x1 && b.y0 < b.y1 {
                 tiny += 1;
                 covered_tiny += usize::from(any);
             }
-            pixels += expected.len();
+            pixels += expected;
         }
         assert!(
             tiny > 5_000 && covered_tiny > 1_000 && pixels > 3_000,
@@ -1159,19 +1177,11 @@ mod tests {
                 xs[0] = 5 * SUBPIXEL_ONE + SUBPIXEL_ONE / 2;
                 ys[0] = 6 * SUBPIXEL_ONE + SUBPIXEL_ONE / 2;
             }
-            let area = (xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1]);
-            if area <= 0 {
+            let Some((_, _, expected)) = narrow_against_definition(xs, ys, clip, k) else {
                 continue;
-            }
-            let expected = centres_inside(&reference_edges(&xs, &ys), clip);
-            let mut coverage = Coverage::default();
-            let mut covered = Vec::new();
-            if coverage.set_narrow_triangle(xs, ys, clip) {
-                coverage.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
-            }
-            assert_eq!(covered, expected, "clipped k {k}: xs {xs:?} ys {ys:?}");
+            };
             clipped += 1;
-            covered_clipped += usize::from(!expected.is_empty());
+            covered_clipped += usize::from(expected > 0);
         }
         assert!(
             clipped > 5_000 && covered_clipped > 500,

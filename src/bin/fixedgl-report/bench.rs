@@ -669,37 +669,30 @@ fn corpus_part(
             (Some(_), Some(_)) => "NO",
             _ => "NA",
         };
+        // The measured columns, in the order both tables give them.
         let cells = [
             fmt_ms(t.median(job, Impl::Fixedgl)),
             fmt_ms(t.median(job, Impl::LlvmDefault)),
             fmt_ms(t.median(job, Impl::LlvmSingle)),
             fmt_ratio(ratio),
             t.ratio_range(job),
+            same.to_string(),
+            fmt_ratio(strict),
         ];
         let _ = writeln!(
             md,
-            "| {} | {} | {w}x{h} | {} | {} | {} | {} | {} | {} | {same} | {} |",
+            "| {} | {} | {w}x{h} | {} | {} |",
             i + 1,
             job.name,
             job.frames,
-            cells[0],
-            cells[1],
-            cells[2],
-            cells[3],
-            cells[4],
-            fmt_ratio(strict)
+            cells.join(" | ")
         );
         let _ = writeln!(
             tsv,
-            "{}\t{w}\t{h}\t{}\t{}\t{}\t{}\t{}\t{}\t{same}\t{}",
+            "{}\t{w}\t{h}\t{}\t{}",
             job.name,
             job.frames,
-            cells[0],
-            cells[1],
-            cells[2],
-            cells[3],
-            cells[4],
-            fmt_ratio(strict)
+            cells.join("\t")
         );
     }
     write(&out.join("bench.tsv"), &tsv)?;

@@ -15,6 +15,7 @@ use std::arch::x86_64::*;
 
 use super::{EXP2_COEFFS, FaceTerms, LOG2_COEFFS, Prepared, PreparedLight, face_terms, rgb};
 use crate::pipeline::{ClipVertex, ObjVertex};
+use crate::simd::transpose;
 use crate::state::lighting::{
     MATERIAL_AMBIENT, MATERIAL_DIFFUSE, MATERIAL_EMISSION, MATERIAL_SPECULAR, MAX_LIGHTS,
     MaterialChange,
@@ -1049,23 +1050,6 @@ mod lanes8 {
     fn store_row(v: V, out: &mut [f32; LANES]) {
         // SAFETY: eight f32 are 32 bytes; the store needs no alignment.
         unsafe { _mm256_storeu_ps(out.as_mut_ptr(), v) }
-    }
-
-    /// Four rows of eight lanes to eight quads and back: row `k` lane `j` moves to quad `j`
-    /// element `k`, quads `j` and `j + 4` sharing a register (low and high half).
-    #[target_feature(enable = "avx2")]
-    #[inline]
-    fn transpose(a: [V; 4]) -> [V; 4] {
-        let t0 = _mm256_unpacklo_ps(a[0], a[1]);
-        let t1 = _mm256_unpackhi_ps(a[0], a[1]);
-        let t2 = _mm256_unpacklo_ps(a[2], a[3]);
-        let t3 = _mm256_unpackhi_ps(a[2], a[3]);
-        [
-            _mm256_shuffle_ps::<0x44>(t0, t2),
-            _mm256_shuffle_ps::<0xee>(t0, t2),
-            _mm256_shuffle_ps::<0x44>(t1, t3),
-            _mm256_shuffle_ps::<0xee>(t1, t3),
-        ]
     }
 
     /// Where the 16-byte load holding a vertex's normal starts (the normal is 12 bytes: the load

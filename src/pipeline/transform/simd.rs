@@ -9,26 +9,11 @@ use std::arch::x86_64::*;
 use super::super::clip::outcode;
 use super::super::viewport::ViewportTransform;
 use super::{ClipVertex, ObjVertex, WindowVertex, clip_position};
+use crate::simd::transpose;
 
 const LANES: usize = 8;
 
 type V = __m256;
-
-/// Four rows of eight lanes to eight quads and back (quads `j` and `j + 4` share a register).
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-fn transpose(a: [V; 4]) -> [V; 4] {
-    let t0 = _mm256_unpacklo_ps(a[0], a[1]);
-    let t1 = _mm256_unpackhi_ps(a[0], a[1]);
-    let t2 = _mm256_unpacklo_ps(a[2], a[3]);
-    let t3 = _mm256_unpackhi_ps(a[2], a[3]);
-    [
-        _mm256_shuffle_ps::<0x44>(t0, t2),
-        _mm256_shuffle_ps::<0xee>(t0, t2),
-        _mm256_shuffle_ps::<0x44>(t1, t3),
-        _mm256_shuffle_ps::<0xee>(t1, t3),
-    ]
-}
 
 /// Quad `lane` (0..8) of transposed rows.
 #[target_feature(enable = "avx2,fma")]

@@ -53,8 +53,26 @@ pub(super) unsafe fn light_lanes(
     sixteen: bool,
 ) {
     if sixteen && crate::simd::avx512() {
+        // A last chunk of at most eight vertices takes the eight-lane loop, half the work of
+        // a sixteen-lane step. Each vertex's colours depend only on its own inputs and the
+        // prepared constants, so the parts give the whole batch's bits; with glMaterial
+        // calls inside the batch the materials carry from part to part, so such batches stay
+        // whole.
+        let n = vertices.len().min(out.len());
+        let tail = n % lanes16::LANES;
+        let split = if changes.is_empty() && tail > 0 && tail <= lanes8::LANES {
+            n - tail
+        } else {
+            n
+        };
+        let (head_in, tail_in) = vertices[..n].split_at(split);
+        let (head_out, tail_out) = out[..n].split_at_mut(split);
         // SAFETY: `crate::simd::avx512()` confirmed AVX2, AVX-512F and AVX-512VL.
-        unsafe { lanes16::light(p, vertices, changes, out) }
+        unsafe { lanes16::light(p, head_in, changes, head_out) };
+        if !tail_in.is_empty() {
+            // SAFETY: AVX2, as above.
+            unsafe { lanes8::light(p, tail_in, changes, tail_out) };
+        }
     } else {
         // SAFETY: the caller checked AVX2.
         unsafe { lanes8::light(p, vertices, changes, out) }
@@ -1170,7 +1188,7 @@ mod lanes16 {
     use super::*;
 
     /// Vertices per vector step.
-    const LANES: usize = 16;
+    pub(super) const LANES: usize = 16;
 
     type V = __m512;
     /// A lane mask: one bit per lane.

@@ -536,7 +536,12 @@ fn set_triangle_shading(
     provoking: &WindowVertex,
     side: usize,
 ) {
-    shading.z = planes.plane([v[0].z, v[1].z, v[2].z]);
+    // Only the depth test reads z (polygon offset and fog have their own terms).
+    shading.z = if plan.depth_test {
+        planes.plane([v[0].z, v[1].z, v[2].z])
+    } else {
+        Plane::default()
+    };
     shading.inv_w = planes.plane([v[0].inv_w, v[1].inv_w, v[2].inv_w]);
     shading.smooth = !plan.flat;
     shading.z_offset = if plan.offset.fill {

@@ -203,11 +203,22 @@ pub unsafe fn read_params<T: Copy + Default, const N: usize>(
     }
     // Element by element into a fixed array (not a copy of `count` values, which becomes a
     // memcpy whose narrow stores the caller's wide loads of the array then wait for: measured
-    // on glMaterialfv inside glBegin/glEnd).
+    // on glMaterialfv inside glBegin/glEnd). The reads are volatile where the array is
+    // aligned, as C arrays of these types are: the compiler would merge plain ones into one
+    // wide load, which waits for the program's narrow stores of the values it has just
+    // computed (time samples: half of glMaterialfv's on light_material_in_begin_end).
+    let aligned = ptr.is_aligned();
     Some(core::array::from_fn(|i| {
         if i < count {
-            // SAFETY: the caller guarantees `count` readable values.
-            unsafe { ptr.add(i).read_unaligned() }
+            // SAFETY: the caller guarantees `count` readable values; the volatile read only
+            // where `ptr`, and so every element, is aligned.
+            unsafe {
+                if aligned {
+                    ptr.add(i).read_volatile()
+                } else {
+                    ptr.add(i).read_unaligned()
+                }
+            }
         } else {
             T::default()
         }

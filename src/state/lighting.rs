@@ -885,7 +885,10 @@ impl Context {
 
     /// [`Context::material`] with the face and property decoded and the property's values
     /// read (the rest zero): glMaterialfv decodes its pname once, to know how many values to
-    /// read, and passes it on.
+    /// read, and passes it on. Always inlined: called with the values in memory, which
+    /// glMaterialfv had just stored a float or two at a time, the 16-byte load of them waited
+    /// for those stores (time samples: a third of this function's on light_material_in_begin_end).
+    #[inline(always)]
     pub fn material_decoded(
         &mut self,
         faces: [bool; 2],

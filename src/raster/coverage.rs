@@ -1088,8 +1088,7 @@ mod tests {
         clip: PixelRect,
         k: usize,
     ) -> Option<(Coverage, bool, usize)> {
-        let area = (xs[0] - xs[1]) * (ys[2] - ys[0]) - (xs[2] - xs[0]) * (ys[0] - ys[1]);
-        if area <= 0 {
+        if crate::raster::setup::narrow_area_sign(xs, ys) <= 0 {
             return None;
         }
         let expected = centres_inside(&reference_edges(&xs, &ys), clip);

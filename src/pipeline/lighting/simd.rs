@@ -35,9 +35,8 @@ pub(super) unsafe fn light(
     changes: &[MaterialChange],
     out: &mut [ClipVertex],
 ) {
-    let sixteen = vertices.len() > lanes8::LANES && crate::simd::avx512();
-    // SAFETY: the caller checked AVX2.
-    unsafe { light_lanes(p, vertices, changes, out, sixteen) }
+    // SAFETY: the caller checked AVX2 (`light_lanes` checks AVX-512).
+    unsafe { light_lanes(p, vertices, changes, out, vertices.len() > lanes8::LANES) }
 }
 
 /// [`light`] with the lane count chosen: sixteen when `sixteen` and the host can (tests run
@@ -383,6 +382,29 @@ macro_rules! lighting_loops {
             pub(super) position: [V; 4],
             pub(super) normal: V3,
             pub(super) color: [V; 4],
+        }
+
+        /// Up to `LANES` vertices gathered lane by lane (missing lanes are zero and their
+        /// results dropped): a batch's last, partial chunk.
+        #[target_feature(enable = $features)]
+        #[inline]
+        fn gather(vertices: &[ObjVertex]) -> Lanes {
+            let mut soa = [[0.0f32; LANES]; 11];
+            for (lane, v) in vertices.iter().enumerate() {
+                for k in 0..4 {
+                    soa[k][lane] = v.position[k];
+                    soa[4 + k][lane] = v.color[k];
+                }
+                for k in 0..3 {
+                    soa[8 + k][lane] = v.normal[k];
+                }
+            }
+            let at = |k: usize| lanes_of(&soa[k]);
+            Lanes {
+                position: [at(0), at(1), at(2), at(3)],
+                color: [at(4), at(5), at(6), at(7)],
+                normal: [at(8), at(9), at(10)],
+            }
         }
 
         /// Light `vertices` as `shade::<DIRECTIONAL_INFINITE, TWO_SIDE, true>` does.
@@ -1119,23 +1141,7 @@ mod lanes8 {
                 normal: [n[NORMAL_LANE], n[NORMAL_LANE + 1], n[NORMAL_LANE + 2]],
             };
         }
-        let mut soa = [[0.0f32; LANES]; 11];
-        for (lane, v) in vertices.iter().enumerate() {
-            for k in 0..4 {
-                soa[k][lane] = v.position[k];
-                soa[4 + k][lane] = v.color[k];
-            }
-            for k in 0..3 {
-                soa[8 + k][lane] = v.normal[k];
-            }
-        }
-        // SAFETY: each row is LANES floats.
-        let at = |k: usize| unsafe { _mm256_loadu_ps(soa[k].as_ptr()) };
-        Lanes {
-            position: [at(0), at(1), at(2), at(3)],
-            color: [at(4), at(5), at(6), at(7)],
-            normal: [at(8), at(9), at(10)],
-        }
+        gather(vertices)
     }
 
     /// Scatter the lanes' results to their vertices.
@@ -1438,22 +1444,7 @@ mod lanes16 {
                 color: core::array::from_fn(|k| join(low.color[k], high.color[k])),
             };
         }
-        let mut soa = [[0.0f32; LANES]; 11];
-        for (lane, v) in vertices.iter().enumerate() {
-            for k in 0..4 {
-                soa[k][lane] = v.position[k];
-                soa[4 + k][lane] = v.color[k];
-            }
-            for k in 0..3 {
-                soa[8 + k][lane] = v.normal[k];
-            }
-        }
-        let at = |k: usize| lanes_of(&soa[k]);
-        Lanes {
-            position: [at(0), at(1), at(2), at(3)],
-            color: [at(4), at(5), at(6), at(7)],
-            normal: [at(8), at(9), at(10)],
-        }
+        gather(vertices)
     }
 
     /// Scatter the lanes' results to their vertices, each half as the eight-lane loop does.

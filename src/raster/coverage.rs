@@ -323,48 +323,93 @@ impl Coverage {
     }
 }
 
-/// The sloped edges of a polygon stepped row by row (struct of arrays so that a fixed
-/// count stays in registers): each edge's floor division of [`narrow_limits`] is kept as a
-/// quotient and remainder that a row advances by additions only.
+/// The sloped edges on one side of a polygon stepped row by row (struct of arrays so that a
+/// fixed count stays in registers): each edge's floor division of [`narrow_limits`] is kept
+/// as a quotient and remainder that a row advances by additions only.
 #[derive(Clone, Copy)]
-struct EdgeWalks<const N: usize> {
+struct SideWalks<const N: usize> {
     /// `numerator = quotient * divisor + remainder`, `0 <= remainder < divisor`.
     quotient: [i64; N],
     remainder: [i64; N],
     divisor: [i64; N],
-    /// The numerator's change per row, split the same way.
-    step_quotient: [i64; N],
+    /// The numerator's change per row, split the same way (the quotient's plus one: a row
+    /// without a carry takes the one back).
+    step_quotient_plus_one: [i64; N],
     step_remainder: [i64; N],
-    /// The edge starts the span (`step_x < 0`); otherwise it ends it.
-    left: [bool; N],
 }
 
-impl<const N: usize> EdgeWalks<N> {
-    /// The walks of `edges` (none horizontal) from row `py`.
-    #[inline(always)]
-    fn new(edges: &[Edge], py: i32) -> EdgeWalks<N> {
-        let mut walks = EdgeWalks {
-            quotient: [0; N],
+impl<const N: usize> SideWalks<N> {
+    /// Walks that never narrow a span: every edge's limit is `limit` on every row.
+    fn constant(limit: i64) -> SideWalks<N> {
+        SideWalks {
+            quotient: [limit - 1; N],
             remainder: [0; N],
             divisor: [1; N],
-            step_quotient: [0; N],
+            step_quotient_plus_one: [1; N],
             step_remainder: [0; N],
-            left: [false; N],
+        }
+    }
+
+    /// Edge `i` walks `edge` (not horizontal) from row `py`.
+    #[inline(always)]
+    fn set(&mut self, i: usize, edge: &Edge, py: i32) {
+        let row_value = edge.c as i64 + edge.step_y * i64::from(py);
+        // value(px) = row_value - step_x * px > 0, as in `narrow_limits`.
+        let (numerator, per_row, divisor) = if edge.step_x > 0 {
+            (row_value - 1, edge.step_y, edge.step_x)
+        } else {
+            (-row_value, -edge.step_y, -edge.step_x)
         };
-        for (i, edge) in edges.iter().enumerate().take(N) {
-            let row_value = edge.c as i64 + edge.step_y * i64::from(py);
-            // value(px) = row_value - step_x * px > 0, as in `narrow_limits`.
-            let (numerator, per_row, divisor) = if edge.step_x > 0 {
-                (row_value - 1, edge.step_y, edge.step_x)
-            } else {
-                (-row_value, -edge.step_y, -edge.step_x)
-            };
-            walks.quotient[i] = numerator.div_euclid(divisor);
-            walks.remainder[i] = numerator.rem_euclid(divisor);
-            walks.divisor[i] = divisor;
-            walks.step_quotient[i] = per_row.div_euclid(divisor);
-            walks.step_remainder[i] = per_row.rem_euclid(divisor);
-            walks.left[i] = edge.step_x < 0;
+        self.quotient[i] = numerator.div_euclid(divisor);
+        self.remainder[i] = numerator.rem_euclid(divisor);
+        self.divisor[i] = divisor;
+        self.step_quotient_plus_one[i] = per_row.div_euclid(divisor) + 1;
+        self.step_remainder[i] = per_row.rem_euclid(divisor);
+    }
+
+    /// Each edge's limit on the current row: the first column left of which it is outside
+    /// (a left edge), or the column from which it is (a right edge).
+    #[inline(always)]
+    fn limit(&self, i: usize) -> i64 {
+        self.quotient[i] + 1
+    }
+
+    /// On to the next row. Branch-free: whether a row carries is not predictable.
+    #[inline(always)]
+    fn step(&mut self) {
+        for i in 0..N {
+            // remainder + step_remainder < 2 * divisor: at most one carry.
+            let over = self.remainder[i] + self.step_remainder[i] - self.divisor[i];
+            let no_carry = over >> 63;
+            self.remainder[i] = over + (self.divisor[i] & no_carry);
+            self.quotient[i] += self.step_quotient_plus_one[i] + no_carry;
+        }
+    }
+}
+
+/// The sloped edges of a polygon stepped row by row, split by the side of the span each
+/// sets: `L` edges that start it (`step_x < 0`), `R` that end it. Split at set-up, the row
+/// loop takes a maximum and a minimum without choosing per edge.
+#[derive(Clone, Copy)]
+struct EdgeWalks<const L: usize, const R: usize> {
+    left: SideWalks<L>,
+    right: SideWalks<R>,
+}
+
+impl<const L: usize, const R: usize> EdgeWalks<L, R> {
+    /// The walks of `left` and `right` (at most `L` and `R` of them) from row `py`. Missing
+    /// ones never narrow a span (the span's own bounds are limits as well).
+    #[inline(always)]
+    fn new(left: &[Edge], right: &[Edge], py: i32) -> EdgeWalks<L, R> {
+        let mut walks = EdgeWalks {
+            left: SideWalks::constant(i64::MIN / 2),
+            right: SideWalks::constant(i64::MAX / 2),
+        };
+        for (i, edge) in left.iter().enumerate().take(L) {
+            walks.left.set(i, edge, py);
+        }
+        for (i, edge) in right.iter().enumerate().take(R) {
+            walks.right.set(i, edge, py);
         }
         walks
     }
@@ -373,19 +418,14 @@ impl<const N: usize> EdgeWalks<N> {
     fn run(mut self, y0: i32, y1: i32, x0: i64, x1: i64, visit: &mut impl FnMut(i32, i32, i32)) {
         for y in y0..y1 {
             let (mut start, mut end) = (x0, x1);
-            // Branch-free: which limit an edge sets and whether a row carries are not
-            // predictable, so both are done with masks.
-            for i in 0..N {
-                let limit = self.quotient[i] + 1;
-                let left = -i64::from(self.left[i]);
-                start = start.max((limit & left) | (i64::MIN & !left));
-                end = end.min((limit & !left) | (i64::MAX & left));
-                self.quotient[i] += self.step_quotient[i];
-                self.remainder[i] += self.step_remainder[i];
-                let carry = i64::from(self.remainder[i] >= self.divisor[i]);
-                self.remainder[i] -= self.divisor[i] & -carry;
-                self.quotient[i] += carry;
+            for i in 0..L {
+                start = start.max(self.left.limit(i));
             }
+            for i in 0..R {
+                end = end.min(self.right.limit(i));
+            }
+            self.left.step();
+            self.right.step();
             if start < end {
                 visit(y, start as i32, end as i32);
             }
@@ -446,27 +486,32 @@ impl Coverage {
             return;
         }
         let (mut y0, mut y1) = (area.y0, area.y1);
-        let mut sloped = [Edge::default(); 4];
-        let mut count = 0;
+        let (mut left, mut right) = ([Edge::default(); 4], [Edge::default(); 4]);
+        let (mut lefts, mut rights) = (0, 0);
         for edge in &self.edges[..usize::from(self.edge_count)] {
             if edge.step_x == 0 {
                 (y0, y1) = horizontal_rows(edge, y0, y1);
+            } else if edge.step_x < 0 {
+                left[lefts] = *edge;
+                lefts += 1;
             } else {
-                sloped[count] = *edge;
-                count += 1;
+                right[rights] = *edge;
+                rights += 1;
             }
         }
         if y0 >= y1 {
             return;
         }
         let (x0, x1) = (i64::from(area.x0), i64::from(area.x1));
-        let edges = &sloped[..count];
-        match count {
-            0 => EdgeWalks::<0>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
-            1 => EdgeWalks::<1>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
-            2 => EdgeWalks::<2>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
-            3 => EdgeWalks::<3>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
-            _ => EdgeWalks::<4>::new(edges, y0).run(y0, y1, x0, x1, &mut visit),
+        let (left, right) = (&left[..lefts], &right[..rights]);
+        // The splits of triangles, lines and quads get their own loops; any other runs with
+        // walks that never narrow filling the missing places.
+        match (lefts, rights) {
+            (1, 1) => EdgeWalks::<1, 1>::new(left, right, y0).run(y0, y1, x0, x1, &mut visit),
+            (1, 2) => EdgeWalks::<1, 2>::new(left, right, y0).run(y0, y1, x0, x1, &mut visit),
+            (2, 1) => EdgeWalks::<2, 1>::new(left, right, y0).run(y0, y1, x0, x1, &mut visit),
+            (2, 2) => EdgeWalks::<2, 2>::new(left, right, y0).run(y0, y1, x0, x1, &mut visit),
+            _ => EdgeWalks::<4, 4>::new(left, right, y0).run(y0, y1, x0, x1, &mut visit),
         }
     }
 }
@@ -510,11 +555,14 @@ impl Coverage {
             y1: rect.y1.min(rect.y0.saturating_add(SPAN_BATCH as i32)),
             ..rect
         };
-        out.len = 0;
+        // The count in a local: kept in `out`, each span would store and reload it.
+        let mut len = 0;
+        let spans = &mut out.spans;
         self.for_each_span(rect, |y, x0, x1| {
-            out.spans[out.len] = core::mem::MaybeUninit::new((y, x0, x1));
-            out.len += 1;
+            spans[len] = core::mem::MaybeUninit::new((y, x0, x1));
+            len += 1;
         });
+        out.len = len;
     }
 }
 
@@ -938,10 +986,14 @@ mod tests {
                 NARROW_COORD_LIMIT * 8,
             ][k % 4];
             let coord = |v: i64| v.rem_euclid(2 * limit + 1) - limit;
-            let xs: Vec<i64> = (0..n).map(|_| coord(next())).collect();
+            let mut xs: Vec<i64> = (0..n).map(|_| coord(next())).collect();
             let mut ys: Vec<i64> = (0..n).map(|_| coord(next())).collect();
             if k % 7 == 0 {
                 ys[1] = ys[0];
+            }
+            if k % 11 == 0 {
+                // A vertical edge: sloped for the walk, with no change per row.
+                xs[2] = xs[1];
             }
             let area = (xs[0] - xs[1]) as i128 * (ys[2] - ys[0]) as i128
                 - (xs[2] - xs[0]) as i128 * (ys[0] - ys[1]) as i128;

@@ -49,8 +49,13 @@ pub struct Coverage {
     edge_count: u8,
     /// All row arithmetic fits in i64.
     narrow: bool,
-    /// A small primitive: its covered pixels are the row spans of `spans`.
+    /// A small primitive: its covered pixels are the row spans of `spans`, or those of
+    /// `block_mask` when `block` is set.
     table: bool,
+    /// A block primitive (see [`BLOCK_SIDE`]): its covered pixels are the bits `4 * row +
+    /// column` of `block_mask`, counted from the bounds' corner.
+    block: bool,
+    block_mask: u16,
     /// Row `r` of a table primitive covers `bounds.x0 + starts[r] <= x < bounds.x0 +
     /// ends[r]` (an empty row has `starts[r] == ends[r]`).
     spans: SpanTable,
@@ -152,9 +157,11 @@ impl Coverage {
             && let Some(table) = TableEdges::new(edges, bounds)
         {
             self.table = true;
+            self.block = false;
             return table.spans(width as usize, height as usize, &mut self.spans);
         }
         self.table = false;
+        self.block = false;
         self.edges[..N].copy_from_slice(edges);
         self.edge_count = N as u8;
         true
@@ -187,6 +194,7 @@ impl Coverage {
             self.bounds = bounds;
             self.narrow = true;
             self.table = true;
+            self.block = false;
             return tiny_triangle_spans(xs, ys, bounds, &mut self.spans);
         }
         if width <= TABLE_SIDE
@@ -196,6 +204,15 @@ impl Coverage {
             self.bounds = bounds;
             self.narrow = true;
             self.table = true;
+            #[cfg(target_arch = "x86_64")]
+            if width <= BLOCK_SIDE && height <= BLOCK_SIDE && crate::simd::avx512() {
+                // SAFETY: AVX-512F is present (checked just above).
+                let mask = unsafe { table.block_mask_avx512() } & block_rect_bits(width, height);
+                self.block = true;
+                self.block_mask = mask;
+                return mask != 0;
+            }
+            self.block = false;
             return table.spans(width as usize, height as usize, &mut self.spans);
         }
         let edges: [Edge; 3] = core::array::from_fn(|i| {
@@ -237,9 +254,30 @@ impl Coverage {
     #[inline]
     fn table_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
         let row = (py - self.bounds.y0) as usize & (TABLE_ROWS as usize - 1);
-        let start = self.bounds.x0 + i32::from(self.spans.starts[row]);
-        let end = self.bounds.x0 + i32::from(self.spans.ends[row]);
-        (start.max(x0), end.min(x1))
+        let (start, end) = if self.block {
+            // An empty row gives 32..0.
+            let bits = (u32::from(self.block_mask) >> (4 * (row & 3))) & 0xf;
+            (
+                bits.trailing_zeros() as i32,
+                (32 - bits.leading_zeros()) as i32,
+            )
+        } else {
+            (
+                i32::from(self.spans.starts[row]),
+                i32::from(self.spans.ends[row]),
+            )
+        };
+        (
+            (self.bounds.x0 + start).max(x0),
+            (self.bounds.x0 + end).min(x1),
+        )
+    }
+
+    /// A block primitive's covered pixels (bits `4 * row + column` from the bounds' corner),
+    /// or `None` for other coverages.
+    #[inline]
+    pub fn block_mask(&self) -> Option<u16> {
+        self.block.then_some(self.block_mask)
     }
 
     /// Whether any pixel of `rect` may be covered: false only when the rectangle lies in
@@ -286,6 +324,7 @@ impl Coverage {
         self.bounds = bounds;
         self.narrow = true;
         self.table = false;
+        self.block = false;
         self.edge_count = 0;
         true
     }
@@ -630,6 +669,51 @@ impl TableEdges<3> {
     }
 }
 
+impl TableEdges<3> {
+    /// The covered centres of the 4x4 pixels from the corner as a block mask (bit `4 * row +
+    /// column`), centres beyond the bounds included: [`TableEdges::spans`]'s test, sixteen
+    /// centres at once.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    #[inline]
+    fn block_mask_avx512(&self) -> u16 {
+        use core::arch::x86_64::*;
+        let column = _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
+        let row = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+        let zero = _mm512_setzero_si512();
+        let mut inside: __mmask16 = 0xffff;
+        // One load per value (see `spans_avx2`).
+        // SAFETY: the pointers come from references to the fields.
+        let scalar = |value: &i32| unsafe { core::ptr::read_volatile(value) };
+        for i in 0..3 {
+            // No overflow: see TABLE_VALUE_LIMIT.
+            let value = _mm512_add_epi32(
+                _mm512_set1_epi32(scalar(&self.corner[i])),
+                _mm512_sub_epi32(
+                    _mm512_mullo_epi32(_mm512_set1_epi32(scalar(&self.step_y[i])), row),
+                    _mm512_mullo_epi32(_mm512_set1_epi32(scalar(&self.step_x[i])), column),
+                ),
+            );
+            inside &= _mm512_cmpgt_epi32_mask(value, zero);
+        }
+        inside
+    }
+
+    /// [`TableEdges::block_mask_avx512`] one centre at a time (the definition, for tests).
+    #[cfg(test)]
+    fn block_mask_scalar(&self) -> u16 {
+        let mut bits = 0;
+        for row in 0..BLOCK_SIDE {
+            for column in 0..BLOCK_SIDE {
+                let inside = (0..3)
+                    .all(|i| self.corner[i] + self.step_y[i] * row - self.step_x[i] * column > 0);
+                bits |= u16::from(inside) << (4 * row + column);
+            }
+        }
+        bits
+    }
+}
+
 impl<const N: usize> TableEdges<N> {
     /// The narrow `edges` at the corner of `bounds` (at most [`TABLE_SIDE`] pixels wide and
     /// [`TABLE_ROWS`] high); `None` when some value of the table would not fit in i32.
@@ -762,6 +846,19 @@ fn corner_edge(xs: [i64; 3], ys: [i64; 3], i: usize, ox: i64, oy: i64) -> (i64, 
     let dcdy = xs[i] - xs[j];
     let corner = dcdx * (xs[i] - ox) - dcdy * (ys[i] - oy) + i64::from(is_left_edge(dcdx, dcdy));
     (corner, dcdx, dcdy)
+}
+
+/// Triangles whose bounds are larger than [`TINY_SIDE`] but at most this many pixels each way
+/// are block primitives where the host has AVX-512: their coverage is a 4x4 mask, worked out
+/// and drawn sixteen pixels at once.
+pub const BLOCK_SIDE: i32 = 4;
+
+/// The bits of a block mask inside bounds of `width` x `height` pixels (each from 1 to
+/// [`BLOCK_SIDE`]).
+#[inline(always)]
+pub fn block_rect_bits(width: i32, height: i32) -> u16 {
+    let columns = (1u16 << width) - 1;
+    columns * [0x0001, 0x0011, 0x0111, 0x1111][(height - 1) as usize & 3]
 }
 
 /// Triangles whose bounds hold at most this many pixel centres each way have their span
@@ -961,6 +1058,44 @@ mod tests {
 
     /// The incremental spans equal the per-row division spans on every row of random
     /// rectangles, for small, large and enormous (128-bit) polygons.
+    #[test]
+    fn block_mask_is_the_table_test() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut covered = 0;
+        for _ in 0..20_000 {
+            // Edge values and steps as set-up gives them for bounds of up to 4x4 pixels.
+            let pick = |v: u64, limit: i32| (v % (2 * limit as u64 + 1)) as i32 - limit;
+            let table = TableEdges {
+                corner: core::array::from_fn(|_| pick(next(), 1 << 20)),
+                step_x: core::array::from_fn(|_| pick(next(), 1 << 18)),
+                step_y: core::array::from_fn(|_| pick(next(), 1 << 18)),
+            };
+            let expected = table.block_mask_scalar();
+            covered += expected.count_ones();
+            #[cfg(target_arch = "x86_64")]
+            if crate::simd::avx512() {
+                // SAFETY: AVX-512F is present (checked just above).
+                assert_eq!(unsafe { table.block_mask_avx512() }, expected);
+            }
+            // The span table's test gives the same pixels.
+            let mut spans = SpanTable::default();
+            table.spans_scalar(4, 4, &mut spans);
+            for row in 0..4 {
+                let bits = (expected >> (4 * row)) & 0xf;
+                let end = 16 - bits.leading_zeros() as u8;
+                let start = (bits.trailing_zeros() as u8).min(end);
+                assert_eq!((spans.starts[row], spans.ends[row]), (start, end));
+            }
+        }
+        assert!(covered > 20_000, "{covered}");
+    }
+
     #[test]
     fn row_walk_equals_row_division() {
         let mut state = 5_u64;

@@ -823,6 +823,30 @@ fn span_fma<
     unsafe { span_fma_inner::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, y, x0, x1) }
 }
 
+/// The fused loop for block primitives, sixteen pixels at once ([`super::block_simd`]); the
+/// same bytes.
+#[cfg(target_arch = "x86_64")]
+fn block_fma_simd<
+    const DEPTH: bool,
+    const Z16: bool,
+    const SMOOTH: bool,
+    const SPEC: bool,
+    const MASKED: bool,
+>(
+    fb: &mut FramebufferRows,
+    inputs: &SpanInputs,
+    coverage: &Coverage,
+    area: PixelRect,
+) {
+    // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F and
+    // AVX-512VL.
+    unsafe {
+        super::block_simd::block_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(
+            fb, inputs, coverage, area,
+        )
+    }
+}
+
 /// The fused loop eight pixels at a time ([`super::span_simd`]), with the AVX-512 registers
 /// when `AVX512`; the same bytes.
 #[cfg(target_arch = "x86_64")]
@@ -871,20 +895,36 @@ fn pick_fused<
     const MASKED: bool,
 >(
     fused: bool,
-    simd: bool,
+    width: LoopWidth,
 ) -> Spans {
     #[cfg(target_arch = "x86_64")]
     if fused {
-        if simd && crate::simd::avx512() {
-            return Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>);
-        }
-        if simd {
-            return Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, false>);
-        }
-        return Spans::Span(span_fma::<DEPTH, Z16, SMOOTH, SPEC, MASKED>);
+        let avx512 = crate::simd::avx512();
+        return match width {
+            LoopWidth::Vector if avx512 => {
+                Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>)
+            }
+            LoopWidth::Vector => {
+                Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, false>)
+            }
+            LoopWidth::Block if avx512 => {
+                Spans::Rows(block_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED>)
+            }
+            _ => Spans::Span(span_fma::<DEPTH, Z16, SMOOTH, SPEC, MASKED>),
+        };
     }
-    let _ = (fused, simd);
+    let _ = (fused, width);
     Spans::Span(span_plain::<DEPTH, Z16, SMOOTH, SPEC, MASKED>)
+}
+
+/// Which loop a choice is for: per span (small primitives, or no vector loops), the vector
+/// loop over whole rows, or the one for block primitives (vector loops only where
+/// [`simd_available`]; the block loop only with AVX-512, else per span).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum LoopWidth {
+    Span,
+    Vector,
+    Block,
 }
 
 /// Whether the vector loops may run (AVX2 and FMA host, not `FIXEDGL_SIMD=0`).
@@ -895,12 +935,12 @@ fn simd_available() -> bool {
 fn pick_masked<const DEPTH: bool, const Z16: bool, const SMOOTH: bool, const SPEC: bool>(
     masked: bool,
     fused: bool,
-    simd: bool,
+    width: LoopWidth,
 ) -> Spans {
     if masked {
-        pick_fused::<DEPTH, Z16, SMOOTH, SPEC, true>(fused, simd)
+        pick_fused::<DEPTH, Z16, SMOOTH, SPEC, true>(fused, width)
     } else {
-        pick_fused::<DEPTH, Z16, SMOOTH, SPEC, false>(fused, simd)
+        pick_fused::<DEPTH, Z16, SMOOTH, SPEC, false>(fused, width)
     }
 }
 
@@ -909,12 +949,12 @@ fn pick_colour<const DEPTH: bool, const Z16: bool>(
     spec: bool,
     masked: bool,
     fused: bool,
-    simd: bool,
+    width: LoopWidth,
 ) -> Spans {
     match (smooth, spec) {
-        (true, true) => pick_masked::<DEPTH, Z16, true, true>(masked, fused, simd),
-        (true, false) => pick_masked::<DEPTH, Z16, true, false>(masked, fused, simd),
-        _ => pick_masked::<DEPTH, Z16, false, false>(masked, fused, simd),
+        (true, true) => pick_masked::<DEPTH, Z16, true, true>(masked, fused, width),
+        (true, false) => pick_masked::<DEPTH, Z16, true, false>(masked, fused, width),
+        _ => pick_masked::<DEPTH, Z16, false, false>(masked, fused, width),
     }
 }
 
@@ -937,7 +977,7 @@ fn choose_span_with(
     fb: &FramebufferRows,
     plan: &RasterPlan,
     smooth: bool,
-    simd: bool,
+    width: LoopWidth,
 ) -> Option<Spans> {
     let depth = depth_usable(fb, plan);
     let any_colour = plan.color_mask.iter().any(|&m| m);
@@ -958,13 +998,15 @@ fn choose_span_with(
             true,
         )?;
         if !kernel.is_plain() {
+            // (Block primitives take the per-span loop of the fragment operations.)
+            let simd = width == LoopWidth::Vector;
             return Some(Spans::Rows(pick_rows_ops(smooth, spec, fused, simd)));
         }
     }
     Some(match (depth, fb.depth_bits == 16) {
-        (true, true) => pick_colour::<true, true>(smooth, spec, masked, fused, simd),
-        (true, false) => pick_colour::<true, false>(smooth, spec, masked, fused, simd),
-        _ => pick_colour::<false, false>(smooth, spec, masked, fused, simd),
+        (true, true) => pick_colour::<true, true>(smooth, spec, masked, fused, width),
+        (true, false) => pick_colour::<true, false>(smooth, spec, masked, fused, width),
+        _ => pick_colour::<false, false>(smooth, spec, masked, fused, width),
     })
 }
 
@@ -978,10 +1020,10 @@ pub struct PreparedPlan<'p> {
     without_stencil: Option<FragmentPlan>,
     depth: bool,
     smooth: bool,
-    /// The loop for primitives of any size, and the per-span one for those of a few pixels
-    /// (which the vector loop's set-up would cost more than it saves); `None` when fragments
-    /// can change nothing.
-    loops: Option<(Spans, Spans)>,
+    /// The loop for primitives of any size, the per-span one for those of a few pixels
+    /// (which the vector loop's set-up would cost more than it saves), and the one for block
+    /// primitives; `None` when fragments can change nothing.
+    loops: Option<(Spans, Spans, Spans)>,
     area: Option<PixelRect>,
 }
 
@@ -1013,13 +1055,18 @@ impl<'p> PreparedPlan<'p> {
         } else {
             None
         };
-        let loops = choose_span_with(fb, plan, smooth, simd).and_then(|general| {
-            let small = if simd {
-                choose_span_with(fb, plan, smooth, false)?
-            } else {
-                general
-            };
-            Some((general, small))
+        let width = if simd {
+            LoopWidth::Vector
+        } else {
+            LoopWidth::Span
+        };
+        let loops = choose_span_with(fb, plan, smooth, width).and_then(|general| {
+            if !simd {
+                return Some((general, general, general));
+            }
+            let small = choose_span_with(fb, plan, smooth, LoopWidth::Span)?;
+            let block = choose_span_with(fb, plan, smooth, LoopWidth::Block)?;
+            Some((general, small, block))
         });
         PreparedPlan {
             plan,
@@ -1039,10 +1086,12 @@ impl<'p> PreparedPlan<'p> {
     /// Rasterize `setup` (drawn under this plan, with these colours) in the rectangle.
     #[inline]
     pub fn rasterize(&self, fb: &mut FramebufferRows, setup: &SetupTriangle) {
-        let Some((general, small)) = self.loops else {
+        let Some((general, small, block)) = self.loops else {
             return;
         };
-        let spans = if setup.coverage.is_small() {
+        let spans = if setup.coverage.block_mask().is_some() {
+            block
+        } else if setup.coverage.is_small() {
             small
         } else {
             general
@@ -1119,9 +1168,23 @@ pub(super) fn rasterize_simd(
 ) {
     let fb = &mut fb.all_rows();
     let prepared = PreparedPlan::with_simd(fb, plan, setup.shading.smooth, rect, simd);
-    if let Some((general, _)) = prepared.loops {
+    if let Some((general, _, _)) = prepared.loops {
         prepared.rasterize_with(fb, setup, general);
     }
+}
+
+/// [`rasterize_rows`] within `rect` with the vector loops allowed or not, each primitive
+/// taking the loop the plan chooses for it (general, small or block), for tests.
+#[cfg(test)]
+pub(super) fn rasterize_chosen(
+    fb: &mut Framebuffer,
+    plan: &RasterPlan,
+    setup: &SetupTriangle,
+    rect: PixelRect,
+    simd: bool,
+) {
+    let fb = &mut fb.all_rows();
+    PreparedPlan::with_simd(fb, plan, setup.shading.smooth, rect, simd).rasterize(fb, setup);
 }
 
 /// [`rasterize`] with the given loop, for tests.
@@ -1197,7 +1260,9 @@ mod tests {
         ];
         let mut fb = Framebuffer::new(w, h, 24, 0);
         let setup = setup_triangle(&plan, &v, clip).unwrap();
-        let Spans::Span(span) = pick_colour::<true, false>(true, true, false, fused, false) else {
+        let Spans::Span(span) =
+            pick_colour::<true, false>(true, true, false, fused, LoopWidth::Span)
+        else {
             unreachable!("the scalar loops work per span");
         };
         let inputs = SpanInputs {

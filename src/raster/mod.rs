@@ -6,6 +6,8 @@
 //! row 0 is the TOP row, y grows downwards. The pipeline's viewport transform already produces
 //! `y` in that orientation (`y_mem = H - y_gl`, computed in float the way Mesa does).
 
+#[cfg(target_arch = "x86_64")]
+mod block_simd;
 pub mod clear;
 pub mod convert;
 pub mod coverage;

@@ -1104,3 +1104,114 @@ fn vector_span_loop_gives_the_scalar_bytes() {
     }
     assert!(lit_total > 48 * 203 * 131 / 2);
 }
+
+#[test]
+fn block_loop_gives_the_scalar_bytes() {
+    let funcs = [
+        DepthFunc::Never,
+        DepthFunc::Less,
+        DepthFunc::Equal,
+        DepthFunc::LessEqual,
+        DepthFunc::Greater,
+        DepthFunc::NotEqual,
+        DepthFunc::GreaterEqual,
+        DepthFunc::Always,
+    ];
+    let (w, h) = (61usize, 47usize);
+    let mut rng = Lcg(977);
+    let (mut blocks, mut drawn) = (0, 0);
+    for round in 0..64 {
+        let depth_bits = if round % 3 == 0 { 16 } else { 24 };
+        let mut scalar = Framebuffer::new(w, h, depth_bits, 0);
+        let start = (rng.next() & 0xffff) * if depth_bits == 16 { 1 } else { 255 };
+        scalar.depth.fill(start);
+        let mut chosen = scalar.clone();
+        // Some rounds draw within a band of rows or a clip rectangle that cuts blocks.
+        let rect = match round % 4 {
+            0 => PixelRect {
+                x0: 0,
+                y0: 13,
+                x1: w as i32,
+                y1: 30,
+            },
+            1 => PixelRect {
+                x0: 5,
+                y0: 3,
+                x1: 38,
+                y1: 41,
+            },
+            _ => full_rect(w, h),
+        };
+        let mut v = [WindowVertex::default(); 3];
+        for _ in 0..400 {
+            // Triangles with sides of up to five pixels, some at the buffer's edges (where
+            // the four lanes of a block row leave the row); one in four again where the last
+            // one was, at its depths (equal depths for the depth functions that take them).
+            let again = rng.next().is_multiple_of(4);
+            let (cx, cy) = (
+                rng.unit() * (w as f32 + 6.0) - 3.0,
+                rng.unit() * (h as f32 + 6.0) - 3.0,
+            );
+            for vert in &mut v {
+                if !again {
+                    vert.x = cx + rng.unit() * 5.0;
+                    vert.y = cy + rng.unit() * 5.0;
+                    vert.z = rng.unit() * 1.6 - 0.3;
+                }
+                vert.inv_w = if rng.next().is_multiple_of(31) {
+                    1.0
+                } else {
+                    0.05 + rng.unit() * 2.0
+                };
+                let c = |rng: &mut Lcg| rng.unit() * 1.4 - 0.2;
+                vert.color[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
+                vert.specular[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
+            }
+            if rng.next().is_multiple_of(5) {
+                // w = 1 throughout, where the loops leave out the divide.
+                for vert in &mut v {
+                    vert.inv_w = 1.0;
+                }
+            }
+            let bits = rng.next();
+            let p = RasterPlan {
+                flat: bits & 7 == 0,
+                color_sum: bits & 8 != 0,
+                depth_test: bits & 0x30 != 0,
+                depth_func: funcs[(bits >> 6) as usize % 8],
+                depth_write: bits & 0x200 != 0,
+                color_mask: if bits & 0x400 != 0 {
+                    [
+                        bits & 0x800 != 0,
+                        bits & 0x1000 != 0,
+                        true,
+                        bits & 0x2000 != 0,
+                    ]
+                } else {
+                    [true; 4]
+                },
+                ..plan_for(w, h)
+            };
+            let Some(setup) = setup_triangle(&p, &v, full_rect(w, h)) else {
+                continue;
+            };
+            blocks += usize::from(setup.coverage.block_mask().is_some());
+            drawn += 1;
+            fragment::rasterize_simd(&mut scalar, &p, &setup, rect, false);
+            fragment::rasterize_chosen(&mut chosen, &p, &setup, rect, true);
+        }
+        assert!(
+            scalar.color == chosen.color,
+            "colour differs in round {round}"
+        );
+        assert!(
+            scalar.depth == chosen.depth,
+            "depth differs in round {round}"
+        );
+    }
+    assert!(drawn > 10_000, "{drawn}");
+    // Hosts with AVX-512 set up block primitives (and draw them with the block loop).
+    if crate::simd::avx512() {
+        assert!(blocks > drawn / 4, "{blocks} of {drawn}");
+    }
+}

@@ -49,11 +49,10 @@ pub struct Coverage {
     edge_count: u8,
     /// All row arithmetic fits in i64.
     narrow: bool,
-    /// A small primitive: its covered pixels are the row spans of `spans`, or those of
-    /// `block_mask` when `block` is set.
+    /// A small primitive: its covered pixels are the row spans of `spans`.
     table: bool,
-    /// A block primitive (see [`BLOCK_SIDE`]): its covered pixels are the bits `4 * row +
-    /// column` of `block_mask`, counted from the bounds' corner.
+    /// A block primitive (see [`BLOCK_SIDE`]; `table` is not set): its covered pixels are
+    /// the bits `4 * row + column` of `block_mask`, counted from the bounds' corner.
     block: bool,
     block_mask: u16,
     /// Row `r` of a table primitive covers `bounds.x0 + starts[r] <= x < bounds.x0 +
@@ -203,15 +202,16 @@ impl Coverage {
         {
             self.bounds = bounds;
             self.narrow = true;
-            self.table = true;
             #[cfg(target_arch = "x86_64")]
             if width <= BLOCK_SIDE && height <= BLOCK_SIDE && crate::simd::avx512() {
                 // SAFETY: AVX-512F is present (checked just above).
                 let mask = unsafe { table.block_mask_avx512() } & block_rect_bits(width, height);
+                self.table = false;
                 self.block = true;
                 self.block_mask = mask;
                 return mask != 0;
             }
+            self.table = true;
             self.block = false;
             return table.spans(width as usize, height as usize, &mut self.spans);
         }
@@ -235,7 +235,7 @@ impl Coverage {
     /// The covered spans come without edge arithmetic: a span table, or a rectangle (points).
     #[inline]
     fn spans_known(&self) -> bool {
-        self.table || self.edge_count == 0
+        self.table || self.block || self.edge_count == 0
     }
 
     /// A primitive small enough to be drawn at once rather than recorded: a span table or a
@@ -254,19 +254,21 @@ impl Coverage {
     #[inline]
     fn table_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
         let row = (py - self.bounds.y0) as usize & (TABLE_ROWS as usize - 1);
-        let (start, end) = if self.block {
-            // An empty row gives 32..0.
-            let bits = (u32::from(self.block_mask) >> (4 * (row & 3))) & 0xf;
-            (
-                bits.trailing_zeros() as i32,
-                (32 - bits.leading_zeros()) as i32,
-            )
-        } else {
-            (
-                i32::from(self.spans.starts[row]),
-                i32::from(self.spans.ends[row]),
-            )
-        };
+        let start = self.bounds.x0 + i32::from(self.spans.starts[row]);
+        let end = self.bounds.x0 + i32::from(self.spans.ends[row]);
+        (start.max(x0), end.min(x1))
+    }
+
+    /// [`Coverage::table_span`] of a block coverage.
+    #[inline]
+    fn block_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
+        let row = (py - self.bounds.y0) as u32 & 3;
+        let bits = (u32::from(self.block_mask) >> (4 * row)) & 0xf;
+        // An empty row gives 32..0.
+        let (start, end) = (
+            bits.trailing_zeros() as i32,
+            (32 - bits.leading_zeros()) as i32,
+        );
         (
             (self.bounds.x0 + start).max(x0),
             (self.bounds.x0 + end).min(x1),
@@ -290,6 +292,12 @@ impl Coverage {
         if self.table {
             return (area.y0..area.y1).any(|y| {
                 let (x0, x1) = self.table_span(y, area.x0, area.x1);
+                x0 < x1
+            });
+        }
+        if self.block {
+            return (area.y0..area.y1).any(|y| {
+                let (x0, x1) = self.block_span(y, area.x0, area.x1);
                 x0 < x1
             });
         }
@@ -340,6 +348,9 @@ impl Coverage {
         }
         if self.table {
             return self.table_span(py, start as i32, end as i32);
+        }
+        if self.block {
+            return self.block_span(py, start as i32, end as i32);
         }
         for edge in &self.edges[..usize::from(self.edge_count)] {
             let limits = if self.narrow {
@@ -500,6 +511,15 @@ impl Coverage {
         if self.table {
             for y in area.y0..area.y1 {
                 let (x0, x1) = self.table_span(y, area.x0, area.x1);
+                if x0 < x1 {
+                    visit(y, x0, x1);
+                }
+            }
+            return;
+        }
+        if self.block {
+            for y in area.y0..area.y1 {
+                let (x0, x1) = self.block_span(y, area.x0, area.x1);
                 if x0 < x1 {
                     visit(y, x0, x1);
                 }

@@ -1483,16 +1483,7 @@ mod tests {
 
     #[test]
     fn specialised_fragment_loops_give_the_general_bytes() {
-        let funcs = [
-            DepthFunc::Never,
-            DepthFunc::Less,
-            DepthFunc::Equal,
-            DepthFunc::LessEqual,
-            DepthFunc::Greater,
-            DepthFunc::NotEqual,
-            DepthFunc::GreaterEqual,
-            DepthFunc::Always,
-        ];
+        let funcs = DepthFunc::ALL;
         let (w, h) = (97usize, 71usize);
         let clip = PixelRect {
             x0: 0,

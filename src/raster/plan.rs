@@ -25,6 +25,21 @@ pub enum DepthFunc {
     Always,
 }
 
+impl DepthFunc {
+    /// Every function, for tests that try each.
+    #[cfg(test)]
+    pub const ALL: [DepthFunc; 8] = [
+        DepthFunc::Never,
+        DepthFunc::Less,
+        DepthFunc::Equal,
+        DepthFunc::LessEqual,
+        DepthFunc::Greater,
+        DepthFunc::NotEqual,
+        DepthFunc::GreaterEqual,
+        DepthFunc::Always,
+    ];
+}
+
 /// Scissor (already intersected with the buffer) in memory orientation: pixels with
 /// `x0 <= x < x1` and `y0 <= y < y1` (row 0 = top).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]

@@ -1025,18 +1025,31 @@ fn clear_colour_depth_and_stencil() {
 /// The eight-pixel span loop (AVX2) writes exactly the scalar loop's colour and depth bytes,
 /// for every depth function, Z16 and Z24, flat and smooth, colour sum, colour masks, depth
 /// writes on and off, polygon offset, colours and depths outside [0, 1] and degenerate 1/w.
+/// A plan for a `w` x `h` buffer with the span loops' choices taken from `bits`: flat or
+/// smooth, colour sum, depth test (every function) and write, colour mask.
+fn colour_plan(bits: u32, w: usize, h: usize) -> RasterPlan {
+    RasterPlan {
+        flat: bits & 7 == 0,
+        color_sum: bits & 8 != 0,
+        depth_test: bits & 0x30 != 0,
+        depth_func: DepthFunc::ALL[(bits >> 6) as usize % 8],
+        depth_write: bits & 0x200 != 0,
+        color_mask: if bits & 0x400 != 0 {
+            [
+                bits & 0x800 != 0,
+                bits & 0x1000 != 0,
+                true,
+                bits & 0x2000 != 0,
+            ]
+        } else {
+            [true; 4]
+        },
+        ..plan_for(w, h)
+    }
+}
+
 #[test]
 fn vector_span_loop_gives_the_scalar_bytes() {
-    let funcs = [
-        DepthFunc::Never,
-        DepthFunc::Less,
-        DepthFunc::Equal,
-        DepthFunc::LessEqual,
-        DepthFunc::Greater,
-        DepthFunc::NotEqual,
-        DepthFunc::GreaterEqual,
-        DepthFunc::Always,
-    ];
     let (w, h) = (203usize, 131usize);
     let clip = full_rect(w, h);
     let mut rng = Lcg(4242);
@@ -1063,28 +1076,15 @@ fn vector_span_loop_gives_the_scalar_bytes() {
                 vert.specular[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
             }
             let bits = rng.next();
+            let base = colour_plan(bits, w, h);
             let p = RasterPlan {
-                flat: bits & 7 == 0,
-                color_sum: bits & 8 != 0,
-                depth_test: bits & 0x30 != 0,
-                depth_func: funcs[(bits >> 6) as usize % 8],
-                depth_write: bits & 0x200 != 0 || k % 2 == 0,
-                color_mask: if bits & 0x400 != 0 {
-                    [
-                        bits & 0x800 != 0,
-                        bits & 0x1000 != 0,
-                        true,
-                        bits & 0x2000 != 0,
-                    ]
-                } else {
-                    [true; 4]
-                },
+                depth_write: base.depth_write || k % 2 == 0,
                 offset: plan::OffsetPlan {
                     fill: bits & 0x4000 != 0,
                     factor: 1.5,
                     units: 3.0 / 16_777_215.0,
                 },
-                ..plan_for(w, h)
+                ..base
             };
             let Some(setup) = setup_triangle(&p, &v, clip) else {
                 continue;
@@ -1107,16 +1107,6 @@ fn vector_span_loop_gives_the_scalar_bytes() {
 
 #[test]
 fn block_loop_gives_the_scalar_bytes() {
-    let funcs = [
-        DepthFunc::Never,
-        DepthFunc::Less,
-        DepthFunc::Equal,
-        DepthFunc::LessEqual,
-        DepthFunc::Greater,
-        DepthFunc::NotEqual,
-        DepthFunc::GreaterEqual,
-        DepthFunc::Always,
-    ];
     let (w, h) = (61usize, 47usize);
     let mut rng = Lcg(977);
     let (mut blocks, mut drawn) = (0, 0);
@@ -1173,25 +1163,7 @@ fn block_loop_gives_the_scalar_bytes() {
                     vert.inv_w = 1.0;
                 }
             }
-            let bits = rng.next();
-            let p = RasterPlan {
-                flat: bits & 7 == 0,
-                color_sum: bits & 8 != 0,
-                depth_test: bits & 0x30 != 0,
-                depth_func: funcs[(bits >> 6) as usize % 8],
-                depth_write: bits & 0x200 != 0,
-                color_mask: if bits & 0x400 != 0 {
-                    [
-                        bits & 0x800 != 0,
-                        bits & 0x1000 != 0,
-                        true,
-                        bits & 0x2000 != 0,
-                    ]
-                } else {
-                    [true; 4]
-                },
-                ..plan_for(w, h)
-            };
+            let p = colour_plan(rng.next(), w, h);
             let Some(setup) = setup_triangle(&p, &v, full_rect(w, h)) else {
                 continue;
             };

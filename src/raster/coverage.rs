@@ -877,8 +877,10 @@ pub const BLOCK_SIDE: i32 = 4;
 /// [`BLOCK_SIDE`]).
 #[inline(always)]
 pub fn block_rect_bits(width: i32, height: i32) -> u16 {
+    // (A shift rather than a table: the table went through the stack, and the load of one
+    // entry waited for the wider store of all four.)
     let columns = (1u16 << width) - 1;
-    columns * [0x0001, 0x0011, 0x0111, 0x1111][(height - 1) as usize & 3]
+    columns * (0x1111u16 >> (4 * (BLOCK_SIDE - height)))
 }
 
 /// Triangles whose bounds hold at most this many pixel centres each way have their span

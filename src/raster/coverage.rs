@@ -40,20 +40,32 @@ pub struct Edge {
     pub step_y: i64,
 }
 
+/// How a [`Coverage`] gives its covered pixels.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+enum Kind {
+    /// Its first `edge_count` edges, or every pixel of its bounds when there are none (a
+    /// point's rectangle).
+    #[default]
+    Edges,
+    /// A small primitive: the row spans of `spans`.
+    Table,
+    /// A block primitive (see [`BLOCK_SIDE`]): `block_mask`.
+    Block,
+}
+
 /// The coverage of one convex primitive: up to four edges (triangles use three, lines four,
 /// points none) and the pixel rectangle, already clipped, outside which nothing is covered.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Coverage {
-    /// The first `edge_count` edges; neither is written when `table` is set.
+    /// The first `edge_count` edges; neither is written unless `kind` is [`Kind::Edges`].
     edges: [Edge; 4],
     edge_count: u8,
     /// All row arithmetic fits in i64.
     narrow: bool,
-    /// A small primitive: its covered pixels are the row spans of `spans`.
-    table: bool,
-    /// A block primitive (see [`BLOCK_SIDE`]; `table` is not set): its covered pixels are
-    /// the bits `4 * row + column` of `block_mask`, counted from the bounds' corner.
-    block: bool,
+    /// Which fields give the covered pixels: the edges, `spans` or `block_mask`.
+    kind: Kind,
+    /// A block primitive's covered pixels: the bits `4 * row + column`, counted from the
+    /// bounds' corner.
     block_mask: u16,
     /// Row `r` of a table primitive covers `bounds.x0 + starts[r] <= x < bounds.x0 +
     /// ends[r]` (an empty row has `starts[r] == ends[r]`).
@@ -155,12 +167,10 @@ impl Coverage {
             && height <= TABLE_ROWS
             && let Some(table) = TableEdges::new(edges, bounds)
         {
-            self.table = true;
-            self.block = false;
+            self.kind = Kind::Table;
             return table.spans(width as usize, height as usize, &mut self.spans);
         }
-        self.table = false;
-        self.block = false;
+        self.kind = Kind::Edges;
         self.edges[..N].copy_from_slice(edges);
         self.edge_count = N as u8;
         true
@@ -192,8 +202,7 @@ impl Coverage {
         if width <= TINY_SIDE && height <= TINY_SIDE {
             self.bounds = bounds;
             self.narrow = true;
-            self.table = true;
-            self.block = false;
+            self.kind = Kind::Table;
             return tiny_triangle_spans(xs, ys, bounds, &mut self.spans);
         }
         if width <= TABLE_SIDE
@@ -206,13 +215,11 @@ impl Coverage {
             if width <= BLOCK_SIDE && height <= BLOCK_SIDE && crate::simd::avx512() {
                 // SAFETY: AVX-512F is present (checked just above).
                 let mask = unsafe { table.block_mask_avx512() } & block_rect_bits(width, height);
-                self.table = false;
-                self.block = true;
+                self.kind = Kind::Block;
                 self.block_mask = mask;
                 return mask != 0;
             }
-            self.table = true;
-            self.block = false;
+            self.kind = Kind::Table;
             return table.spans(width as usize, height as usize, &mut self.spans);
         }
         let edges: [Edge; 3] = core::array::from_fn(|i| {
@@ -235,7 +242,7 @@ impl Coverage {
     /// The covered spans come without edge arithmetic: a span table, or a rectangle (points).
     #[inline]
     fn spans_known(&self) -> bool {
-        self.table || self.block || self.edge_count == 0
+        self.kind != Kind::Edges || self.edge_count == 0
     }
 
     /// A primitive small enough to be drawn at once rather than recorded: a span table or a
@@ -275,11 +282,22 @@ impl Coverage {
         )
     }
 
+    /// [`Coverage::table_span`] or [`Coverage::block_span`], whichever the kind is (not
+    /// [`Kind::Edges`]).
+    #[inline]
+    fn known_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
+        if self.kind == Kind::Table {
+            self.table_span(py, x0, x1)
+        } else {
+            self.block_span(py, x0, x1)
+        }
+    }
+
     /// A block primitive's covered pixels (bits `4 * row + column` from the bounds' corner),
     /// or `None` for other coverages.
     #[inline]
     pub fn block_mask(&self) -> Option<u16> {
-        self.block.then_some(self.block_mask)
+        (self.kind == Kind::Block).then_some(self.block_mask)
     }
 
     /// Whether any pixel of `rect` may be covered: false only when the rectangle lies in
@@ -289,15 +307,9 @@ impl Coverage {
         let Some(area) = intersect(rect, self.bounds) else {
             return false;
         };
-        if self.table {
+        if self.kind != Kind::Edges {
             return (area.y0..area.y1).any(|y| {
-                let (x0, x1) = self.table_span(y, area.x0, area.x1);
-                x0 < x1
-            });
-        }
-        if self.block {
-            return (area.y0..area.y1).any(|y| {
-                let (x0, x1) = self.block_span(y, area.x0, area.x1);
+                let (x0, x1) = self.known_span(y, area.x0, area.x1);
                 x0 < x1
             });
         }
@@ -331,8 +343,7 @@ impl Coverage {
         };
         self.bounds = bounds;
         self.narrow = true;
-        self.table = false;
-        self.block = false;
+        self.kind = Kind::Edges;
         self.edge_count = 0;
         true
     }
@@ -346,11 +357,8 @@ impl Coverage {
         if py < self.bounds.y0 || py >= self.bounds.y1 || start >= end {
             return (0, 0);
         }
-        if self.table {
-            return self.table_span(py, start as i32, end as i32);
-        }
-        if self.block {
-            return self.block_span(py, start as i32, end as i32);
+        if self.kind != Kind::Edges {
+            return self.known_span(py, start as i32, end as i32);
         }
         for edge in &self.edges[..usize::from(self.edge_count)] {
             let limits = if self.narrow {
@@ -508,23 +516,12 @@ impl Coverage {
         let Some(area) = intersect(rect, self.bounds) else {
             return;
         };
-        if self.table {
-            for y in area.y0..area.y1 {
-                let (x0, x1) = self.table_span(y, area.x0, area.x1);
-                if x0 < x1 {
-                    visit(y, x0, x1);
-                }
-            }
-            return;
+        // (One loop per kind: a choice per row cost more.)
+        if self.kind == Kind::Table {
+            return each_row(area, visit, |y, x0, x1| self.table_span(y, x0, x1));
         }
-        if self.block {
-            for y in area.y0..area.y1 {
-                let (x0, x1) = self.block_span(y, area.x0, area.x1);
-                if x0 < x1 {
-                    visit(y, x0, x1);
-                }
-            }
-            return;
+        if self.kind == Kind::Block {
+            return each_row(area, visit, |y, x0, x1| self.block_span(y, x0, x1));
         }
         if self.edge_count == 0 {
             // A rectangle (a point) covers every pixel of its bounds.
@@ -625,6 +622,22 @@ impl Coverage {
     }
 }
 
+/// `visit(y, x0, x1)` for each row of `area` whose span by `span(y, area.x0, area.x1)` is not
+/// empty, top to bottom.
+#[inline(always)]
+fn each_row(
+    area: PixelRect,
+    mut visit: impl FnMut(i32, i32, i32),
+    span: impl Fn(i32, i32, i32) -> (i32, i32),
+) {
+    for y in area.y0..area.y1 {
+        let (x0, x1) = span(y, area.x0, area.x1);
+        if x0 < x1 {
+            visit(y, x0, x1);
+        }
+    }
+}
+
 /// The range `lo <= px < hi` where the edge is positive on row `py`, in i64 (operands are
 /// bounded by the narrow limits, so nothing overflows). `None` when the row is all outside.
 #[inline]
@@ -687,9 +700,7 @@ impl TableEdges<3> {
         }
         (magnitude < TABLE_VALUE_LIMIT).then_some(table)
     }
-}
 
-impl TableEdges<3> {
     /// The covered centres of the 4x4 pixels from the corner as a block mask (bit `4 * row +
     /// column`), centres beyond the bounds included: [`TableEdges::spans`]'s test, sixteen
     /// centres at once.
@@ -1068,7 +1079,7 @@ mod tests {
             // Span-table primitives keep no edges (their rows are checked against the
             // reference edges in covered_pixels_are_the_edge_definition).
             match Coverage::polygon(&xs, &ys, big) {
-                Some(cov) if !cov.table => {
+                Some(cov) if cov.kind == Kind::Edges => {
                     assert_eq!(cov.edges[..n], reference_edges(&xs, &ys)[..], "k {k}");
                     checked += 1;
                 }
@@ -1257,8 +1268,8 @@ mod tests {
             let mut covered = Vec::new();
             match Coverage::polygon(&xs, &ys, clip) {
                 Some(cov) => {
-                    masked += usize::from(cov.table);
-                    edged += usize::from(!cov.table);
+                    masked += usize::from(cov.kind == Kind::Table);
+                    edged += usize::from(cov.kind == Kind::Edges);
                     cov.for_each_span(clip, |y, a, b| covered.extend((a..b).map(|x| (x, y))));
                     let mut by_rows = Vec::new();
                     for y in clip.y0..clip.y1 {

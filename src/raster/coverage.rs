@@ -49,7 +49,7 @@ enum Kind {
     Edges,
     /// A small primitive: the row spans of `spans`.
     Table,
-    /// A block primitive (see [`BLOCK_SIDE`]): `block_mask`.
+    /// A block primitive (see [`block_row_bits`]): `block_mask`.
     Block,
 }
 
@@ -64,9 +64,11 @@ pub struct Coverage {
     narrow: bool,
     /// Which fields give the covered pixels: the edges, `spans` or `block_mask`.
     kind: Kind,
-    /// A block primitive's covered pixels: the bits `4 * row + column`, counted from the
-    /// bounds' corner.
-    block_mask: u16,
+    /// A block primitive's covered pixels: the bits `block_row * row + column`, counted
+    /// from the bounds' corner.
+    block_mask: u64,
+    /// Bits per row of `block_mask`: 4 or 8 ([`block_row_bits`]).
+    block_row: u8,
     /// Row `r` of a table primitive covers `bounds.x0 + starts[r] <= x < bounds.x0 +
     /// ends[r]` (an empty row has `starts[r] == ends[r]`).
     spans: SpanTable,
@@ -212,11 +214,22 @@ impl Coverage {
             self.bounds = bounds;
             self.narrow = true;
             #[cfg(target_arch = "x86_64")]
-            if width <= BLOCK_SIDE && height <= BLOCK_SIDE && crate::simd::avx512() {
+            if let Some(row_bits) = block_row_bits(width, height)
+                && crate::simd::avx512()
+            {
                 // SAFETY: AVX-512F is present (checked just above).
-                let mask = unsafe { table.block_mask_avx512() } & block_rect_bits(width, height);
+                let mask = unsafe {
+                    if height <= 4 && row_bits == 4 {
+                        u64::from(table.block_step_avx512())
+                    } else if row_bits == 4 {
+                        table.block_mask_avx512::<4>(height)
+                    } else {
+                        table.block_mask_avx512::<8>(height)
+                    }
+                } & block_rect_bits(width, height, row_bits);
                 self.kind = Kind::Block;
                 self.block_mask = mask;
+                self.block_row = row_bits as u8;
                 return mask != 0;
             }
             self.kind = Kind::Table;
@@ -269,12 +282,13 @@ impl Coverage {
     /// [`Coverage::table_span`] of a block coverage.
     #[inline]
     fn block_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
-        let row = (py - self.bounds.y0) as u32 & 3;
-        let bits = (u32::from(self.block_mask) >> (4 * row)) & 0xf;
-        // An empty row gives 32..0.
+        let row_bits = u32::from(self.block_row);
+        let row = (py - self.bounds.y0) as u32;
+        let bits = (self.block_mask >> ((row_bits * row) & 63)) & ((1 << row_bits) - 1);
+        // An empty row gives 64..0.
         let (start, end) = (
             bits.trailing_zeros() as i32,
-            (32 - bits.leading_zeros()) as i32,
+            (64 - bits.leading_zeros()) as i32,
         );
         (
             (self.bounds.x0 + start).max(x0),
@@ -293,11 +307,11 @@ impl Coverage {
         }
     }
 
-    /// A block primitive's covered pixels (bits `4 * row + column` from the bounds' corner),
-    /// or `None` for other coverages.
+    /// A block primitive's covered pixels (bits `row_bits * row + column` from the bounds'
+    /// corner) and its `row_bits`, or `None` for other coverages.
     #[inline]
-    pub fn block_mask(&self) -> Option<u16> {
-        (self.kind == Kind::Block).then_some(self.block_mask)
+    pub fn block_mask(&self) -> Option<(u64, i32)> {
+        (self.kind == Kind::Block).then_some((self.block_mask, i32::from(self.block_row)))
     }
 
     /// Whether any pixel of `rect` may be covered: false only when the rectangle lies in
@@ -701,23 +715,66 @@ impl TableEdges<3> {
         (magnitude < TABLE_VALUE_LIMIT).then_some(table)
     }
 
-    /// The covered centres of the 4x4 pixels from the corner as a block mask (bit `4 * row +
-    /// column`), centres beyond the bounds included: [`TableEdges::spans`]'s test, sixteen
-    /// centres at once.
+    /// The covered centres of the first `height` rows of `row_bits` pixels from the corner
+    /// as a block mask (bit `row_bits * row + column`), centres beyond the bounds' width
+    /// included: [`TableEdges::spans`]'s test, sixteen centres (a step of [`BLOCK_LANES`]
+    /// / `row_bits` rows) at once.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f")]
     #[inline]
-    fn block_mask_avx512(&self) -> u16 {
+    fn block_mask_avx512<const ROW_BITS: i32>(&self, height: i32) -> u64 {
+        use core::arch::x86_64::*;
+        let lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+        let column = _mm512_and_si512(lane, _mm512_set1_epi32(ROW_BITS - 1));
+        let row = if ROW_BITS == 4 {
+            _mm512_srli_epi32::<2>(lane)
+        } else {
+            _mm512_srli_epi32::<3>(lane)
+        };
+        let step_rows = BLOCK_LANES / ROW_BITS;
+        let zero = _mm512_setzero_si512();
+        // One load per value (see `spans_avx2`).
+        // SAFETY: the pointers come from references to the fields.
+        let scalar = |value: &i32| unsafe { core::ptr::read_volatile(value) };
+        let mut values = [zero; 3];
+        let mut advance = [zero; 3];
+        for i in 0..3 {
+            // No overflow: see TABLE_VALUE_LIMIT (at most 16 rows).
+            let step_y = scalar(&self.step_y[i]);
+            values[i] = _mm512_add_epi32(
+                _mm512_set1_epi32(scalar(&self.corner[i])),
+                _mm512_sub_epi32(
+                    _mm512_mullo_epi32(_mm512_set1_epi32(step_y), row),
+                    _mm512_mullo_epi32(_mm512_set1_epi32(scalar(&self.step_x[i])), column),
+                ),
+            );
+            advance[i] = _mm512_set1_epi32(step_y * step_rows);
+        }
+        let mut mask = 0;
+        for step in 0..(height + step_rows - 1) / step_rows {
+            let mut inside: __mmask16 = 0xffff;
+            for (value, advance) in values.iter_mut().zip(&advance) {
+                inside &= _mm512_cmpgt_epi32_mask(*value, zero);
+                *value = _mm512_add_epi32(*value, *advance);
+            }
+            mask |= u64::from(inside) << (BLOCK_LANES * step);
+        }
+        mask
+    }
+
+    /// [`TableEdges::block_mask_avx512`] of four rows of four bits.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx512f")]
+    #[inline]
+    fn block_step_avx512(&self) -> u16 {
         use core::arch::x86_64::*;
         let column = _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
         let row = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
         let zero = _mm512_setzero_si512();
         let mut inside: __mmask16 = 0xffff;
-        // One load per value (see `spans_avx2`).
         // SAFETY: the pointers come from references to the fields.
         let scalar = |value: &i32| unsafe { core::ptr::read_volatile(value) };
         for i in 0..3 {
-            // No overflow: see TABLE_VALUE_LIMIT.
             let value = _mm512_add_epi32(
                 _mm512_set1_epi32(scalar(&self.corner[i])),
                 _mm512_sub_epi32(
@@ -732,13 +789,14 @@ impl TableEdges<3> {
 
     /// [`TableEdges::block_mask_avx512`] one centre at a time (the definition, for tests).
     #[cfg(test)]
-    fn block_mask_scalar(&self) -> u16 {
+    fn block_mask_scalar(&self, row_bits: i32, height: i32) -> u64 {
         let mut bits = 0;
-        for row in 0..BLOCK_SIDE {
-            for column in 0..BLOCK_SIDE {
+        let step_rows = BLOCK_LANES / row_bits;
+        for row in 0..(height + step_rows - 1) / step_rows * step_rows {
+            for column in 0..row_bits {
                 let inside = (0..3)
                     .all(|i| self.corner[i] + self.step_y[i] * row - self.step_x[i] * column > 0);
-                bits |= u16::from(inside) << (4 * row + column);
+                bits |= u64::from(inside) << (row_bits * row + column);
             }
         }
         bits
@@ -879,19 +937,37 @@ fn corner_edge(xs: [i64; 3], ys: [i64; 3], i: usize, ox: i64, oy: i64) -> (i64, 
     (corner, dcdx, dcdy)
 }
 
-/// Triangles whose bounds are larger than [`TINY_SIDE`] but at most this many pixels each way
-/// are block primitives where the host has AVX-512: their coverage is a 4x4 mask, worked out
-/// and drawn sixteen pixels at once.
-pub const BLOCK_SIDE: i32 = 4;
+/// Pixels a block primitive's mask is worked out and drawn at a time: one AVX-512 vector.
+pub const BLOCK_LANES: i32 = 16;
 
-/// The bits of a block mask inside bounds of `width` x `height` pixels (each from 1 to
-/// [`BLOCK_SIDE`]).
+/// Triangles whose bounds are larger than [`TINY_SIDE`] but at most 4 pixels wide and 16 high,
+/// or at most 8x8, are block primitives where the host has AVX-512: their coverage is a mask
+/// of rows of 4 or 8 bits (the result), worked out and drawn [`BLOCK_LANES`] pixels (four or
+/// two rows) at a time. `None` for other bounds.
 #[inline(always)]
-pub fn block_rect_bits(width: i32, height: i32) -> u16 {
-    // (A shift rather than a table: the table went through the stack, and the load of one
-    // entry waited for the wider store of all four.)
-    let columns = (1u16 << width) - 1;
-    columns * (0x1111u16 >> (4 * (BLOCK_SIDE - height)))
+pub fn block_row_bits(width: i32, height: i32) -> Option<i32> {
+    if width <= 4 && height <= 16 {
+        Some(4)
+    } else if width <= 8 && height <= 8 {
+        Some(8)
+    } else {
+        None
+    }
+}
+
+/// The bits of a block mask of `row_bits` a row inside bounds of `width` x `height` pixels
+/// (`width` at most `row_bits`, `height` at most 64 / `row_bits`).
+#[inline(always)]
+pub fn block_rect_bits(width: i32, height: i32, row_bits: i32) -> u64 {
+    let columns = (1u64 << width) - 1;
+    // The first bit of each of the `height` rows (shifts, not a division or a table: both
+    // cost more than the block loop saved).
+    let first_bits = if row_bits == 4 {
+        0x1111_1111_1111_1111_u64
+    } else {
+        0x0101_0101_0101_0101_u64
+    };
+    columns * (first_bits >> (64 - row_bits * height))
 }
 
 /// Triangles whose bounds hold at most this many pixel centres each way have their span
@@ -1102,26 +1178,48 @@ mod tests {
         };
         let mut covered = 0;
         for _ in 0..20_000 {
-            // Edge values and steps as set-up gives them for bounds of up to 4x4 pixels.
+            // Edge values and steps as set-up gives them for bounds of up to 8x8 or 4x16
+            // pixels, both layouts and every height.
             let pick = |v: u64, limit: i32| (v % (2 * limit as u64 + 1)) as i32 - limit;
             let table = TableEdges {
                 corner: core::array::from_fn(|_| pick(next(), 1 << 20)),
                 step_x: core::array::from_fn(|_| pick(next(), 1 << 18)),
                 step_y: core::array::from_fn(|_| pick(next(), 1 << 18)),
             };
-            let expected = table.block_mask_scalar();
+            let (row_bits, height) = if next() % 2 == 0 {
+                (4, 1 + (next() % 16) as i32)
+            } else {
+                (8, 1 + (next() % 8) as i32)
+            };
+            let width = 1 + (next() % row_bits as u64) as i32;
+            let expected = table.block_mask_scalar(row_bits, height)
+                & block_rect_bits(width, height, row_bits);
             covered += expected.count_ones();
+            // The rectangle's bits are its pixels.
+            let rect = block_rect_bits(width, height, row_bits);
+            for bit in 0..64 {
+                let (row, column) = (bit / row_bits, bit % row_bits);
+                let inside = row < height && column < width;
+                assert_eq!(rect >> bit & 1 == 1, inside);
+            }
             #[cfg(target_arch = "x86_64")]
             if crate::simd::avx512() {
                 // SAFETY: AVX-512F is present (checked just above).
-                assert_eq!(unsafe { table.block_mask_avx512() }, expected);
+                let simd = unsafe {
+                    match (row_bits, height) {
+                        (4, ..=4) => u64::from(table.block_step_avx512()),
+                        (4, _) => table.block_mask_avx512::<4>(height),
+                        _ => table.block_mask_avx512::<8>(height),
+                    }
+                };
+                assert_eq!(simd & rect, expected);
             }
             // The span table's test gives the same pixels.
             let mut spans = SpanTable::default();
-            table.spans_scalar(4, 4, &mut spans);
-            for row in 0..4 {
-                let bits = (expected >> (4 * row)) & 0xf;
-                let end = 16 - bits.leading_zeros() as u8;
+            table.spans_scalar(width as usize, height as usize, &mut spans);
+            for row in 0..height as usize {
+                let bits = (expected >> (row_bits as usize * row)) & ((1 << row_bits) - 1);
+                let end = 64 - bits.leading_zeros() as u8;
                 let start = (bits.trailing_zeros() as u8).min(end);
                 assert_eq!((spans.starts[row], spans.ends[row]), (start, end));
             }

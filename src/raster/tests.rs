@@ -1109,7 +1109,7 @@ fn vector_span_loop_gives_the_scalar_bytes() {
 fn block_loop_gives_the_scalar_bytes() {
     let (w, h) = (61usize, 47usize);
     let mut rng = Lcg(977);
-    let (mut blocks, mut drawn) = (0, 0);
+    let (mut blocks, mut wide, mut steps, mut drawn) = (0, 0, 0, 0);
     for round in 0..64 {
         let depth_bits = if round % 3 == 0 { 16 } else { 24 };
         let mut scalar = Framebuffer::new(w, h, depth_bits, 0);
@@ -1134,18 +1134,25 @@ fn block_loop_gives_the_scalar_bytes() {
         };
         let mut v = [WindowVertex::default(); 3];
         for _ in 0..400 {
-            // Triangles with sides of up to five pixels, some at the buffer's edges (where
-            // the four lanes of a block row leave the row); one in four again where the last
-            // one was, at its depths (equal depths for the depth functions that take them).
+            // Triangles with sides of up to five pixels (one step of four rows of four),
+            // of up to ten (rows of eight, up to four steps) and narrow ones up to seventeen
+            // high (up to four steps of four rows), some at the buffer's edges (where the
+            // lanes of a block row leave the row); one in four again where the last one
+            // was, at its depths (equal depths for the depth functions that take them).
             let again = rng.next().is_multiple_of(4);
+            let (sx, sy) = match rng.next() % 3 {
+                0 => (5.0, 5.0),
+                1 => (10.0, 10.0),
+                _ => (4.5, 17.0),
+            };
             let (cx, cy) = (
                 rng.unit() * (w as f32 + 6.0) - 3.0,
                 rng.unit() * (h as f32 + 6.0) - 3.0,
             );
             for vert in &mut v {
                 if !again {
-                    vert.x = cx + rng.unit() * 5.0;
-                    vert.y = cy + rng.unit() * 5.0;
+                    vert.x = cx + rng.unit() * sx;
+                    vert.y = cy + rng.unit() * sy;
                     vert.z = rng.unit() * 1.6 - 0.3;
                 }
                 vert.inv_w = if rng.next().is_multiple_of(31) {
@@ -1167,7 +1174,11 @@ fn block_loop_gives_the_scalar_bytes() {
             let Some(setup) = setup_triangle(&p, &v, full_rect(w, h)) else {
                 continue;
             };
-            blocks += usize::from(setup.coverage.block_mask().is_some());
+            if let Some((mask, row_bits)) = setup.coverage.block_mask() {
+                blocks += 1;
+                wide += usize::from(row_bits == 8);
+                steps += usize::from(mask >> 16 != 0);
+            }
             drawn += 1;
             fragment::rasterize_simd(&mut scalar, &p, &setup, rect, false);
             fragment::rasterize_chosen(&mut chosen, &p, &setup, rect, true);
@@ -1184,6 +1195,10 @@ fn block_loop_gives_the_scalar_bytes() {
     assert!(drawn > 10_000, "{drawn}");
     // Hosts with AVX-512 set up block primitives (and draw them with the block loop).
     if crate::simd::avx512() {
-        assert!(blocks > drawn / 4, "{blocks} of {drawn}");
+        assert!(blocks > drawn / 3, "{blocks} of {drawn}");
+        assert!(
+            wide > blocks / 8 && steps > blocks / 4,
+            "{wide}, {steps} of {blocks}"
+        );
     }
 }

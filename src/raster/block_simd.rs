@@ -1,18 +1,20 @@
 //! Block primitives (small triangles, [`Coverage::block_mask`]) drawn in steps of sixteen
-//! lanes with AVX-512: four rows of four pixels or two rows of eight, lane `N * row +
-//! column` the pixel at that offset from the step's first row. Each lane runs the operations of the scalar span
-//! loop (plane `fma(dady, y, fma(dadx, x, a0))`, the divide by the 1/w plane, the unfused
-//! colour-sum add, clamp, the float product and the nearest-even conversion), so the bytes
-//! are the scalar loop's. The per-span loop spent a call, the span table and its start-up
-//! on each of a small triangle's three or four rows.
+//! pixels with AVX-512: four rows of four pixels, two rows of eight or one of sixteen, lane
+//! `N * row + column` the pixel at that offset from the step's first row, as one 512-bit
+//! vector or two 256-bit halves ([`super::plan::RasterPlan::wide_vectors`]). Each lane runs
+//! the operations of the scalar span loop (plane `fma(dady, y, fma(dadx, x, a0))`, the divide
+//! by the 1/w plane, the unfused colour-sum add, clamp, the float product and the
+//! nearest-even conversion), so the bytes are the scalar loop's. The per-span loop spent a
+//! call, a row of the span table and its start-up on each of a small triangle's rows.
 
 use std::arch::x86_64::*;
 
-use super::coverage::{Coverage, block_rect_bits};
+use super::coverage::{BlockMask, Coverage, block_columns};
 use super::fragment::{SpanInputs, span_body};
 use super::framebuffer::FramebufferRows;
 use super::plan::{DepthFunc, PixelRect};
 use super::setup::Plane;
+use super::span_simd::ChunkPlanes;
 
 /// A plane broadcast to the sixteen lanes.
 #[derive(Clone, Copy)]
@@ -89,7 +91,7 @@ fn depth_mask(func: DepthFunc, fragment: __m512i, stored: __m512i) -> __mmask16 
 }
 
 /// The `16 / N` runs of `N` u32 at `rows` as the lanes of one vector (run `r` in lanes
-/// `N * r..N * (r + 1)`; `N` is 4 or 8).
+/// `N * r..N * (r + 1)`; `N` is 4, 8 or 16).
 ///
 /// # Safety
 /// Each of the first `16 / N` pointers addresses `N` readable u32.
@@ -98,6 +100,9 @@ fn depth_mask(func: DepthFunc, fragment: __m512i, stored: __m512i) -> __mmask16 
 unsafe fn load_rows<const N: usize>(rows: [*mut u32; 4]) -> __m512i {
     // SAFETY: by the caller's guarantee.
     unsafe {
+        if N == 16 {
+            return _mm512_loadu_si512(rows[0].cast::<__m512i>());
+        }
         if N == 8 {
             let load = |p: *mut u32| _mm256_loadu_si256(p.cast::<__m256i>());
             return _mm512_inserti64x4::<1>(_mm512_castsi256_si512(load(rows[0])), load(rows[1]));
@@ -120,6 +125,9 @@ unsafe fn load_rows<const N: usize>(rows: [*mut u32; 4]) -> __m512i {
 unsafe fn store_rows<const N: usize>(rows: [*mut u32; 4], value: __m512i) {
     // SAFETY: by the caller's guarantee.
     unsafe {
+        if N == 16 {
+            return _mm512_storeu_si512(rows[0].cast::<__m512i>(), value);
+        }
         if N == 8 {
             let store = |p: *mut u32, v: __m256i| _mm256_storeu_si256(p.cast::<__m256i>(), v);
             store(rows[0], _mm512_castsi512_si256(value));
@@ -131,6 +139,52 @@ unsafe fn store_rows<const N: usize>(rows: [*mut u32; 4], value: __m512i) {
         store(rows[1], _mm512_extracti32x4_epi32::<1>(value));
         store(rows[2], _mm512_extracti32x4_epi32::<2>(value));
         store(rows[3], _mm512_extracti32x4_epi32::<3>(value));
+    }
+}
+
+/// Pixels of a half step: one eight-lane vector.
+const HALF: usize = 8;
+
+/// The `HALF` pixels of half `half` of a step with rows of `N` pixels at `rows`: two runs of
+/// four (rows `2 * half` and `2 * half + 1`), one row of eight, or the eight from `8 * half`
+/// of a row of sixteen.
+///
+/// # Safety
+/// The pointers of the half's rows address `N` readable u32.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn load_half<const N: usize>(rows: [*mut u32; 4], half: usize) -> __m256i {
+    // SAFETY: by the caller's guarantee.
+    unsafe {
+        match N {
+            4 => _mm256_loadu2_m128i(
+                rows[2 * half + 1].cast::<__m128i>(),
+                rows[2 * half].cast::<__m128i>(),
+            ),
+            8 => _mm256_loadu_si256(rows[half].cast::<__m256i>()),
+            _ => _mm256_loadu_si256(rows[0].add(HALF * half).cast::<__m256i>()),
+        }
+    }
+}
+
+/// Store `value` back where [`load_half`] read it.
+///
+/// # Safety
+/// The pointers of the half's rows address `N` writable u32 no other thread writes meanwhile.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn store_half<const N: usize>(rows: [*mut u32; 4], half: usize, value: __m256i) {
+    // SAFETY: by the caller's guarantee.
+    unsafe {
+        match N {
+            4 => _mm256_storeu2_m128i(
+                rows[2 * half + 1].cast::<__m128i>(),
+                rows[2 * half].cast::<__m128i>(),
+                value,
+            ),
+            8 => _mm256_storeu_si256(rows[half].cast::<__m256i>(), value),
+            _ => _mm256_storeu_si256(rows[0].add(HALF * half).cast::<__m256i>(), value),
+        }
     }
 }
 
@@ -156,7 +210,7 @@ fn spans_one_by_one<
 }
 
 /// A block primitive within `area` (the writable part of its bounds), sixteen lanes a step:
-/// four rows of four pixels or two of eight, as its mask has them.
+/// four rows of four pixels, two of eight or one of sixteen, as its mask has them.
 ///
 /// # Safety
 /// The CPU must support AVX2, FMA, AVX-512F and AVX-512VL.
@@ -167,6 +221,7 @@ pub(super) unsafe fn block_avx512<
     const SMOOTH: bool,
     const SPEC: bool,
     const MASKED: bool,
+    const WIDE: bool,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
@@ -174,20 +229,27 @@ pub(super) unsafe fn block_avx512<
     area: PixelRect,
 ) {
     match coverage.block_mask() {
-        Some((mask, 8)) => {
-            block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 8>(fb, inputs, coverage, mask, area)
+        Some(block) if block.row_shift == 2 => {
+            block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 4, WIDE>(
+                fb, inputs, coverage, block, area,
+            )
         }
-        Some((mask, _)) => {
-            block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 4>(fb, inputs, coverage, mask, area)
+        Some(block) if block.row_shift == 3 => {
+            block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 8, WIDE>(
+                fb, inputs, coverage, block, area,
+            )
         }
+        Some(block) => block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 16, WIDE>(
+            fb, inputs, coverage, block, area,
+        ),
         // (Chosen for block coverages only.)
         None => spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area),
     }
 }
 
 /// [`block_avx512`] for a mask of rows of `N` pixels: each step of sixteen lanes with pixels
-/// to draw is one [`block_step`]. The usual block, one step of four rows, takes a path of
-/// its own (the loop's set-up cost a twentieth of a scene of such triangles).
+/// to draw is one [`block_step`]. The usual block, one step of four rows of four, takes a path
+/// of its own (the loop's set-up cost a twentieth of a scene of such triangles).
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
 #[inline]
 fn block_steps<
@@ -197,39 +259,53 @@ fn block_steps<
     const SPEC: bool,
     const MASKED: bool,
     const N: usize,
+    const WIDE: bool,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     coverage: &Coverage,
-    covered: u64,
+    block: &BlockMask,
     area: PixelRect,
 ) {
     let side = N as i32;
+    let step_rows = 16 / N;
     let bounds = coverage.bounds;
-    let (left, top) = (area.x0 - bounds.x0, area.y0 - bounds.y0);
-    let inside = block_rect_bits(area.x1 - area.x0, area.y1 - area.y0, side) << (side * top + left);
-    let mask = covered & inside;
-    if mask == 0 {
-        return;
-    }
-    let x0 = bounds.x0;
-    let x_fits = x0 >= 0 && x0 + side <= fb.width as i32;
-    // The index of the first pixel of row `row` of the block, when its `N` pixels lie in the
-    // row and in the planes; otherwise (a block at the buffer's right edge) the spans are
-    // drawn one by one.
-    let row_index = |fb: &FramebufferRows, row: u32| {
-        let start = fb.row_start((bounds.y0 + row as i32) as usize) + x0 as usize;
-        let fits = x_fits && start + N <= fb.color.len() && (!DEPTH || start + N <= fb.depth.len());
+    // The bits of step `step` inside `area`: all of them unless a band of rows or the clip
+    // rectangle cuts the bounds.
+    let cut = area != bounds;
+    let area_columns =
+        block_columns(area.x1 - area.x0, u32::from(block.row_shift)) << (area.x0 - bounds.x0);
+    let inside = |step: usize| {
+        if !cut {
+            return u16::MAX;
+        }
+        let first = (step * step_rows) as i32;
+        let rows = |y: i32| (y - bounds.y0 - first).clamp(0, step_rows as i32) * side;
+        let (low, high) = (rows(area.y0), rows(area.y1));
+        ((1u32 << high) - (1u32 << low)) as u16 & area_columns
+    };
+    // The index of the first of the `N` pixels from `x` of row `row` of the block, when they
+    // lie in the planes.
+    let row_index = |fb: &FramebufferRows, x: i32, row: usize| {
+        let start = fb.row_start((bounds.y0 + row as i32) as usize) + x as usize;
+        let fits = x >= 0
+            && x + side <= fb.width as i32
+            && start + N <= fb.color.len()
+            && (!DEPTH || start + N <= fb.depth.len());
         fits.then_some(start)
     };
-    let step_rows = 16 / N;
-    if N == 4 && mask >> 16 == 0 {
+    if N == 4 && block.count == 1 {
+        let pass = block.steps[0] & inside(0);
+        if pass == 0 {
+            return;
+        }
         let mut first = [None; 4];
         for (row, index) in first.iter_mut().enumerate() {
-            if (mask >> (4 * row)) & 0xf == 0 {
+            if (pass >> (4 * row)) & 0xf == 0 {
                 continue;
             }
-            let Some(start) = row_index(fb, row as u32) else {
+            // (A block at the buffer's right edge: its spans one by one.)
+            let Some(start) = row_index(fb, bounds.x0, row) else {
                 return spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(
                     fb, inputs, coverage, area,
                 );
@@ -238,54 +314,58 @@ fn block_steps<
         }
         // SAFETY: the indices are checked above; the features are this function's.
         return unsafe {
-            block_step::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N>(
+            block_step::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N, WIDE>(
                 fb,
                 inputs,
-                x0,
-                bounds.y0,
-                mask as u16,
+                (bounds.x0, bounds.y0),
+                pass,
                 first,
             )
         };
     }
-    // The first and last rows with pixels fit, and so does every row between (rows are
-    // evenly spaced in the planes).
-    let (first_row, last_row) = (
-        mask.trailing_zeros() / N as u32,
-        (63 - mask.leading_zeros()) / N as u32,
-    );
-    if row_index(fb, first_row).is_none() || row_index(fb, last_row).is_none() {
+    // Rows of `N` pixels from the bounds' corner may leave the buffer on the right: they are
+    // drawn from `x` (the lanes move right by `shift` pixels within each row of a step,
+    // where the bounds leave room).
+    let width = fb.width as i32;
+    let x = bounds.x0.min(width - side);
+    if x < 0 {
         return spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area);
     }
-    for step in 0..4 {
-        let pass = (mask >> (16 * step)) as __mmask16;
+    let shift = bounds.x0 - x;
+    let row_bits = ((1u32 << N) - 1) as u16;
+    for step in 0..usize::from(block.count) {
+        let pass = block.steps[step % block.steps.len()] & inside(step);
         if pass == 0 {
             continue;
         }
+        let pass = pass << shift;
         let mut first = [None; 4];
         for (row, index) in first.iter_mut().enumerate().take(step_rows) {
-            if (pass >> (N * row)) & ((1 << N) - 1) != 0 {
-                *index = row_index(fb, (step * step_rows + row) as u32);
+            if (pass >> (N * row)) & row_bits != 0 {
+                // (Always there: `x` leaves room for the row, and the row is in `area`.)
+                *index = row_index(fb, x, step * step_rows + row);
                 debug_assert!(index.is_some());
             }
         }
         let y0 = bounds.y0 + (step * step_rows) as i32;
         // SAFETY: the indices are checked above; the features are this function's.
         unsafe {
-            block_step::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N>(fb, inputs, x0, y0, pass, first)
+            block_step::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N, WIDE>(
+                fb,
+                inputs,
+                (x, y0),
+                pass,
+                first,
+            )
         };
     }
 }
 
-/// One step of sixteen lanes from pixel `(x0, y0)`: lane `N * row + column` is the pixel at
-/// that offset, drawn when its bit of `pass` is set, as [`span_body`] (fused) would. Rows
-/// without a pixel to draw (`first[row]` is `None`) read and write a spare row instead of
-/// the buffer.
+/// One step of sixteen pixels from pixel `(x0, y0)`: [`step_512`] when `WIDE`, else
+/// [`step_256`] (the same bytes).
 ///
 /// # Safety
-/// The CPU must support AVX2, FMA, AVX-512F and AVX-512VL. Each `first[row]` that is `Some`
-/// is the index of `N` pixels of one row in `fb.color` (and, with `DEPTH`, in `fb.depth`),
-/// in this thread's band; rows with bits in `pass` have one.
+/// As for [`step_512`].
 #[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
 #[inline]
 unsafe fn block_step<
@@ -295,16 +375,60 @@ unsafe fn block_step<
     const SPEC: bool,
     const MASKED: bool,
     const N: usize,
+    const WIDE: bool,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
-    x0: i32,
-    y0: i32,
+    corner: (i32, i32),
+    pass: u16,
+    first: [Option<usize>; 4],
+) {
+    // SAFETY: the caller's guarantee.
+    unsafe {
+        if WIDE {
+            step_512::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N>(fb, inputs, corner, pass, first)
+        } else {
+            step_256::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N>(fb, inputs, corner, pass, first)
+        }
+    }
+}
+
+/// One step of sixteen pixels from pixel `(x0, y0)` as one 512-bit vector: lane `N * row +
+/// column` is the pixel at that offset, drawn when its bit of `pass` is set, as
+/// [`span_body`] (fused) would. Rows
+/// without a pixel to draw (`first[row]` is `None`) read and write a spare row instead of
+/// the buffer.
+///
+/// # Safety
+/// The CPU must support AVX2, FMA, AVX-512F and AVX-512VL. Each `first[row]` that is `Some`
+/// is the index of `N` pixels of one row in `fb.color` (and, with `DEPTH`, in `fb.depth`),
+/// in this thread's band; rows with bits in `pass` have one.
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+#[inline]
+unsafe fn step_512<
+    const DEPTH: bool,
+    const Z16: bool,
+    const SMOOTH: bool,
+    const SPEC: bool,
+    const MASKED: bool,
+    const N: usize,
+>(
+    fb: &mut FramebufferRows,
+    inputs: &SpanInputs,
+    (x0, y0): (i32, i32),
     mut pass: __mmask16,
     first: [Option<usize>; 4],
 ) {
     let s = inputs.shading;
-    let (column, row) = if N == 8 {
+    let (column, row) = if N == 16 {
+        (
+            _mm512_setr_ps(
+                0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0,
+                15.0,
+            ),
+            _mm512_setzero_ps(),
+        )
+    } else if N == 8 {
         (
             _mm512_setr_ps(
                 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0,
@@ -326,15 +450,15 @@ unsafe fn block_step<
     // Pixel coordinates are small integers: the sums are exact.
     let xv = _mm512_add_ps(_mm512_set1_ps(x0 as f32), column);
     let yv = _mm512_add_ps(_mm512_set1_ps(y0 as f32), row);
-    let mut spare_depth = [0u32; 8];
-    let mut spare_color = [0u32; 8];
+    let mut spare_depth = [0u32; 16];
+    let mut spare_color = [0u32; 16];
     if DEPTH {
         let z = _mm512_add_ps(Plane16::new(&s.z).at(xv, yv), _mm512_set1_ps(s.z_offset));
         let fragment = depth_value::<Z16>(clamp_unit(z));
         let depth = fb.depth.as_mut_ptr();
         let spare = spare_depth.as_mut_ptr();
         // SAFETY: each index is that of `N` u32 in `fb.depth` and in their row (the caller's
-        // guarantee); the spare holds eight u32; lanes that do not pass are written back as
+        // guarantee); the spare holds sixteen u32; lanes that do not pass are written back as
         // read.
         unsafe {
             let rows = first.map(|index| index.map_or(spare, |i| depth.add(i)));
@@ -391,5 +515,131 @@ unsafe fn block_step<
             rgba
         };
         store_rows::<N>(rows, _mm512_mask_blend_epi32(pass, dst, written));
+    }
+}
+
+/// One step of sixteen pixels from pixel `(x0, y0)`, as two eight-lane halves (256-bit
+/// vectors: on hosts that split 512-bit operations the cost is the same, and on the others
+/// code that uses 512-bit vectors now and then slowed the whole frame down): bit `N * row +
+/// column` of `pass` is the pixel at that offset, drawn as [`span_body`] (fused) would. Rows
+/// without a pixel to draw (`first[row]` is `None`) read and write a spare row instead of
+/// the buffer.
+///
+/// # Safety
+/// The CPU must support AVX2, FMA, AVX-512F and AVX-512VL. Each `first[row]` that is `Some`
+/// is the index of `N` pixels of one row in `fb.color` (and, with `DEPTH`, in `fb.depth`),
+/// in this thread's band; rows with bits in `pass` have one.
+#[target_feature(enable = "avx2,fma,avx512f,avx512vl")]
+#[inline]
+unsafe fn step_256<
+    const DEPTH: bool,
+    const Z16: bool,
+    const SMOOTH: bool,
+    const SPEC: bool,
+    const MASKED: bool,
+    const N: usize,
+>(
+    fb: &mut FramebufferRows,
+    inputs: &SpanInputs,
+    (x0, y0): (i32, i32),
+    pass: u16,
+    first: [Option<usize>; 4],
+) {
+    // (Inlined into the loop over steps, the broadcasts are made once.)
+    let planes = ChunkPlanes::new(inputs);
+    // The pixel offsets of the lanes of each half (small integers: the sums are exact).
+    let (columns, rows) = match N {
+        4 => (
+            [_mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 0.0, 1.0, 2.0, 3.0); 2],
+            [
+                _mm256_setr_ps(0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0),
+                _mm256_setr_ps(2.0, 2.0, 2.0, 2.0, 3.0, 3.0, 3.0, 3.0),
+            ],
+        ),
+        8 => (
+            [_mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0); 2],
+            [_mm256_setzero_ps(), _mm256_set1_ps(1.0)],
+        ),
+        _ => (
+            [
+                _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0),
+                _mm256_setr_ps(8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0),
+            ],
+            [_mm256_setzero_ps(); 2],
+        ),
+    };
+    let (x0, y0) = (_mm256_set1_ps(x0 as f32), _mm256_set1_ps(y0 as f32));
+    let mut spare_depth = [0u32; 16];
+    let mut spare_color = [0u32; 16];
+    let depth_rows = {
+        let (depth, spare) = (fb.depth.as_mut_ptr(), spare_depth.as_mut_ptr());
+        if DEPTH {
+            // SAFETY: the indices are in `fb.depth` (the caller's guarantee).
+            first.map(|index| index.map_or(spare, |i| unsafe { depth.add(i) }))
+        } else {
+            [spare; 4]
+        }
+    };
+    let color_rows = {
+        let (color, spare) = (
+            fb.color.as_mut_ptr().cast::<u32>(),
+            spare_color.as_mut_ptr(),
+        );
+        // SAFETY: the indices are in `fb.color` (the caller's guarantee).
+        first.map(|index| index.map_or(spare, |i| unsafe { color.add(i) }))
+    };
+    for half in 0..2 {
+        let mut live = (pass >> (HALF * half)) as __mmask8;
+        if live == 0 {
+            continue;
+        }
+        let xv = _mm256_add_ps(x0, columns[half]);
+        let yv = _mm256_add_ps(y0, rows[half]);
+        // SAFETY: the half's rows are `N` u32 of `fb.depth` and `fb.color` or the spares
+        // (sixteen u32), rows of this thread's band; lanes that do not pass are written
+        // back as read.
+        unsafe {
+            if DEPTH {
+                let fragment = planes.depth::<Z16>(xv, yv);
+                let stored = load_half::<N>(depth_rows, half);
+                live &= depth_mask8(inputs.depth_func, fragment, stored);
+                if live == 0 {
+                    continue;
+                }
+                if inputs.depth_write {
+                    let merged = _mm256_mask_blend_epi32(live, stored, fragment);
+                    store_half::<N>(depth_rows, half, merged);
+                }
+            }
+            let rgba = planes.rgba::<SMOOTH, SPEC>(xv, yv);
+            let dst = load_half::<N>(color_rows, half);
+            let written = if MASKED {
+                planes.masked(rgba, dst)
+            } else {
+                rgba
+            };
+            store_half::<N>(
+                color_rows,
+                half,
+                _mm256_mask_blend_epi32(live, dst, written),
+            );
+        }
+    }
+}
+
+/// The lanes where the depth test passes for `fragment` against `stored` (unsigned), as a
+/// mask.
+#[target_feature(enable = "avx2,avx512f,avx512vl")]
+#[inline]
+fn depth_mask8(func: DepthFunc, fragment: __m256i, stored: __m256i) -> __mmask8 {
+    match func {
+        DepthFunc::Never => 0,
+        DepthFunc::Less => _mm256_cmplt_epu32_mask(fragment, stored),
+        DepthFunc::Equal => _mm256_cmpeq_epi32_mask(fragment, stored),
+        DepthFunc::LessEqual => _mm256_cmple_epu32_mask(fragment, stored),
+        DepthFunc::Greater => _mm256_cmpgt_epu32_mask(fragment, stored),
+        DepthFunc::NotEqual => _mm256_cmpneq_epi32_mask(fragment, stored),
+        DepthFunc::GreaterEqual => _mm256_cmpge_epu32_mask(fragment, stored),
+        DepthFunc::Always => 0xff,
     }
 }

@@ -49,7 +49,7 @@ enum Kind {
     Edges,
     /// A small primitive: the row spans of `spans`.
     Table,
-    /// A block primitive (see [`block_row_bits`]): `block_mask`.
+    /// A block primitive (see [`block_row_shift`]): `block`.
     Block,
 }
 
@@ -62,13 +62,10 @@ pub struct Coverage {
     edge_count: u8,
     /// All row arithmetic fits in i64.
     narrow: bool,
-    /// Which fields give the covered pixels: the edges, `spans` or `block_mask`.
+    /// Which fields give the covered pixels: the edges, `spans` or `block`.
     kind: Kind,
-    /// A block primitive's covered pixels: the bits `block_row * row + column`, counted
-    /// from the bounds' corner.
-    block_mask: u64,
-    /// Bits per row of `block_mask`: 4 or 8 ([`block_row_bits`]).
-    block_row: u8,
+    /// A block primitive's covered pixels.
+    block: BlockMask,
     /// Row `r` of a table primitive covers `bounds.x0 + starts[r] <= x < bounds.x0 +
     /// ends[r]` (an empty row has `starts[r] == ends[r]`).
     spans: SpanTable,
@@ -214,23 +211,20 @@ impl Coverage {
             self.bounds = bounds;
             self.narrow = true;
             #[cfg(target_arch = "x86_64")]
-            if let Some(row_bits) = block_row_bits(width, height)
+            if let Some(row_shift) = block_row_shift(width, height)
                 && crate::simd::avx512()
             {
-                // SAFETY: AVX-512F is present (checked just above).
-                let mask = unsafe {
-                    if height <= 4 && row_bits == 4 {
-                        u64::from(table.block_step_avx512())
-                    } else if row_bits == 4 {
-                        table.block_mask_avx512::<4>(height)
-                    } else {
-                        table.block_mask_avx512::<8>(height)
-                    }
-                } & block_rect_bits(width, height, row_bits);
                 self.kind = Kind::Block;
-                self.block_mask = mask;
-                self.block_row = row_bits as u8;
-                return mask != 0;
+                let block = &mut self.block;
+                // SAFETY: AVX-512F is present (checked just above).
+                return unsafe {
+                    match row_shift {
+                        2 if height <= 4 => table.block_step_avx512(width, height, block),
+                        2 => table.block_masks_avx512::<2>(width, height, block),
+                        3 => table.block_masks_avx512::<3>(width, height, block),
+                        _ => table.block_masks_avx512::<4>(width, height, block),
+                    }
+                };
             }
             self.kind = Kind::Table;
             return table.spans(width as usize, height as usize, &mut self.spans);
@@ -282,13 +276,11 @@ impl Coverage {
     /// [`Coverage::table_span`] of a block coverage.
     #[inline]
     fn block_span(&self, py: i32, x0: i32, x1: i32) -> (i32, i32) {
-        let row_bits = u32::from(self.block_row);
-        let row = (py - self.bounds.y0) as u32;
-        let bits = (self.block_mask >> ((row_bits * row) & 63)) & ((1 << row_bits) - 1);
-        // An empty row gives 64..0.
+        let bits = self.block.row((py - self.bounds.y0) as u32);
+        // An empty row gives 32..0.
         let (start, end) = (
             bits.trailing_zeros() as i32,
-            (64 - bits.leading_zeros()) as i32,
+            (32 - bits.leading_zeros()) as i32,
         );
         (
             (self.bounds.x0 + start).max(x0),
@@ -307,11 +299,10 @@ impl Coverage {
         }
     }
 
-    /// A block primitive's covered pixels (bits `row_bits * row + column` from the bounds'
-    /// corner) and its `row_bits`, or `None` for other coverages.
+    /// A block primitive's covered pixels, or `None` for other coverages.
     #[inline]
-    pub fn block_mask(&self) -> Option<(u64, i32)> {
-        (self.kind == Kind::Block).then_some((self.block_mask, i32::from(self.block_row)))
+    pub fn block_mask(&self) -> Option<&BlockMask> {
+        (self.kind == Kind::Block).then_some(&self.block)
     }
 
     /// Whether any pixel of `rect` may be covered: false only when the rectangle lies in
@@ -715,91 +706,128 @@ impl TableEdges<3> {
         (magnitude < TABLE_VALUE_LIMIT).then_some(table)
     }
 
-    /// The covered centres of the first `height` rows of `row_bits` pixels from the corner
-    /// as a block mask (bit `row_bits * row + column`), centres beyond the bounds' width
-    /// included: [`TableEdges::spans`]'s test, sixteen centres (a step of [`BLOCK_LANES`]
-    /// / `row_bits` rows) at once.
+    /// The covered centres of the `width` x `height` pixels from the corner as a block mask
+    /// of rows of `1 << ROW_SHIFT` pixels ([`BlockMask`]), into `out`: [`TableEdges::spans`]'s
+    /// test, sixteen centres a step as two 256-bit halves (see `block_simd::block_step` for
+    /// why not one 512-bit vector); false when none is covered.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
+    #[target_feature(enable = "avx2,avx512f,avx512vl")]
     #[inline]
-    fn block_mask_avx512<const ROW_BITS: i32>(&self, height: i32) -> u64 {
+    fn block_masks_avx512<const ROW_SHIFT: u32>(
+        &self,
+        width: i32,
+        height: i32,
+        out: &mut BlockMask,
+    ) -> bool {
         use core::arch::x86_64::*;
-        let lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-        let column = _mm512_and_si512(lane, _mm512_set1_epi32(ROW_BITS - 1));
-        let row = if ROW_BITS == 4 {
-            _mm512_srli_epi32::<2>(lane)
-        } else {
-            _mm512_srli_epi32::<3>(lane)
-        };
-        let step_rows = BLOCK_LANES / ROW_BITS;
-        let zero = _mm512_setzero_si512();
+        let step_rows = BLOCK_LANES >> ROW_SHIFT;
+        let zero = _mm256_setzero_si256();
         // One load per value (see `spans_avx2`).
         // SAFETY: the pointers come from references to the fields.
         let scalar = |value: &i32| unsafe { core::ptr::read_volatile(value) };
-        let mut values = [zero; 3];
+        // Per edge, its values at the lanes of the two halves of the first step, and the
+        // change from one step to the next.
+        let mut values = [[zero; 2]; 3];
         let mut advance = [zero; 3];
         for i in 0..3 {
-            // No overflow: see TABLE_VALUE_LIMIT (at most 16 rows).
+            // No overflow: see TABLE_VALUE_LIMIT (at most 64 rows and 16 columns).
             let step_y = scalar(&self.step_y[i]);
-            values[i] = _mm512_add_epi32(
-                _mm512_set1_epi32(scalar(&self.corner[i])),
-                _mm512_sub_epi32(
-                    _mm512_mullo_epi32(_mm512_set1_epi32(step_y), row),
-                    _mm512_mullo_epi32(_mm512_set1_epi32(scalar(&self.step_x[i])), column),
-                ),
-            );
-            advance[i] = _mm512_set1_epi32(step_y * step_rows);
-        }
-        let mut mask = 0;
-        for step in 0..(height + step_rows - 1) / step_rows {
-            let mut inside: __mmask16 = 0xffff;
-            for (value, advance) in values.iter_mut().zip(&advance) {
-                inside &= _mm512_cmpgt_epi32_mask(*value, zero);
-                *value = _mm512_add_epi32(*value, *advance);
+            let (corner, step_x) = (scalar(&self.corner[i]), scalar(&self.step_x[i]));
+            for (half, value) in values[i].iter_mut().enumerate() {
+                let lane = _mm256_add_epi32(
+                    _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
+                    _mm256_set1_epi32(8 * half as i32),
+                );
+                let column = _mm256_and_si256(lane, _mm256_set1_epi32((1 << ROW_SHIFT) - 1));
+                let row = _mm256_srlv_epi32(lane, _mm256_set1_epi32(ROW_SHIFT as i32));
+                *value = _mm256_add_epi32(
+                    _mm256_set1_epi32(corner),
+                    _mm256_sub_epi32(
+                        _mm256_mullo_epi32(_mm256_set1_epi32(step_y), row),
+                        _mm256_mullo_epi32(_mm256_set1_epi32(step_x), column),
+                    ),
+                );
             }
-            mask |= u64::from(inside) << (BLOCK_LANES * step);
+            advance[i] = _mm256_set1_epi32(step_y * step_rows);
         }
-        mask
+        let columns = block_columns(width, ROW_SHIFT);
+        let count = (height + step_rows - 1) >> (4 - ROW_SHIFT);
+        let mut any = 0;
+        for step in 0..count {
+            let (mut low, mut high): (__mmask8, __mmask8) = (0xff, 0xff);
+            for (value, advance) in values.iter_mut().zip(&advance) {
+                low &= _mm256_cmpgt_epi32_mask(value[0], zero);
+                high &= _mm256_cmpgt_epi32_mask(value[1], zero);
+                value[0] = _mm256_add_epi32(value[0], *advance);
+                value[1] = _mm256_add_epi32(value[1], *advance);
+            }
+            let mut inside = u16::from(low) | u16::from(high) << 8;
+            let rows_left = height - step * step_rows;
+            if rows_left < step_rows {
+                inside &= ((1u32 << (rows_left << ROW_SHIFT)) - 1) as u16;
+            }
+            inside &= columns;
+            out.steps[step as usize & (BLOCK_STEPS - 1)] = inside;
+            any |= inside;
+        }
+        out.count = count as u8;
+        out.row_shift = ROW_SHIFT as u8;
+        any != 0
     }
 
-    /// [`TableEdges::block_mask_avx512`] of four rows of four bits.
+    /// [`TableEdges::block_masks_avx512`] of at most four rows of four pixels: one step.
     #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx512f")]
+    #[target_feature(enable = "avx2,avx512f,avx512vl")]
     #[inline]
-    fn block_step_avx512(&self) -> u16 {
+    fn block_step_avx512(&self, width: i32, height: i32, out: &mut BlockMask) -> bool {
         use core::arch::x86_64::*;
-        let column = _mm512_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3);
-        let row = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
-        let zero = _mm512_setzero_si512();
-        let mut inside: __mmask16 = 0xffff;
+        let column = _mm256_setr_epi32(0, 1, 2, 3, 0, 1, 2, 3);
+        let row = _mm256_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1);
+        let two_rows = _mm256_set1_epi32(2);
+        let zero = _mm256_setzero_si256();
+        let (mut low, mut high): (__mmask8, __mmask8) = (0xff, 0xff);
         // SAFETY: the pointers come from references to the fields.
         let scalar = |value: &i32| unsafe { core::ptr::read_volatile(value) };
         for i in 0..3 {
-            let value = _mm512_add_epi32(
-                _mm512_set1_epi32(scalar(&self.corner[i])),
-                _mm512_sub_epi32(
-                    _mm512_mullo_epi32(_mm512_set1_epi32(scalar(&self.step_y[i])), row),
-                    _mm512_mullo_epi32(_mm512_set1_epi32(scalar(&self.step_x[i])), column),
+            let step_y = _mm256_set1_epi32(scalar(&self.step_y[i]));
+            let value = _mm256_add_epi32(
+                _mm256_set1_epi32(scalar(&self.corner[i])),
+                _mm256_sub_epi32(
+                    _mm256_mullo_epi32(step_y, row),
+                    _mm256_mullo_epi32(_mm256_set1_epi32(scalar(&self.step_x[i])), column),
                 ),
             );
-            inside &= _mm512_cmpgt_epi32_mask(value, zero);
+            low &= _mm256_cmpgt_epi32_mask(value, zero);
+            let next = _mm256_add_epi32(value, _mm256_mullo_epi32(step_y, two_rows));
+            high &= _mm256_cmpgt_epi32_mask(next, zero);
         }
-        inside
+        let inside = (u16::from(low) | u16::from(high) << 8)
+            & block_columns(width, 2)
+            & (u16::MAX >> (16 - 4 * height));
+        out.steps[0] = inside;
+        out.count = 1;
+        out.row_shift = 2;
+        inside != 0
     }
 
-    /// [`TableEdges::block_mask_avx512`] one centre at a time (the definition, for tests).
+    /// [`TableEdges::block_masks_avx512`] one centre at a time (the definition, for tests).
     #[cfg(test)]
-    fn block_mask_scalar(&self, row_bits: i32, height: i32) -> u64 {
-        let mut bits = 0;
-        let step_rows = BLOCK_LANES / row_bits;
-        for row in 0..(height + step_rows - 1) / step_rows * step_rows {
-            for column in 0..row_bits {
+    fn block_masks_scalar(&self, width: i32, height: i32, row_shift: u32) -> BlockMask {
+        let mut out = BlockMask {
+            row_shift: row_shift as u8,
+            ..BlockMask::default()
+        };
+        let (row_bits, step_rows) = (1 << row_shift, BLOCK_LANES >> row_shift);
+        for row in 0..height {
+            for column in 0..width {
                 let inside = (0..3)
                     .all(|i| self.corner[i] + self.step_y[i] * row - self.step_x[i] * column > 0);
-                bits |= u64::from(inside) << (row_bits * row + column);
+                let (step, within) = (row / step_rows, row % step_rows);
+                out.steps[step as usize] |= u16::from(inside) << (row_bits * within + column);
             }
         }
-        bits
+        out.count = ((height + step_rows - 1) / step_rows) as u8;
+        out
     }
 }
 
@@ -940,34 +968,62 @@ fn corner_edge(xs: [i64; 3], ys: [i64; 3], i: usize, ox: i64, oy: i64) -> (i64, 
 /// Pixels a block primitive's mask is worked out and drawn at a time: one AVX-512 vector.
 pub const BLOCK_LANES: i32 = 16;
 
-/// Triangles whose bounds are larger than [`TINY_SIDE`] but at most 4 pixels wide and 16 high,
-/// or at most 8x8, are block primitives where the host has AVX-512: their coverage is a mask
-/// of rows of 4 or 8 bits (the result), worked out and drawn [`BLOCK_LANES`] pixels (four or
-/// two rows) at a time. `None` for other bounds.
+/// Steps of a block mask at most (256 pixels).
+pub const BLOCK_STEPS: usize = 16;
+
+/// Triangles whose bounds are larger than [`TINY_SIDE`] but fit [`BLOCK_STEPS`] steps of
+/// [`BLOCK_LANES`] pixels in rows of 4, 8 or 16 (at most 4x64, 8x32 or 16x16 pixels) are
+/// block primitives where the host has AVX-512: their coverage is a [`BlockMask`], worked out
+/// and drawn sixteen pixels (four rows, two or one) at a time. The result is log2 of the
+/// pixels of a row (the narrowest row that holds the bounds), `None` for other bounds.
 #[inline(always)]
-pub fn block_row_bits(width: i32, height: i32) -> Option<i32> {
-    if width <= 4 && height <= 16 {
+pub fn block_row_shift(width: i32, height: i32) -> Option<u32> {
+    if width <= 4 && height <= 64 {
+        Some(2)
+    } else if width <= 8 && height <= 32 {
+        Some(3)
+    } else if width <= 16 && height <= 16 {
         Some(4)
-    } else if width <= 8 && height <= 8 {
-        Some(8)
     } else {
         None
     }
 }
 
-/// The bits of a block mask of `row_bits` a row inside bounds of `width` x `height` pixels
-/// (`width` at most `row_bits`, `height` at most 64 / `row_bits`).
+/// The bits of a step of a block mask (rows of `1 << row_shift` pixels) in the first `width`
+/// columns of each row.
 #[inline(always)]
-pub fn block_rect_bits(width: i32, height: i32, row_bits: i32) -> u64 {
-    let columns = (1u64 << width) - 1;
-    // The first bit of each of the `height` rows (shifts, not a division or a table: both
-    // cost more than the block loop saved).
-    let first_bits = if row_bits == 4 {
-        0x1111_1111_1111_1111_u64
-    } else {
-        0x0101_0101_0101_0101_u64
+pub fn block_columns(width: i32, row_shift: u32) -> u16 {
+    let columns = ((1u32 << width) - 1) as u16;
+    // The first bit of each row of the step (a constant, not a table: the table went
+    // through the stack, and the load of one entry waited for the wider store of all four).
+    let first_bits = match row_shift {
+        2 => 0x1111,
+        3 => 0x0101,
+        _ => 0x0001,
     };
-    columns * (first_bits >> (64 - row_bits * height))
+    columns * first_bits
+}
+
+/// A block primitive's covered pixels, sixteen a step from the bounds' corner: bit `column +
+/// row_bits * row` of step `k` (`row_bits = 1 << row_shift`) is the pixel `column` to the
+/// right of the corner and `k * 16 / row_bits + row` rows from it. Pixels outside the bounds
+/// are never set; the steps from `count` on are not read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct BlockMask {
+    pub steps: [u16; BLOCK_STEPS],
+    pub count: u8,
+    pub row_shift: u8,
+}
+
+impl BlockMask {
+    /// The bits of row `row` (from the corner), bit `column` for each column.
+    #[inline]
+    pub fn row(&self, row: u32) -> u32 {
+        let shift = u32::from(self.row_shift);
+        let step = (row >> (4 - shift)) as usize & (BLOCK_STEPS - 1);
+        let within = row & ((16 >> shift) - 1);
+        (u32::from(self.steps[step]) >> (within << shift)) & ((1 << (1 << shift)) - 1)
+    }
 }
 
 /// Triangles whose bounds hold at most this many pixel centres each way have their span
@@ -1178,48 +1234,47 @@ mod tests {
         };
         let mut covered = 0;
         for _ in 0..20_000 {
-            // Edge values and steps as set-up gives them for bounds of up to 8x8 or 4x16
-            // pixels, both layouts and every height.
+            // Edge values and steps as set-up gives them for the bounds of block primitives,
+            // every layout and every height.
             let pick = |v: u64, limit: i32| (v % (2 * limit as u64 + 1)) as i32 - limit;
             let table = TableEdges {
                 corner: core::array::from_fn(|_| pick(next(), 1 << 20)),
                 step_x: core::array::from_fn(|_| pick(next(), 1 << 18)),
                 step_y: core::array::from_fn(|_| pick(next(), 1 << 18)),
             };
-            let (row_bits, height) = if next() % 2 == 0 {
-                (4, 1 + (next() % 16) as i32)
-            } else {
-                (8, 1 + (next() % 8) as i32)
-            };
-            let width = 1 + (next() % row_bits as u64) as i32;
-            let expected = table.block_mask_scalar(row_bits, height)
-                & block_rect_bits(width, height, row_bits);
-            covered += expected.count_ones();
-            // The rectangle's bits are its pixels.
-            let rect = block_rect_bits(width, height, row_bits);
-            for bit in 0..64 {
-                let (row, column) = (bit / row_bits, bit % row_bits);
-                let inside = row < height && column < width;
-                assert_eq!(rect >> bit & 1 == 1, inside);
-            }
+            let row_shift = 2 + (next() % 3) as u32;
+            let row_bits = 1 << row_shift;
+            let (width, height) = (
+                1 + (next() % row_bits as u64) as i32,
+                1 + (next() % (256 / row_bits) as u64) as i32,
+            );
+            assert_eq!(
+                block_row_shift(width, height).map(|s| s <= row_shift),
+                Some(true)
+            );
+            let expected = table.block_masks_scalar(width, height, row_shift);
+            covered += expected.steps.iter().map(|s| s.count_ones()).sum::<u32>();
             #[cfg(target_arch = "x86_64")]
             if crate::simd::avx512() {
+                let mut simd = BlockMask::default();
                 // SAFETY: AVX-512F is present (checked just above).
-                let simd = unsafe {
-                    match (row_bits, height) {
-                        (4, ..=4) => u64::from(table.block_step_avx512()),
-                        (4, _) => table.block_mask_avx512::<4>(height),
-                        _ => table.block_mask_avx512::<8>(height),
+                let any = unsafe {
+                    match (row_shift, height) {
+                        (2, ..=4) => table.block_step_avx512(width, height, &mut simd),
+                        (2, _) => table.block_masks_avx512::<2>(width, height, &mut simd),
+                        (3, _) => table.block_masks_avx512::<3>(width, height, &mut simd),
+                        _ => table.block_masks_avx512::<4>(width, height, &mut simd),
                     }
                 };
-                assert_eq!(simd & rect, expected);
+                assert_eq!(simd, expected);
+                assert_eq!(any, expected.steps.iter().any(|&s| s != 0));
             }
-            // The span table's test gives the same pixels.
+            // The span table's test gives the same pixels, row by row.
             let mut spans = SpanTable::default();
             table.spans_scalar(width as usize, height as usize, &mut spans);
             for row in 0..height as usize {
-                let bits = (expected >> (row_bits as usize * row)) & ((1 << row_bits) - 1);
-                let end = 64 - bits.leading_zeros() as u8;
+                let bits = expected.row(row as u32);
+                let end = 32 - bits.leading_zeros() as u8;
                 let start = (bits.trailing_zeros() as u8).min(end);
                 assert_eq!((spans.starts[row], spans.ends[row]), (start, end));
             }

@@ -496,6 +496,7 @@ mod tests {
                 ..FragmentPlan::default()
             },
             offset: Default::default(),
+            wide_vectors: false,
         }
     }
 

@@ -823,8 +823,8 @@ fn span_fma<
     unsafe { span_fma_inner::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, y, x0, x1) }
 }
 
-/// The fused loop for block primitives, sixteen pixels at once ([`super::block_simd`]); the
-/// same bytes.
+/// The fused loop for block primitives, sixteen pixels a step ([`super::block_simd`]), in
+/// 512-bit vectors when `WIDE`; the same bytes.
 #[cfg(target_arch = "x86_64")]
 fn block_fma_simd<
     const DEPTH: bool,
@@ -832,6 +832,7 @@ fn block_fma_simd<
     const SMOOTH: bool,
     const SPEC: bool,
     const MASKED: bool,
+    const WIDE: bool,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
@@ -841,7 +842,7 @@ fn block_fma_simd<
     // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F and
     // AVX-512VL.
     unsafe {
-        super::block_simd::block_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(
+        super::block_simd::block_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED, WIDE>(
             fb, inputs, coverage, area,
         )
     }
@@ -908,7 +909,10 @@ fn pick_fused<
                 Spans::Rows(rows_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, false>)
             }
             LoopWidth::Block if avx512 => {
-                Spans::Rows(block_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED>)
+                Spans::Rows(block_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, false>)
+            }
+            LoopWidth::WideBlock if avx512 => {
+                Spans::Rows(block_fma_simd::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>)
             }
             _ => Spans::Span(span_fma::<DEPTH, Z16, SMOOTH, SPEC, MASKED>),
         };
@@ -925,6 +929,8 @@ enum LoopWidth {
     Span,
     Vector,
     Block,
+    /// The block loop in 512-bit vectors ([`RasterPlan::wide_vectors`]).
+    WideBlock,
 }
 
 /// Whether the vector loops may run (AVX2 and FMA host, not `FIXEDGL_SIMD=0`).
@@ -971,14 +977,14 @@ pub(super) fn depth_usable(fb: &FramebufferRows, plan: &RasterPlan) -> bool {
 }
 
 /// The span loop for this plan and buffer, vector or not (the bytes are the same either way),
-/// or `None` when fragments can change nothing (all colour channels masked and no depth
-/// write).
+/// and whether it is the loop of the fragment operations (which has no block width); `None`
+/// when fragments can change nothing (all colour channels masked and no depth write).
 fn choose_span_with(
     fb: &FramebufferRows,
     plan: &RasterPlan,
     smooth: bool,
     width: LoopWidth,
-) -> Option<Spans> {
+) -> Option<(Spans, bool)> {
     let depth = depth_usable(fb, plan);
     let any_colour = plan.color_mask.iter().any(|&m| m);
     let stencil_writes = plan.fragment.stencil.is_some_and(|s| s.write_mask != 0);
@@ -1000,14 +1006,15 @@ fn choose_span_with(
         if !kernel.is_plain() {
             // (Block primitives take the per-span loop of the fragment operations.)
             let simd = width == LoopWidth::Vector;
-            return Some(Spans::Rows(pick_rows_ops(smooth, spec, fused, simd)));
+            return Some((Spans::Rows(pick_rows_ops(smooth, spec, fused, simd)), true));
         }
     }
-    Some(match (depth, fb.depth_bits == 16) {
+    let colour = match (depth, fb.depth_bits == 16) {
         (true, true) => pick_colour::<true, true>(smooth, spec, masked, fused, width),
         (true, false) => pick_colour::<true, false>(smooth, spec, masked, fused, width),
         _ => pick_colour::<false, false>(smooth, spec, masked, fused, width),
-    })
+    };
+    Some((colour, false))
 }
 
 /// What rasterizing under one plan into one rectangle of a buffer needs besides the
@@ -1024,6 +1031,10 @@ pub struct PreparedPlan<'p> {
     /// (which the vector loop's set-up would cost more than it saves), and the one for block
     /// primitives; `None` when fragments can change nothing.
     loops: Option<(Spans, Spans, Spans)>,
+    /// The block loop draws a block primitive in steps of sixteen lanes; otherwise (plans
+    /// with fragment operations) it is the per-span loop, and only blocks of a few pixels
+    /// take it, larger ones the general loop.
+    whole_blocks: bool,
     area: Option<PixelRect>,
 }
 
@@ -1060,12 +1071,19 @@ impl<'p> PreparedPlan<'p> {
         } else {
             LoopWidth::Span
         };
-        let loops = choose_span_with(fb, plan, smooth, width).and_then(|general| {
+        let chosen = choose_span_with(fb, plan, smooth, width);
+        let ops = chosen.is_some_and(|(_, ops)| ops);
+        let loops = chosen.and_then(|(general, _)| {
             if !simd {
                 return Some((general, general, general));
             }
-            let small = choose_span_with(fb, plan, smooth, LoopWidth::Span)?;
-            let block = choose_span_with(fb, plan, smooth, LoopWidth::Block)?;
+            let (small, _) = choose_span_with(fb, plan, smooth, LoopWidth::Span)?;
+            let block_width = if plan.wide_vectors {
+                LoopWidth::WideBlock
+            } else {
+                LoopWidth::Block
+            };
+            let (block, _) = choose_span_with(fb, plan, smooth, block_width)?;
             Some((general, small, block))
         });
         PreparedPlan {
@@ -1074,6 +1092,7 @@ impl<'p> PreparedPlan<'p> {
             depth: depth_usable(fb, plan),
             smooth,
             loops,
+            whole_blocks: !ops,
             area: writable(fb, rect),
         }
     }
@@ -1089,13 +1108,15 @@ impl<'p> PreparedPlan<'p> {
         let Some((general, small, block)) = self.loops else {
             return;
         };
-        let spans = if setup.coverage.block_mask().is_some() {
-            block
-        } else if setup.coverage.is_small() {
-            small
-        } else {
-            general
-        };
+        let small_primitive = setup.coverage.is_small();
+        let spans =
+            if setup.coverage.block_mask().is_some() && (self.whole_blocks || small_primitive) {
+                block
+            } else if small_primitive {
+                small
+            } else {
+                general
+            };
         self.rasterize_with(fb, setup, spans);
     }
 
@@ -1242,6 +1263,7 @@ mod tests {
             point_size: 1.0,
             fragment: FragmentPlan::default(),
             offset: Default::default(),
+            wide_vectors: false,
         };
         let vertex = |x: f32, y: f32, z: f32, inv_w: f32, c: f32| WindowVertex {
             x,
@@ -1542,6 +1564,7 @@ mod tests {
                 point_size: 1.0 + (bits >> 17 & 7) as f32,
                 fragment: random_fragment_plan(&mut rng),
                 offset: Default::default(),
+                wide_vectors: false,
             };
             let depth = depth_usable(&specialised.all_rows(), &plan);
             if OpsKernel::new(

@@ -27,7 +27,7 @@ const HALF: i32 = 4;
 
 /// A primitive's planes broadcast to the lanes, and what a step of eight fragments computes
 /// from them (the lanes' positions are the step's, any mix of rows).
-struct ChunkPlanes {
+pub(super) struct ChunkPlanes {
     z: VPlane,
     z_offset: __m256,
     inv_w: VPlane,
@@ -44,7 +44,7 @@ struct ChunkPlanes {
 impl ChunkPlanes {
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn new(inputs: &SpanInputs) -> ChunkPlanes {
+    pub(super) fn new(inputs: &SpanInputs) -> ChunkPlanes {
         let s = inputs.shading;
         let m = inputs.color_mask.map(|on| if on { 0 } else { 0xff_u8 });
         ChunkPlanes {
@@ -62,14 +62,18 @@ impl ChunkPlanes {
     /// The fragments' depth values, as the buffer stores them.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn depth<const Z16: bool>(&self, xv: __m256, yv: __m256) -> __m256i {
+    pub(super) fn depth<const Z16: bool>(&self, xv: __m256, yv: __m256) -> __m256i {
         depth_value::<Z16>(clamp_unit(_mm256_add_ps(self.z.at(xv, yv), self.z_offset)))
     }
 
     /// The fragments' colours, packed RGBA.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn rgba<const SMOOTH: bool, const SPEC: bool>(&self, xv: __m256, yv: __m256) -> __m256i {
+    pub(super) fn rgba<const SMOOTH: bool, const SPEC: bool>(
+        &self,
+        xv: __m256,
+        yv: __m256,
+    ) -> __m256i {
         if !SMOOTH {
             return self.flat;
         }
@@ -96,7 +100,7 @@ impl ChunkPlanes {
     /// What a fragment that passes writes over the buffer's `dst` under the colour mask.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    fn masked(&self, rgba: __m256i, dst: __m256i) -> __m256i {
+    pub(super) fn masked(&self, rgba: __m256i, dst: __m256i) -> __m256i {
         _mm256_or_si256(
             _mm256_andnot_si256(self.keep_mask, rgba),
             _mm256_and_si256(self.keep_mask, dst),

@@ -35,6 +35,7 @@ fn plan_for(w: usize, h: usize) -> RasterPlan {
         point_size: 1.0,
         fragment: Default::default(),
         offset: Default::default(),
+        wide_vectors: false,
     }
 }
 
@@ -1044,6 +1045,7 @@ fn colour_plan(bits: u32, w: usize, h: usize) -> RasterPlan {
         } else {
             [true; 4]
         },
+        wide_vectors: bits & 0x4000 != 0,
         ..plan_for(w, h)
     }
 }
@@ -1109,7 +1111,8 @@ fn vector_span_loop_gives_the_scalar_bytes() {
 fn block_loop_gives_the_scalar_bytes() {
     let (w, h) = (61usize, 47usize);
     let mut rng = Lcg(977);
-    let (mut blocks, mut wide, mut steps, mut drawn) = (0, 0, 0, 0);
+    let (mut blocks, mut steps, mut drawn) = (0, 0, 0);
+    let mut layouts = [0; 3];
     for round in 0..64 {
         let depth_bits = if round % 3 == 0 { 16 } else { 24 };
         let mut scalar = Framebuffer::new(w, h, depth_bits, 0);
@@ -1134,16 +1137,18 @@ fn block_loop_gives_the_scalar_bytes() {
         };
         let mut v = [WindowVertex::default(); 3];
         for _ in 0..400 {
-            // Triangles with sides of up to five pixels (one step of four rows of four),
-            // of up to ten (rows of eight, up to four steps) and narrow ones up to seventeen
-            // high (up to four steps of four rows), some at the buffer's edges (where the
-            // lanes of a block row leave the row); one in four again where the last one
-            // was, at its depths (equal depths for the depth functions that take them).
+            // Triangles with sides of up to five pixels (one step of four rows of four), of
+            // up to ten and eighteen (rows of eight and sixteen, several steps, and some
+            // larger than any block), and narrow ones up to forty high (many steps of four
+            // rows), some at the buffer's edges (where the lanes of a block row leave the
+            // row); one in four again where the last one was, at its depths (equal depths
+            // for the depth functions that take them).
             let again = rng.next().is_multiple_of(4);
-            let (sx, sy) = match rng.next() % 3 {
-                0 => (5.0, 5.0),
-                1 => (10.0, 10.0),
-                _ => (4.5, 17.0),
+            let (sx, sy) = match rng.next() % 5 {
+                0 | 1 => (5.0, 5.0),
+                2 => (10.0, 10.0),
+                3 => (18.0, 16.0),
+                _ => (4.5, 40.0),
             };
             let (cx, cy) = (
                 rng.unit() * (w as f32 + 6.0) - 3.0,
@@ -1174,10 +1179,10 @@ fn block_loop_gives_the_scalar_bytes() {
             let Some(setup) = setup_triangle(&p, &v, full_rect(w, h)) else {
                 continue;
             };
-            if let Some((mask, row_bits)) = setup.coverage.block_mask() {
+            if let Some(block) = setup.coverage.block_mask() {
                 blocks += 1;
-                wide += usize::from(row_bits == 8);
-                steps += usize::from(mask >> 16 != 0);
+                layouts[usize::from(block.row_shift - 2)] += 1;
+                steps += usize::from(block.count > 1);
             }
             drawn += 1;
             fragment::rasterize_simd(&mut scalar, &p, &setup, rect, false);
@@ -1197,8 +1202,8 @@ fn block_loop_gives_the_scalar_bytes() {
     if crate::simd::avx512() {
         assert!(blocks > drawn / 3, "{blocks} of {drawn}");
         assert!(
-            wide > blocks / 8 && steps > blocks / 4,
-            "{wide}, {steps} of {blocks}"
+            layouts.iter().all(|&n| n > blocks / 10) && steps > blocks / 4,
+            "{layouts:?}, {steps} of {blocks}"
         );
     }
 }

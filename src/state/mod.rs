@@ -263,6 +263,7 @@ impl State {
                 .fragment
                 .plan(&self.caps, fb.stencil_bits, self.stencil_writemask),
             offset: self.offset_plan(fb.depth_bits),
+            wide_vectors: self.lighting.enabled && crate::simd::avx512(),
         }
     }
 

@@ -65,6 +65,42 @@ pub(crate) fn avx512() -> bool {
     }
 }
 
+/// Enabled lights from which a draw's floating-point loops take 512-bit vectors on hosts
+/// that lower their clock for such code (measured on an Intel Xeon host, light_eight_mixed
+/// with 2, 4, 5, 6 and 8 of its lights: 1.02, 1.06, 1.09, 1.10 and 1.11 of the time with
+/// 256-bit vectors only; scenes of one to three lights 0.88-0.98).
+pub(crate) const MANY_LIGHTS: usize = 4;
+
+/// A draw with `lights` enabled lights (0 when unlit) runs its floating-point loops (the
+/// sixteen-lane lighting, the block loop's steps) in 512-bit vectors: where the host has
+/// AVX-512 (not `FIXEDGL_SIMD=avx2`), always on hosts that run 512-bit operations as two
+/// 256-bit halves at the full clock (AMD's), and on others only for [`MANY_LIGHTS`] lights
+/// or more. Elsewhere 256-bit vectors: on an Intel Xeon host, 512-bit floating-point code
+/// slowed everything else in the frame (a few 512-bit block steps in an unlit scene:
+/// prim_quads_smooth 1.15; sixteen-lane lighting of one light: light_spot 1.04,
+/// extreme_light_distance 1.14). Only a choice of speed: both widths give the same bits.
+pub(crate) fn wide_float_vectors(lights: usize) -> bool {
+    avx512() && lights > 0 && (full_rate_512() || lights >= MANY_LIGHTS)
+}
+
+/// 512-bit operations run as two 256-bit halves without lowering the clock (AMD).
+fn full_rate_512() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        static AMD: OnceLock<bool> = OnceLock::new();
+        *AMD.get_or_init(|| {
+            // The vendor string of CPUID leaf 0 is in EBX, EDX, ECX.
+            let leaf = core::arch::x86_64::__cpuid(0);
+            let vendor = [leaf.ebx, leaf.edx, leaf.ecx].map(u32::to_le_bytes);
+            vendor.as_flattened() == b"AuthenticAMD"
+        })
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
 /// Four rows of eight lanes to eight quads and back: row `k` lane `j` moves to quad `j`
 /// element `k`, quads `j` and `j + 4` sharing a register (low and high half). The vertex
 /// loops turn a chunk of vertices (structures of four floats) into lanes and back with it.

@@ -81,12 +81,9 @@ pub struct RasterPlan {
     pub fragment: FragmentPlan,
     /// Polygon offset of filled triangles.
     pub offset: OffsetPlan,
-    /// The draw runs 512-bit vector code anyway (its vertices are lit sixteen at a time), so
-    /// block primitives take the 512-bit block loop too; otherwise the 256-bit one. (Where
-    /// the host runs 512-bit code at a lower clock or on fewer ports, a few 512-bit steps in
-    /// an otherwise 256-bit frame slowed the whole frame down: prim_quads_smooth 1.15 of its
-    /// time; where 512-bit code is used anyway, the 512-bit loop is the faster one:
-    /// light_attenuation 0.95.)
+    /// The draw takes 512-bit vectors ([`crate::simd::wide_float_vectors`]: its vertices are
+    /// lit sixteen at a time), so block primitives take the 512-bit block loop too; otherwise
+    /// the 256-bit one.
     pub wide_vectors: bool,
 }
 

@@ -263,7 +263,11 @@ impl State {
                 .fragment
                 .plan(&self.caps, fb.stencil_bits, self.stencil_writemask),
             offset: self.offset_plan(fb.depth_bits),
-            wide_vectors: self.lighting.enabled && crate::simd::avx512(),
+            wide_vectors: crate::simd::wide_float_vectors(if self.lighting.enabled {
+                self.lighting.lights.iter().filter(|l| l.enabled).count()
+            } else {
+                0
+            }),
         }
     }
 

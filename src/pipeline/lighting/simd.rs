@@ -24,8 +24,8 @@ use crate::state::lighting::{
 pub(crate) use lanes8::exp2;
 
 /// Light `vertices` as `shade::<DIRECTIONAL_INFINITE, TWO_SIDE, true>` does: sixteen lanes a
-/// step where the host has AVX-512 (not under `FIXEDGL_SIMD=avx2`) and the batch fills more
-/// than eight, else eight.
+/// step where the batch fills more than eight and the draw takes 512-bit vectors
+/// ([`crate::simd::wide_float_vectors`]), else eight.
 ///
 /// # Safety
 /// The host must have AVX2 ([`super::simd_available`]).
@@ -35,8 +35,10 @@ pub(super) unsafe fn light(
     changes: &[MaterialChange],
     out: &mut [ClipVertex],
 ) {
+    let sixteen = vertices.len() > lanes8::LANES
+        && crate::simd::wide_float_vectors(usize::from(p.plan.enabled_count));
     // SAFETY: the caller checked AVX2 (`light_lanes` checks AVX-512).
-    unsafe { light_lanes(p, vertices, changes, out, vertices.len() > lanes8::LANES) }
+    unsafe { light_lanes(p, vertices, changes, out, sixteen) }
 }
 
 /// [`light`] with the lane count chosen: sixteen when `sixteen` and the host can (tests run

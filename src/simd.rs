@@ -120,3 +120,22 @@ pub(crate) fn transpose(a: [core::arch::x86_64::__m256; 4]) -> [core::arch::x86_
         _mm256_shuffle_ps::<0xee>(t1, t3),
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Unlit draws never take 512-bit vectors; many lights do wherever the host has
+    /// AVX-512; fewer lights only on hosts that run 512-bit operations at the full clock.
+    #[test]
+    fn wide_vectors_follow_the_lights_and_the_host() {
+        assert!(!wide_float_vectors(0));
+        assert_eq!(wide_float_vectors(MANY_LIGHTS), avx512());
+        assert_eq!(wide_float_vectors(8), avx512());
+        assert_eq!(wide_float_vectors(1), avx512() && full_rate_512());
+        assert_eq!(
+            wide_float_vectors(MANY_LIGHTS - 1),
+            avx512() && full_rate_512()
+        );
+    }
+}

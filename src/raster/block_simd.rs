@@ -332,7 +332,7 @@ fn block_steps<
         return spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area);
     }
     let shift = bounds.x0 - x;
-    let row_bits = ((1u32 << N) - 1) as u16;
+    let row_mask = ((1u32 << N) - 1) as u16;
     for step in 0..usize::from(block.count) {
         let pass = block.steps[step % block.steps.len()] & inside(step);
         if pass == 0 {
@@ -341,7 +341,7 @@ fn block_steps<
         let pass = pass << shift;
         let mut first = [None; 4];
         for (row, index) in first.iter_mut().enumerate().take(step_rows) {
-            if (pass >> (N * row)) & row_bits != 0 {
+            if (pass >> (N * row)) & row_mask != 0 {
                 // (Always there: `x` leaves room for the row, and the row is in `area`.)
                 *index = row_index(fb, x, step * step_rows + row);
                 debug_assert!(index.is_some());
@@ -395,9 +395,8 @@ unsafe fn block_step<
 
 /// One step of sixteen pixels from pixel `(x0, y0)` as one 512-bit vector: lane `N * row +
 /// column` is the pixel at that offset, drawn when its bit of `pass` is set, as
-/// [`span_body`] (fused) would. Rows
-/// without a pixel to draw (`first[row]` is `None`) read and write a spare row instead of
-/// the buffer.
+/// [`span_body`] (fused) would. Rows without a pixel to draw (`first[row]` is `None`) read
+/// and write a spare row instead of the buffer.
 ///
 /// # Safety
 /// The CPU must support AVX2, FMA, AVX-512F and AVX-512VL. Each `first[row]` that is `Some`

@@ -215,16 +215,8 @@ impl Coverage {
                 && crate::simd::avx512()
             {
                 self.kind = Kind::Block;
-                let block = &mut self.block;
-                // SAFETY: AVX-512F is present (checked just above).
-                return unsafe {
-                    match row_shift {
-                        2 if height <= 4 => table.block_step_avx512(width, height, block),
-                        2 => table.block_masks_avx512::<2>(width, height, block),
-                        3 => table.block_masks_avx512::<3>(width, height, block),
-                        _ => table.block_masks_avx512::<4>(width, height, block),
-                    }
-                };
+                // SAFETY: AVX-512F and AVX-512VL are present (checked just above).
+                return unsafe { table.block_mask(width, height, row_shift, &mut self.block) };
             }
             self.kind = Kind::Table;
             return table.spans(width as usize, height as usize, &mut self.spans);
@@ -706,10 +698,26 @@ impl TableEdges<3> {
         (magnitude < TABLE_VALUE_LIMIT).then_some(table)
     }
 
-    /// The covered centres of the `width` x `height` pixels from the corner as a block mask
-    /// of rows of `1 << ROW_SHIFT` pixels ([`BlockMask`]), into `out`: [`TableEdges::spans`]'s
-    /// test, sixteen centres a step as two 256-bit halves (see `block_simd::block_step` for
-    /// why not one 512-bit vector); false when none is covered.
+    /// The covered centres of the `width` x `height` pixels from the corner (bounds that
+    /// [`block_row_shift`] gives `row_shift` for) as a block mask of rows of `1 << row_shift`
+    /// pixels, into `out`; false when none is covered. Bounds within 4x4 take a one-step
+    /// function of their own (the loop's set-up cost more than the block loop saved).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,avx512f,avx512vl")]
+    #[inline]
+    fn block_mask(&self, width: i32, height: i32, row_shift: u32, out: &mut BlockMask) -> bool {
+        match row_shift {
+            2 if height <= 4 => self.block_step_avx512(width, height, out),
+            2 => self.block_masks_avx512::<2>(width, height, out),
+            3 => self.block_masks_avx512::<3>(width, height, out),
+            _ => self.block_masks_avx512::<4>(width, height, out),
+        }
+    }
+
+    /// [`TableEdges::block_mask`] of rows of `1 << ROW_SHIFT` pixels: [`TableEdges::spans`]'s
+    /// test, sixteen centres a step, written as two 256-bit halves of integer operations (the
+    /// compiler may join them into 512-bit ones; it is 512-bit floating-point code that slows
+    /// a frame, see [`crate::simd::wide_float_vectors`]).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,avx512f,avx512vl")]
     #[inline]
@@ -775,7 +783,7 @@ impl TableEdges<3> {
         any != 0
     }
 
-    /// [`TableEdges::block_masks_avx512`] of at most four rows of four pixels: one step.
+    /// [`TableEdges::block_mask`] of at most four rows of four pixels: one step.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,avx512f,avx512vl")]
     #[inline]
@@ -810,7 +818,7 @@ impl TableEdges<3> {
         inside != 0
     }
 
-    /// [`TableEdges::block_masks_avx512`] one centre at a time (the definition, for tests).
+    /// [`TableEdges::block_mask`] one centre at a time (the definition, for tests).
     #[cfg(test)]
     fn block_masks_scalar(&self, width: i32, height: i32, row_shift: u32) -> BlockMask {
         let mut out = BlockMask {
@@ -1257,15 +1265,8 @@ mod tests {
             #[cfg(target_arch = "x86_64")]
             if crate::simd::avx512() {
                 let mut simd = BlockMask::default();
-                // SAFETY: AVX-512F is present (checked just above).
-                let any = unsafe {
-                    match (row_shift, height) {
-                        (2, ..=4) => table.block_step_avx512(width, height, &mut simd),
-                        (2, _) => table.block_masks_avx512::<2>(width, height, &mut simd),
-                        (3, _) => table.block_masks_avx512::<3>(width, height, &mut simd),
-                        _ => table.block_masks_avx512::<4>(width, height, &mut simd),
-                    }
-                };
+                // SAFETY: AVX-512F and AVX-512VL are present (checked just above).
+                let any = unsafe { table.block_mask(width, height, row_shift, &mut simd) };
                 assert_eq!(simd, expected);
                 assert_eq!(any, expected.steps.iter().any(|&s| s != 0));
             }

@@ -1031,9 +1031,9 @@ pub struct PreparedPlan<'p> {
     /// (which the vector loop's set-up would cost more than it saves), and the one for block
     /// primitives; `None` when fragments can change nothing.
     loops: Option<(Spans, Spans, Spans)>,
-    /// The block loop draws a block primitive in steps of sixteen lanes; otherwise (plans
-    /// with fragment operations) it is the per-span loop, and only blocks of a few pixels
-    /// take it, larger ones the general loop.
+    /// The block loop draws block primitives in steps of sixteen lanes. Plans with fragment
+    /// operations have no such loop: their block primitives take the small or the general
+    /// loop as any other primitive of their size.
     whole_blocks: bool,
     area: Option<PixelRect>,
 }
@@ -1108,15 +1108,13 @@ impl<'p> PreparedPlan<'p> {
         let Some((general, small, block)) = self.loops else {
             return;
         };
-        let small_primitive = setup.coverage.is_small();
-        let spans =
-            if setup.coverage.block_mask().is_some() && (self.whole_blocks || small_primitive) {
-                block
-            } else if small_primitive {
-                small
-            } else {
-                general
-            };
+        let spans = if self.whole_blocks && setup.coverage.block_mask().is_some() {
+            block
+        } else if setup.coverage.is_small() {
+            small
+        } else {
+            general
+        };
         self.rasterize_with(fb, setup, spans);
     }
 

@@ -2,9 +2,8 @@
 //! glBegin/glEnd batch. GL commands are methods returning [`GlResult`]; the C layer records
 //! the error. Commands are grouped by topic in `impl Context` blocks across `state/` and here.
 
-use crate::pipeline::{self, ObjVertex, Primitive};
+use crate::pipeline::{self, DrawTarget, ObjVertex, Primitive};
 use crate::raster::Framebuffer;
-use crate::raster::framebuffer::TrackedTarget;
 use crate::state::State;
 use crate::state::arrays::{ClientArrays, ClientAttribEntry};
 use crate::state::attrib_stack::AttribEntry;
@@ -48,10 +47,10 @@ pub type GlResult<T = ()> = Result<T, GlError>;
 #[derive(Debug)]
 pub struct Context {
     pub state: State,
-    /// The drawing buffer, the rasterization recorded for it and what is known of its
-    /// contents: read its pixels through [`TrackedTarget::pixels`], which runs what is
-    /// recorded first.
-    pub framebuffer: TrackedTarget,
+    /// The drawing buffer, the rasterization recorded for it or handed to its draw thread, and
+    /// what is known of its contents: read its pixels through [`DrawTarget::pixels`], which
+    /// runs what is recorded first.
+    pub framebuffer: DrawTarget,
     /// The first error since the last glGetError (GL_NO_ERROR = none).
     error: Option<GlError>,
     /// The mode of the open glBegin as Mesa records it, if any.
@@ -88,12 +87,7 @@ impl Context {
     pub fn new(width: usize, height: usize, depth_bits: u32, stencil_bits: u32) -> Context {
         Context {
             state: State::new(width as i32, height as i32),
-            framebuffer: TrackedTarget::new(Framebuffer::new(
-                width,
-                height,
-                depth_bits,
-                stencil_bits,
-            )),
+            framebuffer: DrawTarget::new(Framebuffer::new(width, height, depth_bits, stencil_bits)),
             error: None,
             begin: None,
             batch: Vec::with_capacity(1024),

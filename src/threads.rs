@@ -3,6 +3,7 @@
 //! vertex stage and the tiled rasterizer so that one variable governs both.
 
 use std::sync::OnceLock;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Upper limit of `FIXEDGL_THREADS`.
 pub const MAX_THREADS: usize = 64;
@@ -30,4 +31,90 @@ pub fn env_usize(cell: &OnceLock<usize>, name: &str, default: usize) -> usize {
             .and_then(|v| v.trim().parse::<usize>().ok())
             .unwrap_or(default)
     })
+}
+
+/// The CPU the calling thread runs on, if the system says.
+pub fn current_cpu() -> Option<usize> {
+    // SAFETY: sched_getcpu takes no arguments and only returns a number.
+    let cpu = unsafe { libc::sched_getcpu() };
+    usize::try_from(cpu).ok()
+}
+
+/// Some thread was kept to one CPU ([`CpuSet::keep_to_one_but`]).
+static KEPT_TO_ONE: AtomicBool = AtomicBool::new(false);
+
+/// For a helper of a thread on `avoid` (the starter's CPU), once some thread was kept to one
+/// CPU: run on the CPUs this thread may use other than `avoid`, so that the helper does not
+/// share the starter's core (the kept thread idles beside them, yielding). Nothing happens
+/// when there is no other CPU or the calls fail.
+pub fn leave_cpu(avoid: usize) {
+    if !KEPT_TO_ONE.load(Ordering::Relaxed) {
+        return;
+    }
+    if let Some(mut others) = CpuSet::of_this_thread()
+        && others.remove(avoid)
+    {
+        others.apply();
+    }
+}
+
+/// A set of CPUs (a `cpu_set_t`).
+#[derive(Clone, Copy)]
+pub struct CpuSet(libc::cpu_set_t);
+
+impl CpuSet {
+    const SIZE: usize = core::mem::size_of::<libc::cpu_set_t>();
+
+    /// The CPUs the calling thread may run on.
+    pub fn of_this_thread() -> Option<CpuSet> {
+        // SAFETY: a zeroed cpu_set_t is the empty set; the call writes only the set passed
+        // with its size, and pid 0 is the calling thread.
+        unsafe {
+            let mut set: libc::cpu_set_t = core::mem::zeroed();
+            (libc::sched_getaffinity(0, Self::SIZE, &mut set) == 0).then_some(CpuSet(set))
+        }
+    }
+
+    fn contains(&self, cpu: usize) -> bool {
+        // SAFETY: CPU_ISSET reads the set and checks the index against its size.
+        cpu < 8 * Self::SIZE && unsafe { libc::CPU_ISSET(cpu, &self.0) }
+    }
+
+    /// Take `cpu` out; true when others remain.
+    fn remove(&mut self, cpu: usize) -> bool {
+        if cpu < 8 * Self::SIZE {
+            // SAFETY: the index is within the set.
+            unsafe { libc::CPU_CLR(cpu, &mut self.0) };
+        }
+        // SAFETY: CPU_COUNT reads the set.
+        unsafe { libc::CPU_COUNT(&self.0) > 0 }
+    }
+
+    /// Let the calling thread run only on these CPUs.
+    fn apply(&self) {
+        // SAFETY: the set is valid for its size; pid 0 is the calling thread.
+        unsafe {
+            libc::sched_setaffinity(0, Self::SIZE, &self.0);
+        }
+    }
+
+    /// Keep the calling thread to one CPU of these, other than `avoid` (the CPU of the thread
+    /// it works beside): the next one after it. Without this, Linux often placed a context's
+    /// draw thread on its caller's CPU, and the two took turns on one core for many frames
+    /// (light_attenuation: 1.17 to 2.74 ms a frame over six runs, 1.16 to 1.34 kept apart).
+    /// Nothing happens when there is no other CPU or the call fails.
+    pub fn keep_to_one_but(&self, avoid: usize) {
+        let cpus = 8 * Self::SIZE;
+        let Some(cpu) = (1..cpus)
+            .map(|step| (avoid + step) % cpus)
+            .find(|&cpu| self.contains(cpu))
+        else {
+            return;
+        };
+        // SAFETY: a zeroed cpu_set_t is the empty set; the index is within it.
+        let mut one = CpuSet(unsafe { core::mem::zeroed() });
+        unsafe { libc::CPU_SET(cpu, &mut one.0) };
+        KEPT_TO_ONE.store(true, Ordering::Relaxed);
+        one.apply();
+    }
 }

@@ -1,7 +1,8 @@
 //! Deferred tiled rasterization gives the same bytes on any number of threads, with and
 //! without the vector span loop: every scene of c_tests/scenes/ is built against
 //! libfixedgl.so and rendered with FIXEDGL_THREADS = 1, 2, 3, 4 and FIXEDGL_SIMD = 0, 1, every
-//! flush forced onto the workers (FIXEDGL_PARALLEL_MIN_WORK=0). Needs a C compiler.
+//! flush forced onto the workers (FIXEDGL_PARALLEL_MIN_WORK=0), and with the draw thread
+//! (FIXEDGL_DRAW_THREAD=1 and 2, on two threads). Needs a C compiler.
 
 mod common;
 
@@ -48,8 +49,14 @@ fn build(scene: &str, out: &Path) {
 }
 
 fn render(exe: &Path, threads: usize, simd: bool, out: &Path) -> Vec<u8> {
+    render_with(exe, threads, simd, "0", out)
+}
+
+/// [`render`] with `FIXEDGL_DRAW_THREAD=draw_thread`.
+fn render_with(exe: &Path, threads: usize, simd: bool, draw_thread: &str, out: &Path) -> Vec<u8> {
     let mut cmd = Command::new(exe);
     cmd.args(["--frames", "2", "--out"]).arg(out);
+    cmd.env("FIXEDGL_DRAW_THREAD", draw_thread);
     cmd.env("FIXEDGL_THREADS", threads.to_string());
     cmd.env("FIXEDGL_PARALLEL_MIN_WORK", "0");
     cmd.env("FIXEDGL_SIMD", if simd { "1" } else { "0" });
@@ -84,6 +91,15 @@ fn every_scene_is_identical_on_any_thread_count_with_and_without_simd() {
                 assert!(
                     got == reference,
                     "{scene}: FIXEDGL_THREADS={threads} FIXEDGL_SIMD={} differs",
+                    u8::from(simd)
+                );
+            }
+            // The draw thread: every batch handed over, and as it starts by itself.
+            for mode in ["2", "1"] {
+                let got = render_with(&exe, 2, simd, mode, &image);
+                assert!(
+                    got == reference,
+                    "{scene}: FIXEDGL_DRAW_THREAD={mode} FIXEDGL_SIMD={} differs",
                     u8::from(simd)
                 );
             }

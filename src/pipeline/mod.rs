@@ -9,6 +9,7 @@ pub mod lighting;
 mod stage;
 mod transform;
 mod viewport;
+mod worker;
 
 use std::cell::RefCell;
 
@@ -16,10 +17,12 @@ use crate::raster::framebuffer::{KnownContents, PlanesWritten, TrackedTarget};
 use crate::raster::{RasterPlan, WindowVertex};
 use crate::state::State;
 use crate::state::lighting::MaterialChange;
+use clip::ClippedPolygon;
 use stage::{PrimitiveStage, RasterSink, StageConfig, TargetSink};
 use viewport::ViewportTransform;
 
 pub use transform::{Scratch, StageOptions, vertex_stage};
+pub use worker::DrawTarget;
 
 /// A vertex as the application specified it between glBegin and glEnd: object-space position
 /// and the current attributes latched at the glVertex call.
@@ -92,7 +95,7 @@ thread_local! {
 /// are set up and recorded in `fb`, which rasterizes them when flushed.
 pub fn draw(
     state: &State,
-    fb: &mut TrackedTarget,
+    fb: &mut DrawTarget,
     primitive: Primitive,
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
@@ -122,7 +125,7 @@ pub fn draw(
 pub fn draw_with_scratch(
     scratch: &mut Scratch,
     state: &State,
-    fb: &mut TrackedTarget,
+    fb: &mut DrawTarget,
     primitive: Primitive,
     vertices: &[ObjVertex],
     material_changes: &[MaterialChange],
@@ -130,13 +133,53 @@ pub fn draw_with_scratch(
     if vertices.is_empty() {
         return;
     }
-    let plan = state.raster_plan(fb);
+    let layout = fb.layout();
+    let plan = state.raster_plan(layout);
     crate::trace::draw_plan(state, &plan, material_changes);
-    let height = fb.height;
+    let height = layout.height;
     let phong = state
         .per_pixel_lighting()
         .then(|| lighting::PixelLighting::new(state, material_changes));
-    let (draw, known) = fb.draw(&plan);
+    let work = transform::vertex_work(state, vertices.len());
+    if phong.is_none() && primitive.is_polygonal() && fb.can_hand_over(work > vertices.len(), work)
+    {
+        // The vertex stage here; the triangles of the direct route set up and rasterized on
+        // the draw thread, the others here after its batches.
+        let changes = material_changes;
+        let config = transform_part(
+            scratch, state, &plan, height, primitive, vertices, 0, changes,
+        );
+        if config.draw_pipeline {
+            let (draw, known) = fb.target_mut().draw(&plan);
+            let mut sink = MarkingSink::new(TargetSink { draw, phong: None }, known, &plan);
+            stage_part(
+                StageBuffers::of(scratch),
+                &config,
+                primitive,
+                vertices.len(),
+                &mut sink,
+            );
+            return;
+        }
+        let compact = worker::CompactVertex::suits(&plan);
+        fb.hand_over(|batch| {
+            batch.work = worker::Work::Draw {
+                config,
+                plan,
+                primitive,
+                compact,
+            };
+            if compact {
+                batch.compact.clear();
+                let window = scratch.window.iter();
+                batch.compact.extend(window.map(worker::CompactVertex::of));
+            } else {
+                core::mem::swap(&mut batch.window, &mut scratch.window);
+            }
+        });
+        return;
+    }
+    let (draw, known) = fb.target_mut().draw(&plan);
     let mut sink = MarkingSink::new(
         TargetSink {
             draw,
@@ -155,6 +198,51 @@ pub fn draw_with_scratch(
         material_changes,
         &mut sink,
     );
+}
+
+/// The draw thread's part of a batch [`draw_with_scratch`] handed over: what [`stage_part`]
+/// would have done on the calling thread, into the same target. `unpacked` holds the vertices
+/// of compact batches.
+fn draw_batch(
+    batch: &mut worker::Batch,
+    fb: &mut TrackedTarget,
+    polygon: &mut ClippedPolygon,
+    unpacked: &mut Vec<WindowVertex>,
+) {
+    match &batch.work {
+        worker::Work::Nothing => {}
+        worker::Work::Draw {
+            config,
+            plan,
+            primitive,
+            compact,
+        } => {
+            let window = if *compact {
+                if unpacked.len() < batch.compact.len() {
+                    unpacked.resize(batch.compact.len(), WindowVertex::default());
+                }
+                let unpacked = &mut unpacked[..batch.compact.len()];
+                for (v, c) in unpacked.iter_mut().zip(&batch.compact) {
+                    c.unpack_into(v);
+                }
+                unpacked
+            } else {
+                &batch.window[..]
+            };
+            let (draw, known) = fb.draw(plan);
+            let mut sink = MarkingSink::new(TargetSink { draw, phong: None }, known, plan);
+            let buffers = StageBuffers {
+                // (The direct route reads neither clip-space vertices nor outcodes.)
+                vertices: &[],
+                window,
+                outcodes: &[],
+                polygon,
+                snapped: &mut batch.snapped,
+            };
+            stage_part(buffers, config, *primitive, window.len(), &mut sink);
+        }
+        worker::Work::Clear(params) => fb.clear(params),
+    }
 }
 
 /// A raster sink that marks the pixels each primitive may write in the target's
@@ -259,16 +347,23 @@ fn run<R: RasterSink>(
 ) {
     // (Per-pixel lighting takes its inputs for the whole batch.)
     let in_parts = primitive == Primitive::Points && sink.per_pixel_lighting().is_none();
-    let n = vertices.len();
-    let part = if in_parts { POINT_PART } else { n.max(1) };
-    // (An empty batch still runs once, as a part of no vertices.)
-    for first in (0..n.max(1)).step_by(part) {
-        let vertices = &vertices[first..(first + part).min(n)];
+    for (first, part) in parts(in_parts, vertices) {
         let changes = material_changes;
         run_part(
-            scratch, state, plan, fb_height, primitive, vertices, first, changes, sink,
+            scratch, state, plan, fb_height, primitive, part, first, changes, sink,
         );
     }
+}
+
+/// The parts a batch is drawn in, with the index of each part's first vertex: the whole
+/// batch, or parts of [`POINT_PART`] when `in_parts`. (An empty batch is one part of no
+/// vertices.)
+fn parts(in_parts: bool, vertices: &[ObjVertex]) -> impl Iterator<Item = (usize, &[ObjVertex])> {
+    let n = vertices.len();
+    let part = if in_parts { POINT_PART } else { n.max(1) };
+    (0..n.max(1))
+        .step_by(part)
+        .map(move |first| (first, &vertices[first..(first + part).min(n)]))
 }
 
 /// [`run`] for `vertices`, which start at index `first` of their batch (`material_changes`
@@ -285,6 +380,35 @@ fn run_part<R: RasterSink>(
     material_changes: &[MaterialChange],
     sink: &mut R,
 ) {
+    let changes = material_changes;
+    let config = transform_part(
+        scratch, state, plan, fb_height, primitive, vertices, first, changes,
+    );
+    if let Some(lighting) = sink.per_pixel_lighting() {
+        transform::per_pixel_inputs(lighting, vertices, material_changes, &mut scratch.window);
+    }
+    stage_part(
+        StageBuffers::of(scratch),
+        &config,
+        primitive,
+        vertices.len(),
+        sink,
+    );
+}
+
+/// The vertex stage of [`run_part`]: `vertices` transformed, lit and in window space in
+/// `scratch`, and the primitive stage's plan for them.
+#[allow(clippy::too_many_arguments)]
+fn transform_part(
+    scratch: &mut Scratch,
+    state: &State,
+    plan: &crate::raster::RasterPlan,
+    fb_height: usize,
+    primitive: Primitive,
+    vertices: &[ObjVertex],
+    first: usize,
+    material_changes: &[MaterialChange],
+) -> StageConfig {
     let viewport = ViewportTransform::new(&state.viewport, state.depth_range, fb_height);
     let user_planes = clip::user_planes(state);
     let any_clipped = transform::run(
@@ -296,23 +420,53 @@ fn run_part<R: RasterSink>(
         &user_planes,
         scratch,
     ) != 0;
-    if let Some(lighting) = sink.per_pixel_lighting() {
-        transform::per_pixel_inputs(lighting, vertices, material_changes, &mut scratch.window);
-    }
     let mut config = StageConfig::new(state, plan, primitive, viewport, any_clipped);
     config.user_planes = user_planes.0;
-    let Scratch {
+    config
+}
+
+/// The buffers the primitive stage reads (a [`Scratch`]'s, or a batch's on the draw thread).
+struct StageBuffers<'a> {
+    vertices: &'a [ClipVertex],
+    window: &'a [WindowVertex],
+    outcodes: &'a [u16],
+    polygon: &'a mut ClippedPolygon,
+    snapped: &'a mut Vec<[i32; 2]>,
+}
+
+impl<'a> StageBuffers<'a> {
+    fn of(scratch: &'a mut Scratch) -> StageBuffers<'a> {
+        StageBuffers {
+            vertices: &scratch.vertices,
+            window: &scratch.window,
+            outcodes: &scratch.outcodes,
+            polygon: &mut scratch.polygon,
+            snapped: &mut scratch.snapped,
+        }
+    }
+}
+
+/// The primitive stage of [`run_part`]: the `count` vertices in `buffers` assembled into
+/// primitives, clipped and handed to `sink`.
+fn stage_part<R: RasterSink>(
+    buffers: StageBuffers<'_>,
+    config: &StageConfig,
+    primitive: Primitive,
+    count: usize,
+    sink: &mut R,
+) {
+    let StageBuffers {
         vertices: clip_vertices,
         window,
         outcodes,
         polygon,
         snapped,
-    } = scratch;
+    } = buffers;
     // (Only the direct route's triangles take snapped vertices.)
     let direct_triangles = primitive.is_polygonal() && !config.draw_pipeline;
     let snapped = (direct_triangles && stage::snap_batch(window, snapped)).then_some(&snapped[..]);
     let mut stage = PrimitiveStage::new(
-        &config,
+        config,
         clip_vertices,
         window,
         outcodes,
@@ -321,9 +475,9 @@ fn run_part<R: RasterSink>(
         snapped,
     );
     if config.draw_pipeline {
-        assemble::assemble_pipeline(primitive, vertices.len(), &mut stage);
+        assemble::assemble_pipeline(primitive, count, &mut stage);
     } else {
-        assemble::assemble_direct(primitive, vertices.len(), config.flat, &mut stage);
+        assemble::assemble_direct(primitive, count, config.flat, &mut stage);
     }
 }
 
@@ -796,8 +950,87 @@ mod tests {
     #[test]
     fn draw_runs_on_a_framebuffer() {
         let state = State::new(8, 8);
-        let mut fb = TrackedTarget::new(crate::raster::Framebuffer::new(8, 8, 0, 0));
+        let mut fb = DrawTarget::new(crate::raster::Framebuffer::new(8, 8, 0, 0));
         draw(&state, &mut fb, Primitive::Triangles, &ring(3), &[]);
         draw(&state, &mut fb, Primitive::Quads, &[], &[]);
+    }
+
+    #[test]
+    fn the_draw_thread_gives_the_calling_threads_pixels() {
+        use crate::raster::plan::PixelRect;
+        use crate::raster::{ClearParams, Framebuffer};
+        const W: usize = 96;
+        let mut state = State::new(W as i32, W as i32);
+        state.lighting.enabled = true;
+        state.lighting.lights[0].enabled = true;
+        state.caps.depth_test = true;
+        let frame = |fb: &mut DrawTarget, state: &mut State, seed: usize| {
+            let mut images = Vec::new();
+            for k in 0..40 {
+                let i = seed + k;
+                if k % 13 == 0 {
+                    fb.clear(&ClearParams {
+                        color: Some([0.1 * (k % 7) as f32, 0.2, 0.3, 1.0]),
+                        depth: Some(1.0),
+                        stencil: None,
+                        color_mask: [true; 4],
+                        depth_write: true,
+                        clip_rect: PixelRect {
+                            x0: 0,
+                            y0: 0,
+                            x1: W as i32,
+                            y1: W as i32,
+                        },
+                    });
+                }
+                // Flat and smooth, fog (full-size vertices) and not, some batches reaching
+                // outside the view volume (clipped on the calling thread), lines (the calling
+                // thread), and reads in between.
+                state.shade_model = if i.is_multiple_of(3) {
+                    GL_FLAT
+                } else {
+                    GL_SMOOTH
+                };
+                state.caps.fog = i % 4 == 1;
+                let scale = if i.is_multiple_of(5) {
+                    1.3
+                } else {
+                    0.2 + 0.02 * (i % 30) as f32
+                };
+                let strip: Vec<ObjVertex> = band(2 * (8 + i % 20))
+                    .into_iter()
+                    .enumerate()
+                    .map(|(j, mut v)| {
+                        v.position[0] *= scale;
+                        v.position[1] = v.position[1] * scale + 0.03 * (i % 11) as f32;
+                        v.position[2] = 0.1 * ((i + j) % 9) as f32 - 0.4;
+                        v.normal = [0.3 * (j % 3) as f32, 0.2, 1.0];
+                        v
+                    })
+                    .collect();
+                let primitive = [Primitive::QuadStrip, Primitive::TriangleStrip][i % 2];
+                draw(state, fb, primitive, &strip, &[]);
+                if i.is_multiple_of(7) {
+                    draw(state, fb, Primitive::LineLoop, &ring(9), &[]);
+                }
+                if k % 17 == 16 {
+                    images.push(fb.pixels().color.to_vec());
+                }
+            }
+            images.push(fb.pixels().color.to_vec());
+            images
+        };
+        let new = || Framebuffer::new(W, W, 24, 0);
+        let mut here = DrawTarget::on_the_calling_thread(new());
+        let mut there = DrawTarget::with_draw_thread(new());
+        for seed in [0, 40, 80] {
+            let (mut a, mut b) = (state.clone(), state.clone());
+            assert_eq!(
+                frame(&mut here, &mut a, seed),
+                frame(&mut there, &mut b, seed)
+            );
+        }
+        assert!(there.has_thread(), "the batches went to the draw thread");
+        assert!(!here.has_thread());
     }
 }

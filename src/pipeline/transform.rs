@@ -97,6 +97,16 @@ struct BatchConstants<'a> {
     fog_row: Option<[f32; 4]>,
 }
 
+/// The vertex stage's work for `n` vertices under `state`: n x (1 + 2 x enabled lights).
+pub(crate) fn vertex_work(state: &State, n: usize) -> usize {
+    let lights = if state.lighting.enabled {
+        state.lighting.lights.iter().filter(|l| l.enabled).count()
+    } else {
+        0
+    };
+    n.saturating_mul(1 + 2 * lights)
+}
+
 /// Run the vertex stage over `vertices` into `scratch`; returns the OR of all outcodes
 /// (non-zero when some vertex lies outside the view volume, which sends the whole batch through
 /// the draw module's pipeline in Mesa).
@@ -158,12 +168,7 @@ pub(crate) fn run_with(
             [m[2], m[6], m[10], m[14]]
         }),
     };
-    let lights = if state.lighting.enabled {
-        state.lighting.lights.iter().filter(|l| l.enabled).count()
-    } else {
-        0
-    };
-    let work = n.saturating_mul(1 + 2 * lights);
+    let work = vertex_work(state, n);
     // Each part gets at least half the threshold's work, so that many cores do not turn a
     // batch into parts too small to pay for their threads.
     let threads = if work >= options.min_work {

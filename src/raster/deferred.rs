@@ -336,9 +336,16 @@ impl RenderTarget {
                 queue.run_tile(&mut rows, ty);
             }
         };
+        let starter_cpu = crate::threads::current_cpu();
         std::thread::scope(|scope| {
             for _ in 1..workers {
-                scope.spawn(work);
+                scope.spawn(|| {
+                    // (A draw thread's helpers would inherit its one CPU.)
+                    if let Some(cpu) = starter_cpu {
+                        crate::threads::leave_cpu(cpu);
+                    }
+                    work();
+                });
             }
             work();
         });

@@ -24,6 +24,10 @@ pub struct ExternalPixels {
     len: usize,
 }
 
+// SAFETY: the pixels are held as a `&mut [[u8; 4]]` would be (see `new`), and such a slice
+// may be sent to another thread: the draw thread writes them while the caller waits.
+unsafe impl Send for ExternalPixels {}
+
 impl ExternalPixels {
     /// The `len` pixels from `start`.
     ///
@@ -156,6 +160,27 @@ impl Framebuffer {
                 Vec::new()
             },
             stencil_bits,
+        }
+    }
+}
+
+/// A buffer's size and formats: what a draw's plan depends on, readable while its pixels
+/// are being drawn on another thread.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BufferLayout {
+    pub width: usize,
+    pub height: usize,
+    pub depth_bits: u32,
+    pub stencil_bits: u32,
+}
+
+impl From<&Framebuffer> for BufferLayout {
+    fn from(fb: &Framebuffer) -> BufferLayout {
+        BufferLayout {
+            width: fb.width,
+            height: fb.height,
+            depth_bits: fb.depth_bits,
+            stencil_bits: fb.stencil_bits,
         }
     }
 }

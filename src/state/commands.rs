@@ -539,7 +539,7 @@ impl Context {
         if mask & !known != 0 {
             return Err(GlError::InvalidValue);
         }
-        let fb = &self.framebuffer;
+        let fb = self.framebuffer.layout();
         let params = ClearParams {
             color: (mask & GL_COLOR_BUFFER_BIT != 0).then_some(self.state.clear_color),
             depth: (mask & GL_DEPTH_BUFFER_BIT != 0 && fb.depth_bits > 0)

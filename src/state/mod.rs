@@ -14,8 +14,9 @@ pub mod readback;
 pub mod vertex_attrib;
 
 use crate::enums::*;
+use crate::raster::framebuffer::BufferLayout;
 use crate::raster::plan::PixelRect;
-use crate::raster::{CullMode, DepthFunc, Framebuffer, RasterPlan};
+use crate::raster::{CullMode, DepthFunc, RasterPlan};
 use crate::types::GLenum;
 
 pub use lighting::LightingState;
@@ -202,7 +203,8 @@ impl State {
 
     /// The writable pixel rectangle in memory orientation: the scissor box (when enabled)
     /// intersected with the buffer.
-    pub fn clip_rect(&self, fb: &Framebuffer) -> PixelRect {
+    pub fn clip_rect(&self, fb: impl Into<BufferLayout>) -> PixelRect {
+        let fb: BufferLayout = fb.into();
         let (w, h) = (fb.width as i64, fb.height as i64);
         let (mut x0, mut y0, mut x1, mut y1) = (0i64, 0i64, w, h);
         if self.caps.scissor_test {
@@ -234,7 +236,8 @@ impl State {
     }
 
     /// The raster plan of a draw under the current state.
-    pub fn raster_plan(&self, fb: &Framebuffer) -> RasterPlan {
+    pub fn raster_plan(&self, fb: impl Into<BufferLayout>) -> RasterPlan {
+        let fb: BufferLayout = fb.into();
         let cull = if !self.caps.cull_face {
             CullMode::None
         } else {

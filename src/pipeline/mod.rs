@@ -141,8 +141,9 @@ pub fn draw_with_scratch(
         .per_pixel_lighting()
         .then(|| lighting::PixelLighting::new(state, material_changes));
     let work = transform::vertex_work(state, vertices.len());
-    if phong.is_none() && primitive.is_polygonal() && fb.can_hand_over(work > vertices.len(), work)
-    {
+    let compact = worker::CompactVertex::suits(&plan);
+    let lit = work > vertices.len();
+    if phong.is_none() && primitive.is_polygonal() && fb.can_hand_over(lit, compact, work) {
         // The vertex stage here; the triangles of the direct route set up and rasterized on
         // the draw thread, the others here after its batches.
         let changes = material_changes;
@@ -161,7 +162,6 @@ pub fn draw_with_scratch(
             );
             return;
         }
-        let compact = worker::CompactVertex::suits(&plan);
         fb.hand_over(|batch| {
             batch.work = worker::Work::Draw {
                 config,
@@ -1021,8 +1021,8 @@ mod tests {
             images
         };
         let new = || Framebuffer::new(W, W, 24, 0);
-        let mut here = DrawTarget::on_the_calling_thread(new());
-        let mut there = DrawTarget::with_draw_thread(new());
+        let mut here = DrawTarget::with_mode(new(), 0);
+        let mut there = DrawTarget::with_mode(new(), 2);
         for seed in [0, 40, 80] {
             let (mut a, mut b) = (state.clone(), state.clone());
             assert_eq!(
@@ -1032,5 +1032,42 @@ mod tests {
         }
         assert!(there.has_thread(), "the batches went to the draw thread");
         assert!(!here.has_thread());
+    }
+
+    #[test]
+    fn only_frames_with_enough_lit_work_go_to_the_draw_thread() {
+        use crate::raster::Framebuffer;
+        let mut state = State::new(64, 64);
+        let mut fb = DrawTarget::with_mode(Framebuffer::new(64, 64, 24, 0), 1);
+        let strip = band(64);
+        // Unlit: never, however much.
+        for _ in 0..200 {
+            draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
+        }
+        fb.flush();
+        assert!(!fb.has_thread() && !fb.is_pipelining());
+        // Lit with one light: 64 x 3 = 192 a batch; ten batches a frame stay here.
+        state.lighting.enabled = true;
+        state.lighting.lights[0].enabled = true;
+        for _ in 0..3 {
+            for _ in 0..10 {
+                draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
+            }
+            let _ = fb.pixels();
+        }
+        assert!(!fb.has_thread() && !fb.is_pipelining());
+        // Twenty a frame (3840) reach the threshold mid-frame; the next frame is pipelined
+        // from its start, even after a flush and a read with nothing drawn between.
+        for _ in 0..20 {
+            draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
+        }
+        assert!(fb.has_thread() && fb.is_pipelining());
+        fb.flush();
+        let _ = fb.pixels();
+        assert!(fb.is_pipelining());
+        // A frame with little work again ends the pipelining.
+        draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
+        fb.flush();
+        assert!(!fb.is_pipelining());
     }
 }

@@ -36,14 +36,15 @@ use crate::raster::{ClearParams, Framebuffer, RasterPlan, WindowVertex};
 
 /// Batches that may wait for the thread.
 const SLOTS: usize = 8;
-/// The lit vertex work of a frame (vertices x (1 + 2 x enabled lights) of its lit batches)
-/// from which its batches go to the draw thread. Below it the overlap does not pay for the
-/// hand-over and for the pixels moving between the cores' caches (on two threads, frames of
-/// 468 to 7056: light_fig10_gouraud, light_fig6_flat, dlist_gears, light_fig5_high_shininess
-/// took 1.3 to 3.7 times as long; of 11184 and more, such as prog_solar_system and
-/// light_emission, 0.75 to 0.9). Unlit vertices cost the caller too little to count
-/// (mesh_jitter_flat: 1.19).
-const FRAME_WORK: usize = 8192;
+/// The lit vertex work of a frame (vertices x (1 + 2 x enabled lights) of its lit batches,
+/// half of it for plans whose vertices cannot cross in [`CompactVertex`] form) from which its
+/// batches go to the draw thread. Below it the overlap does not pay for the hand-over and for
+/// the pixels moving between the cores' caches. On two threads, every batch handed over:
+/// light_fig6_flat (1260) took 1.23 of its time, light_two_sided (1878, two-sided) 1.04,
+/// frag_lit_fog_blend (3678, fog) 1.03; dlist_gears (3672) 0.88, light_fig3_ambient_one_light
+/// (4920) 0.86, light_fig5_high_shininess (7056) 0.83. Unlit vertices cost the caller too
+/// little to count (mesh_jitter_flat: 1.19, prim_quads_smooth 1.2).
+const FRAME_WORK: usize = 3072;
 /// How long a waiting caller spins before it parks: much longer than a batch takes, since
 /// waking a parked thread took tens of microseconds here (parking after 50 us cost
 /// light_attenuation 1.5 of its time).
@@ -173,6 +174,8 @@ pub struct DrawTarget {
     frame_work: usize,
     /// The frame before the last flush had [`FRAME_WORK`].
     pipelined: bool,
+    /// The target's count of flushes on several threads at the end of the last frame.
+    parallel_flushes: u64,
     /// The thread could not be started: draw on the calling thread.
     no_thread: bool,
     layout: BufferLayout,
@@ -228,25 +231,25 @@ impl DrawTarget {
             mode: draw_thread_mode(),
             frame_work: 0,
             pipelined: false,
+            parallel_flushes: 0,
             no_thread: false,
             layout,
         }
     }
 
-    /// `fb` drawn on the calling thread only, whatever the environment says.
+    /// `fb` under draw-thread mode `mode` ([`draw_thread_mode`]), whatever the environment
+    /// says.
     #[cfg(test)]
-    pub(crate) fn on_the_calling_thread(fb: Framebuffer) -> DrawTarget {
+    pub(crate) fn with_mode(fb: Framebuffer, mode: usize) -> DrawTarget {
         let mut target = DrawTarget::new(fb);
-        target.mode = 0;
+        target.mode = mode;
         target
     }
 
-    /// `fb` with every batch handed to a draw thread, whatever the environment says.
+    /// Whether this frame's batches go to the thread.
     #[cfg(test)]
-    pub(crate) fn with_draw_thread(fb: Framebuffer) -> DrawTarget {
-        let mut target = DrawTarget::new(fb);
-        target.mode = 2;
-        target
+    pub(crate) fn is_pipelining(&self) -> bool {
+        self.pipelining()
     }
 
     #[cfg(test)]
@@ -319,19 +322,16 @@ impl DrawTarget {
         unsafe { &mut *self.shared.target.get() }
     }
 
-    /// Whether a batch of vertex work `work` (vertices x (1 + 2 x lights), `lit` or not) goes
-    /// to the thread: in a frame (the draws between two flushes) after one with at least
-    /// [`FRAME_WORK`] of lit work, or once this frame's reaches it. The thread starts then.
-    pub(crate) fn can_hand_over(&mut self, lit: bool, work: usize) -> bool {
+    /// Whether a batch of vertex work `work` (vertices x (1 + 2 x lights), `lit` or not, under
+    /// a plan whose vertices are `compact` or not) goes to the thread: in a frame (the draws
+    /// between two flushes or reads) after one with at least [`FRAME_WORK`] of lit work, or
+    /// once this frame's reaches it. The thread starts then.
+    pub(crate) fn can_hand_over(&mut self, lit: bool, compact: bool, work: usize) -> bool {
         if lit {
-            self.frame_work = self.frame_work.saturating_add(work);
+            let counted = if compact { work } else { work / 2 };
+            self.frame_work = self.frame_work.saturating_add(counted);
         }
-        let wanted = match self.mode {
-            0 => false,
-            1 => self.pipelined || self.frame_work >= FRAME_WORK,
-            _ => true,
-        };
-        if !wanted || self.no_thread {
+        if !self.pipelining() || self.no_thread {
             return false;
         }
         if self.thread.is_some() {
@@ -381,11 +381,32 @@ impl DrawTarget {
         }
     }
 
+    /// Whether this frame's batches go to the thread.
+    fn pipelining(&self) -> bool {
+        match self.mode {
+            0 => false,
+            1 => self.pipelined || self.frame_work >= FRAME_WORK,
+            _ => true,
+        }
+    }
+
     /// A flush or a read of the pixels ends a frame: the next one goes to the thread if this
     /// one had [`FRAME_WORK`].
+    /// (A flush followed by reads, with nothing drawn between, ends one frame.) A frame whose
+    /// recorded work was large enough for a flush on several threads is not followed by a
+    /// pipelined one: its rasterization, not its vertices, is the most of it, and the flush's
+    /// threads draw it sooner than the draw thread (light_sphere_64x32_512: 1.3 of its time
+    /// pipelined).
     fn end_frame(&mut self) {
-        self.pipelined = self.frame_work >= FRAME_WORK;
-        self.frame_work = 0;
+        if self.frame_work > 0 {
+            let target = self.target_mut();
+            target.flush();
+            let parallel_flushes = target.parallel_flushes();
+            let raster_bound = parallel_flushes != self.parallel_flushes;
+            self.parallel_flushes = parallel_flushes;
+            self.pipelined = self.frame_work >= FRAME_WORK && !raster_bound;
+            self.frame_work = 0;
+        }
     }
 
     /// [`TrackedTarget::pixels`].
@@ -422,9 +443,10 @@ impl DrawTarget {
         self.target_mut().flush();
     }
 
-    /// [`TrackedTarget::clear`], after (and on the thread of) the batches handed over.
+    /// [`TrackedTarget::clear`], after the batches handed over (on their thread, while this
+    /// frame's batches go there).
     pub fn clear(&mut self, params: &ClearParams) {
-        if self.thread.is_some() {
+        if self.thread.is_some() && self.pipelining() {
             self.hand_over(|batch| batch.work = Work::Clear(*params));
         } else {
             self.target_mut().clear(params);
@@ -504,7 +526,7 @@ fn wait_for_batch(shared: &Shared, next: usize) -> bool {
             std::hint::spin_loop();
             continue;
         }
-        if start.elapsed() > IDLE_SPIN {
+        if start.elapsed() > IDLE_SPIN || shared.stop.load(Ordering::Relaxed) {
             break;
         }
         // (If the caller shares this core, let it run.)

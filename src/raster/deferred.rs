@@ -220,6 +220,8 @@ fn tile_rect(ty: usize, width: usize, height: usize) -> PixelRect {
 pub struct RenderTarget {
     fb: Framebuffer,
     queue: Queue,
+    /// Flushes so far that ran on several threads.
+    parallel_flushes: u64,
 }
 
 impl core::ops::Deref for RenderTarget {
@@ -240,7 +242,11 @@ impl RenderTarget {
     pub fn new(fb: Framebuffer) -> RenderTarget {
         let mut queue = Queue::default();
         queue.fit(fb.width, fb.height);
-        RenderTarget { fb, queue }
+        RenderTarget {
+            fb,
+            queue,
+            parallel_flushes: 0,
+        }
     }
 
     /// The pixels, with all recorded work done.
@@ -264,6 +270,11 @@ impl RenderTarget {
     /// Nothing recorded is waiting.
     pub fn is_flushed(&self) -> bool {
         self.queue.is_empty()
+    }
+
+    /// How many flushes ran on several threads so far.
+    pub fn parallel_flushes(&self) -> u64 {
+        self.parallel_flushes
     }
 
     /// Record a glClear.
@@ -326,6 +337,7 @@ impl RenderTarget {
             }
             return;
         }
+        self.parallel_flushes += 1;
         let next = Mutex::new(self.fb.bands(TILE_ROWS).into_iter().enumerate());
         let take = || match next.lock() {
             Ok(mut tiles) => tiles.next(),
@@ -368,7 +380,7 @@ impl TargetDraw<'_> {
     #[inline]
     fn record(&mut self, setup: impl FnOnce(&mut SetupTriangle, &RasterPlan, PixelRect) -> bool) {
         let (plan, clip) = (self.plan, self.clip);
-        let RenderTarget { fb, queue } = &mut *self.target;
+        let RenderTarget { fb, queue, .. } = &mut *self.target;
         if !setup(&mut queue.next_slot().setup, plan, clip) {
             return;
         }

@@ -725,6 +725,11 @@ impl TrackedTarget {
         self.target.is_flushed()
     }
 
+    /// How many flushes ran on several threads so far.
+    pub fn parallel_flushes(&self) -> u64 {
+        self.target.parallel_flushes()
+    }
+
     /// Put `plane` in place of the colour plane, recorded work left waiting; the old plane's
     /// pixels are copied into it when `carry` (same length), else its contents are taken as
     /// unknown. Returns the old plane.

@@ -143,7 +143,8 @@ impl Context {
             return Ok(value);
         }
         let s = &self.state;
-        let fb = &self.framebuffer;
+        // (The layout, not the pixels: a query does not wait for the draw thread.)
+        let fb = self.framebuffer.layout();
         let m = &s.matrices;
         let int = |v: i64| Ok(GetValue::int(v));
         match pname {

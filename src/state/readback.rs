@@ -67,10 +67,10 @@ impl Context {
             return Err(GlError::InvalidValue);
         }
         match source {
-            Source::Depth if self.framebuffer.depth_bits == 0 => {
+            Source::Depth if self.framebuffer.layout().depth_bits == 0 => {
                 return Err(GlError::InvalidOperation);
             }
-            Source::Stencil if self.framebuffer.stencil_bits == 0 => {
+            Source::Stencil if self.framebuffer.layout().stencil_bits == 0 => {
                 return Err(GlError::InvalidOperation);
             }
             Source::Stencil if ty == GL_FLOAT => {}

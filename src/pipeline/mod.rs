@@ -162,7 +162,29 @@ pub fn draw_with_scratch(
             );
             return;
         }
+        // While the thread is behind, compact batches that snap are assembled and culled
+        // here too (fastest of 9: light_attenuation 0.96, light_emission 0.92,
+        // light_rescale_normal 0.94 of their time; doing so always cost light_eight_mixed,
+        // whose eight lights keep this side the busier, 1.13 against 1.03 now).
+        let assemble_here = compact && fb.caller_assembles(BACKLOG_TO_ASSEMBLE);
         fb.hand_over(|batch| {
+            if assemble_here && stage::snap_batch(&scratch.window, &mut batch.snapped) {
+                batch.triangles.clear();
+                let mut list = stage::TriangleList {
+                    config: &config,
+                    snapped: &batch.snapped,
+                    triangles: &mut batch.triangles,
+                };
+                assemble::assemble_direct(primitive, vertices.len(), config.flat, &mut list);
+                batch.work = worker::Work::Triangles {
+                    flat: config.flat,
+                    plan,
+                };
+                batch.compact.clear();
+                let window = scratch.window.iter();
+                batch.compact.extend(window.map(worker::CompactVertex::of));
+                return;
+            }
             batch.work = worker::Work::Draw {
                 config,
                 plan,
@@ -200,6 +222,10 @@ pub fn draw_with_scratch(
     );
 }
 
+/// Batches waiting for the draw thread from which the caller assembles and culls the next
+/// one itself.
+const BACKLOG_TO_ASSEMBLE: usize = 2;
+
 /// The draw thread's part of a batch [`draw_with_scratch`] handed over: what [`stage_part`]
 /// would have done on the calling thread, into the same target. `unpacked` holds the vertices
 /// of compact batches.
@@ -218,14 +244,7 @@ fn draw_batch(
             compact,
         } => {
             let window = if *compact {
-                if unpacked.len() < batch.compact.len() {
-                    unpacked.resize(batch.compact.len(), WindowVertex::default());
-                }
-                let unpacked = &mut unpacked[..batch.compact.len()];
-                for (v, c) in unpacked.iter_mut().zip(&batch.compact) {
-                    c.unpack_into(v);
-                }
-                unpacked
+                unpack(&batch.compact, unpacked)
             } else {
                 &batch.window[..]
             };
@@ -241,8 +260,34 @@ fn draw_batch(
             };
             stage_part(buffers, config, *primitive, window.len(), &mut sink);
         }
+        worker::Work::Triangles { flat, plan } => {
+            let window = unpack(&batch.compact, unpacked);
+            let (draw, known) = fb.draw(plan);
+            let mut sink = MarkingSink::new(TargetSink { draw, phong: None }, known, plan);
+            for &(v, ccw) in &batch.triangles {
+                let w = v.map(|i| &window[i as usize]);
+                let s = v.map(|i| batch.snapped[i as usize]);
+                sink.snapped_triangle(w, flat.then_some(w[2]), s, ccw);
+            }
+        }
         worker::Work::Clear(params) => fb.clear(params),
     }
+}
+
+/// `compact` unpacked into the start of `unpacked` (grown as needed; the fields compact
+/// vertices do not hold stay at their defaults, as nothing else is written there).
+fn unpack<'a>(
+    compact: &[worker::CompactVertex],
+    unpacked: &'a mut Vec<WindowVertex>,
+) -> &'a [WindowVertex] {
+    if unpacked.len() < compact.len() {
+        unpacked.resize(compact.len(), WindowVertex::default());
+    }
+    let unpacked = &mut unpacked[..compact.len()];
+    for (v, c) in unpacked.iter_mut().zip(compact) {
+        c.unpack_into(v);
+    }
+    unpacked
 }
 
 /// A raster sink that marks the pixels each primitive may write in the target's
@@ -997,14 +1042,18 @@ mod tests {
                 } else {
                     0.2 + 0.02 * (i % 30) as f32
                 };
-                let strip: Vec<ObjVertex> = band(2 * (8 + i % 20))
+                let pairs = 8 + i % 20;
+                let strip: Vec<ObjVertex> = band(2 * pairs)
                     .into_iter()
                     .enumerate()
                     .map(|(j, mut v)| {
-                        v.position[0] *= scale;
+                        // Across [-0.9, 0.9] (scaled), with a little jitter.
+                        let across = (j / 2) as f32 / (pairs - 1) as f32;
+                        let jitter = 0.01 * ((i * 7 + j * 3) % 5) as f32;
+                        v.position[0] = (-0.9 + 1.8 * across + jitter) * scale;
                         v.position[1] = v.position[1] * scale + 0.03 * (i % 11) as f32;
                         v.position[2] = 0.1 * ((i + j) % 9) as f32 - 0.4;
-                        v.normal = [0.3 * (j % 3) as f32, 0.2, 1.0];
+                        v.normal = [0.3 * (j % 3) as f32, 0.2, 0.5 + 0.1 * (j % 4) as f32];
                         v
                     })
                     .collect();

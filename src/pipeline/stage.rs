@@ -196,6 +196,38 @@ pub(crate) fn snap_batch(window: &[WindowVertex], out: &mut Vec<[i32; 2]>) -> bo
     crate::raster::setup::snap_narrow_batch(window, out)
 }
 
+/// Setup's first test of a direct-route triangle of snapped vertices `s`: its facing
+/// (counter-clockwise in GL window coordinates), or None when its area is zero or the plan
+/// culls that facing (about half of a closed mesh's triangles).
+#[inline]
+pub(crate) fn kept_facing(config: &StageConfig, s: [[i32; 2]; 3]) -> Option<bool> {
+    let (xs, ys) = (s.map(|p| i64::from(p[0])), s.map(|p| i64::from(p[1])));
+    let sign = setup::narrow_area_sign(xs, ys);
+    let ccw = sign > 0;
+    (sign != 0 && !setup::culls(config.cull, ccw == config.front_ccw)).then_some(ccw)
+}
+
+/// The triangles of a direct-route batch whose vertices all snapped, assembled and
+/// culled as [`PrimitiveStage`] does it, listed for the draw thread: the vertices in the
+/// order assembled (the last is the provoking one) and the facing.
+pub(crate) struct TriangleList<'a> {
+    pub config: &'a StageConfig,
+    pub snapped: &'a [[i32; 2]],
+    pub triangles: &'a mut Vec<([u32; 3], bool)>,
+}
+
+impl AssemblySink for TriangleList<'_> {
+    fn point(&mut self, _: u32) {}
+    fn line(&mut self, _: [u32; 2]) {}
+    #[inline]
+    fn triangle(&mut self, v: [u32; 3], _: u8) {
+        let s = v.map(|i| self.snapped[i as usize]);
+        if let Some(ccw) = kept_facing(self.config, s) {
+            self.triangles.push((v, ccw));
+        }
+    }
+}
+
 /// Give `v` the colours of `provoking` (flat shading, both faces, primary and secondary).
 #[inline]
 fn take_colors(v: &mut WindowVertex, provoking: &WindowVertex) {
@@ -514,12 +546,9 @@ impl<R: RasterSink> AssemblySink for PrimitiveStage<'_, R> {
                 // Setup's first test, done here once: triangles of zero area or a culled
                 // facing (about half of a closed mesh's) go no further, and setup takes the
                 // facing of the others.
-                let (xs, ys) = (s.map(|p| i64::from(p[0])), s.map(|p| i64::from(p[1])));
-                let sign = setup::narrow_area_sign(xs, ys);
-                let ccw = sign > 0;
-                if sign == 0 || setup::culls(self.config.cull, ccw == self.config.front_ccw) {
+                let Some(ccw) = kept_facing(self.config, s) else {
                     return;
-                }
+                };
                 self.raster.snapped_triangle(w, flat_from, s, ccw);
             } else if w.into_iter().all(position_finite) {
                 self.raster.triangle(w, flat_from);

@@ -67,6 +67,12 @@ pub(crate) enum Work {
         primitive: Primitive,
         compact: bool,
     },
+    /// The listed triangles (assembled, snapped and culled by the caller) of a batch whose
+    /// vertices are in `compact`, under the rasterizer's plan.
+    Triangles {
+        flat: bool,
+        plan: RasterPlan,
+    },
     Clear(ClearParams),
 }
 
@@ -77,8 +83,11 @@ pub(crate) struct Batch {
     pub work: Work,
     pub compact: Vec<CompactVertex>,
     pub window: Vec<WindowVertex>,
-    /// The thread's snapped positions of the batch's vertices.
+    /// The snapped positions of the batch's vertices (the thread's, or the caller's for
+    /// [`Work::Triangles`]).
     pub snapped: Vec<[i32; 2]>,
+    /// For [`Work::Triangles`]: vertex indices and facing.
+    pub triangles: Vec<([u32; 3], bool)>,
 }
 
 /// What a plan without two-sided lighting, colour sum or fog reads of a window vertex: its
@@ -150,7 +159,8 @@ unsafe impl Sync for Shared {}
 
 /// `FIXEDGL_DRAW_THREAD`: 1 (the default when `FIXEDGL_THREADS` allows more than one thread)
 /// hands batches to a draw thread as [`DrawTarget::can_hand_over`] says; 0 draws on the
-/// calling thread only; 2 hands every batch over (tests).
+/// calling thread only; 2 hands every batch over, 3 too with the caller assembling every
+/// compact one (tests).
 fn draw_thread_mode() -> usize {
     static MODE: OnceLock<usize> = OnceLock::new();
     if crate::threads::thread_count() > 1 {
@@ -356,6 +366,13 @@ impl DrawTarget {
             Err(_) => self.no_thread = true,
         }
         self.thread.is_some()
+    }
+
+    /// Whether the caller assembles and culls the next compact batch itself: while at
+    /// least `backlog` batches wait for the thread (or always, in mode 3).
+    pub(crate) fn caller_assembles(&self, backlog: usize) -> bool {
+        let submitted = self.shared.submitted.load(Ordering::Relaxed);
+        self.mode == 3 || submitted - self.shared.done.load(Ordering::Acquire) >= backlog
     }
 
     /// Hand a batch to the thread: `fill` writes it into a free slot (swapping its buffers

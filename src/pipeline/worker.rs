@@ -148,6 +148,9 @@ struct Shared {
     caller: Mutex<Option<Thread>>,
     /// The CPU the caller last handed over from (`usize::MAX`: unknown).
     caller_cpu: Alone<AtomicUsize>,
+    /// The thread flushed recorded work on several threads (the queue was full of big
+    /// primitives) since the caller last looked.
+    raster_bound: AtomicBool,
     stop: AtomicBool,
 }
 
@@ -234,6 +237,7 @@ impl DrawTarget {
                 caller_waiting: Alone::default(),
                 caller: Mutex::new(None),
                 caller_cpu: Alone(AtomicUsize::new(usize::MAX)),
+                raster_bound: AtomicBool::new(false),
                 stop: AtomicBool::new(false),
             }),
             thread: None,
@@ -258,7 +262,7 @@ impl DrawTarget {
 
     /// Whether this frame's batches go to the thread.
     #[cfg(test)]
-    pub(crate) fn is_pipelining(&self) -> bool {
+    pub(crate) fn is_pipelining(&mut self) -> bool {
         self.pipelining()
     }
 
@@ -399,10 +403,17 @@ impl DrawTarget {
     }
 
     /// Whether this frame's batches go to the thread.
-    fn pipelining(&self) -> bool {
+    fn pipelining(&mut self) -> bool {
         match self.mode {
             0 => false,
-            1 => self.pipelined || self.frame_work >= FRAME_WORK,
+            1 => {
+                if self.shared.raster_bound.load(Ordering::Relaxed) {
+                    // (For the rest of the frame, and the next: see `end_frame`.)
+                    self.pipelined = false;
+                    return false;
+                }
+                self.pipelined || self.frame_work >= FRAME_WORK
+            }
             _ => true,
         }
     }
@@ -414,12 +425,18 @@ impl DrawTarget {
     /// pipelined one: its rasterization, not its vertices, is the most of it, and the flush's
     /// threads draw it sooner than the draw thread (light_sphere_64x32_512: 1.3 of its time
     /// pipelined).
+    ///
+    /// The same holds within a frame (or for a program that never flushes): once the thread
+    /// has flushed recorded work on several threads, the frame's remaining batches stay on the
+    /// caller (the mesh of `bench.c` at 2048x2048, which flushes once for all its frames: 12.6
+    /// ms a frame pipelined throughout, 7.7 without the thread).
     fn end_frame(&mut self) {
         if self.frame_work > 0 {
             let target = self.target_mut();
             target.flush();
             let parallel_flushes = target.parallel_flushes();
-            let raster_bound = parallel_flushes != self.parallel_flushes;
+            let raster_bound = parallel_flushes != self.parallel_flushes
+                || self.shared.raster_bound.swap(false, Ordering::Relaxed);
             self.parallel_flushes = parallel_flushes;
             self.pipelined = self.frame_work >= FRAME_WORK && !raster_bound;
             self.frame_work = 0;
@@ -518,9 +535,13 @@ fn run_thread(shared: &Shared) {
             )
         };
         // A panic (a bug) loses the batch's pixels, not the caller, who would wait forever.
+        let parallel_flushes = target.parallel_flushes();
         let _ = catch_unwind(AssertUnwindSafe(|| {
             super::draw_batch(batch, target, &mut polygon, &mut window);
         }));
+        if target.parallel_flushes() != parallel_flushes {
+            shared.raster_bound.store(true, Ordering::Relaxed);
+        }
         next += 1;
         shared.done.store(next, Ordering::SeqCst);
         if shared.caller_waiting.load(Ordering::SeqCst)

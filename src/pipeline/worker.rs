@@ -288,22 +288,9 @@ impl DrawTarget {
     fn wait_for_done(&self, count: usize) {
         let shared = &*self.shared;
         let finished = |order| shared.done.load(order) >= count;
-        let start = Instant::now();
-        let mut spins = 0u32;
-        while !finished(Ordering::Acquire) {
-            spins += 1;
-            if !spins.is_multiple_of(64) {
-                std::hint::spin_loop();
-                continue;
-            }
-            if start.elapsed() > CALLER_SPIN {
-                break;
-            }
-            // (If the thread shares this core, let it run: parking instead moved the caller
-            // onto the thread's CPU on waking, over and over.)
-            std::thread::yield_now();
-        }
-        if finished(Ordering::Acquire) {
+        // (Yielding, in case the thread shares this core: parking instead moved the caller
+        // onto the thread's CPU on waking, over and over.)
+        if spin_until(CALLER_SPIN, || finished(Ordering::Acquire)) {
             return;
         }
         if let Ok(mut caller) = shared.caller.lock() {
@@ -553,23 +540,31 @@ fn run_thread(shared: &Shared) {
     }
 }
 
-/// Wait until batch `next` is handed over (true) or the thread is told to stop (false).
-fn wait_for_batch(shared: &Shared, next: usize) -> bool {
-    let ready = |order| shared.submitted.load(order) > next;
+/// Spin until `done()` (true) or for `limit` (false), yielding the core every 64 spins (to
+/// the other side, should it share this core).
+fn spin_until(limit: Duration, mut done: impl FnMut() -> bool) -> bool {
     let start = Instant::now();
     let mut spins = 0u32;
-    while !ready(Ordering::Acquire) {
+    while !done() {
         spins += 1;
         if !spins.is_multiple_of(64) {
             std::hint::spin_loop();
             continue;
         }
-        if start.elapsed() > IDLE_SPIN || shared.stop.load(Ordering::Relaxed) {
-            break;
+        if start.elapsed() > limit {
+            return false;
         }
-        // (If the caller shares this core, let it run.)
         std::thread::yield_now();
     }
+    true
+}
+
+/// Wait until batch `next` is handed over (true) or the thread is told to stop (false).
+fn wait_for_batch(shared: &Shared, next: usize) -> bool {
+    let ready = |order| shared.submitted.load(order) > next;
+    spin_until(IDLE_SPIN, || {
+        ready(Ordering::Acquire) || shared.stop.load(Ordering::Relaxed)
+    });
     loop {
         if ready(Ordering::Acquire) {
             return true;

@@ -118,3 +118,42 @@ impl CpuSet {
         one.apply();
     }
 }
+
+/// The bits of the SSE control register that change results: rounding mode (13-14),
+/// flush-to-zero (15) and denormals-are-zero (6). Exception masks and flags are left alone.
+#[cfg(target_arch = "x86_64")]
+const RESULT_BITS: u32 = 0xe040;
+
+/// The calling thread's floating-point result settings ([`RESULT_BITS`] of MXCSR; 0 off
+/// x86-64), to run work for it on another thread under the same ones.
+pub fn float_settings() -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let mut csr: u32 = 0;
+        // SAFETY: stmxcsr stores the 32-bit register at the given address, nothing else.
+        unsafe {
+            core::arch::asm!("stmxcsr [{}]", in(reg) &mut csr, options(nostack, preserves_flags));
+        }
+        csr & RESULT_BITS
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    0
+}
+
+/// Give the calling thread the result settings `settings` (from [`float_settings`]).
+pub fn set_float_settings(settings: u32) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        let mut csr: u32 = 0;
+        // SAFETY: stmxcsr / ldmxcsr move the 32-bit register to and from the given address;
+        // only the rounding, flush-to-zero and denormals-are-zero bits change, so no
+        // exception becomes unmasked.
+        unsafe {
+            core::arch::asm!("stmxcsr [{}]", in(reg) &mut csr, options(nostack, preserves_flags));
+            let csr = (csr & !RESULT_BITS) | (settings & RESULT_BITS);
+            core::arch::asm!("ldmxcsr [{}]", in(reg) &csr, options(nostack, preserves_flags));
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = settings;
+}

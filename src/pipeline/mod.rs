@@ -1084,6 +1084,50 @@ mod tests {
     }
 
     #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_draw_thread_rounds_as_its_caller() {
+        use crate::raster::Framebuffer;
+        let mut state = State::new(64, 64);
+        state.lighting.enabled = true;
+        state.lighting.lights[0].enabled = true;
+        let strips: Vec<Vec<ObjVertex>> = (0..12)
+            .map(|k| {
+                (0..40)
+                    .map(|j| {
+                        let x = -0.93 + 0.0471 * (j / 2) as f32 + 0.0013 * k as f32;
+                        let y = if j % 2 == 0 { -0.61 } else { 0.57 } + 0.0917 * k as f32;
+                        let mut v = vertex(x, y * 0.7, j);
+                        v.normal = [0.11 * (j % 5) as f32, 0.37, 0.5 + 0.07 * (k % 3) as f32];
+                        v
+                    })
+                    .collect()
+            })
+            .collect();
+        let target = |mode: usize| {
+            let mut fb = DrawTarget::with_mode(Framebuffer::new(64, 64, 24, 0), mode);
+            // (The draw thread starts now, under this thread's settings of now.)
+            draw(&state, &mut fb, Primitive::TriangleStrip, &strips[0], &[]);
+            let _ = fb.pixels();
+            fb
+        };
+        let render = |fb: &mut DrawTarget| {
+            for strip in &strips {
+                draw(&state, fb, Primitive::TriangleStrip, strip, &[]);
+            }
+            fb.pixels().color.to_vec()
+        };
+        let (mut fb_here, mut fb_there) = (target(0), target(2));
+        let nearest = render(&mut target(0));
+        let saved = crate::threads::float_settings();
+        // Round towards zero, flush denormals: after the draw thread started.
+        crate::threads::set_float_settings(0x6000 | 0x8040);
+        let (here, there) = (render(&mut fb_here), render(&mut fb_there));
+        crate::threads::set_float_settings(saved);
+        assert!(here != nearest, "the rounding mode shows in the pixels");
+        assert!(here == there, "the draw thread rounds as its caller");
+    }
+
+    #[test]
     fn only_frames_with_enough_lit_work_go_to_the_draw_thread() {
         use crate::raster::Framebuffer;
         let mut state = State::new(64, 64);

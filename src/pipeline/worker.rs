@@ -88,6 +88,9 @@ pub(crate) struct Batch {
     pub snapped: Vec<[i32; 2]>,
     /// For [`Work::Triangles`]: vertex indices and facing.
     pub triangles: Vec<([u32; 3], bool)>,
+    /// The caller's floating-point result settings ([`crate::threads::float_settings`]), so
+    /// that the batch is drawn as on the caller.
+    pub float_settings: u32,
 }
 
 /// What a plan without two-sided lighting, colour sum or fog reads of a window vertex: its
@@ -378,7 +381,9 @@ impl DrawTarget {
         }
         // SAFETY: the thread has finished slot `submitted - SLOTS` (`done` acquired above) and
         // takes no slot at or beyond `submitted` until it is released below.
-        fill(unsafe { &mut *self.shared.slots[submitted % SLOTS].get() });
+        let batch = unsafe { &mut *self.shared.slots[submitted % SLOTS].get() };
+        fill(batch);
+        batch.float_settings = crate::threads::float_settings();
         let cpu = crate::threads::current_cpu().unwrap_or(usize::MAX);
         self.shared.caller_cpu.store(cpu, Ordering::Relaxed);
         // (Sequentially consistent with the thread's `sleeping` store and `submitted` load: one
@@ -501,6 +506,8 @@ fn run_thread(shared: &Shared) {
     // The CPUs this thread may use, and the one it is kept to (`usize::MAX`: none yet).
     let allowed = crate::threads::CpuSet::of_this_thread();
     let mut own_cpu = usize::MAX;
+    // The floating-point result settings this thread runs under (inherited from its starter).
+    let mut float_settings = crate::threads::float_settings();
     while wait_for_batch(shared, next) {
         // Stay off the caller's CPU: left to itself, Linux often put the two on one CPU for
         // many frames (light_rescale_normal: 0.48 to 0.92 ms a frame over ten runs, against
@@ -522,6 +529,10 @@ fn run_thread(shared: &Shared) {
             )
         };
         // A panic (a bug) loses the batch's pixels, not the caller, who would wait forever.
+        if batch.float_settings != float_settings {
+            float_settings = batch.float_settings;
+            crate::threads::set_float_settings(float_settings);
+        }
         let parallel_flushes = target.parallel_flushes();
         let _ = catch_unwind(AssertUnwindSafe(|| {
             super::draw_batch(batch, target, &mut polygon, &mut window);

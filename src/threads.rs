@@ -3,7 +3,6 @@
 //! vertex stage and the tiled rasterizer so that one variable governs both.
 
 use std::sync::OnceLock;
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Upper limit of `FIXEDGL_THREADS`.
 pub const MAX_THREADS: usize = 64;
@@ -40,20 +39,20 @@ pub fn current_cpu() -> Option<usize> {
     usize::try_from(cpu).ok()
 }
 
-/// Some thread was kept to one CPU ([`CpuSet::keep_to_one_but`]).
-static KEPT_TO_ONE: AtomicBool = AtomicBool::new(false);
+/// The CPUs the first thread kept to one CPU ([`CpuSet::keep_to_one_but`]) was allowed
+/// before: what the helpers it or its caller start may use.
+static KEPT_FROM: OnceLock<CpuSet> = OnceLock::new();
 
 /// For a helper of a thread on `avoid` (the starter's CPU), once some thread was kept to one
-/// CPU: run on the CPUs this thread may use other than `avoid`, so that the helper does not
-/// share the starter's core (the kept thread idles beside them, yielding). Nothing happens
-/// when there is no other CPU or the calls fail.
+/// CPU: run on the CPUs that thread had been allowed, other than `avoid`, so that the helper
+/// shares neither the starter's core nor, when the starter is that kept thread, its one CPU
+/// (which a helper inherits). Nothing happens when there is no other CPU or the call fails.
 pub fn leave_cpu(avoid: usize) {
-    if !KEPT_TO_ONE.load(Ordering::Relaxed) {
+    let Some(allowed) = KEPT_FROM.get() else {
         return;
-    }
-    if let Some(mut others) = CpuSet::of_this_thread()
-        && others.remove(avoid)
-    {
+    };
+    let mut others = *allowed;
+    if others.remove(avoid) {
         others.apply();
     }
 }
@@ -114,7 +113,7 @@ impl CpuSet {
         // SAFETY: a zeroed cpu_set_t is the empty set; the index is within it.
         let mut one = CpuSet(unsafe { core::mem::zeroed() });
         unsafe { libc::CPU_SET(cpu, &mut one.0) };
-        KEPT_TO_ONE.store(true, Ordering::Relaxed);
+        KEPT_FROM.get_or_init(|| *self);
         one.apply();
     }
 }

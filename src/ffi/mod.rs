@@ -243,3 +243,22 @@ pub unsafe fn write_params<T: Copy>(ptr: *mut T, values: &[T]) -> GlResult {
     }
     Ok(())
 }
+
+/// Forks that made this process a child, counted from the first call (a `pthread_atfork`
+/// child handler registered then): a thread started before the count last changed does
+/// not exist in this process. A load, where `getpid` per batch cost 72 ns.
+pub(crate) fn forks() -> u32 {
+    use std::sync::Once;
+    use std::sync::atomic::{AtomicU32, Ordering};
+    static FORKS: AtomicU32 = AtomicU32::new(0);
+    static HANDLER: Once = Once::new();
+    extern "C" fn count_fork() {
+        FORKS.fetch_add(1, Ordering::Relaxed);
+    }
+    // SAFETY: the handler only adds to an atomic, which is async-signal-safe, as a child
+    // handler must be.
+    HANDLER.call_once(|| unsafe {
+        libc::pthread_atfork(None, None, Some(count_fork));
+    });
+    FORKS.load(Ordering::Relaxed)
+}

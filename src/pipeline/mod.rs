@@ -151,8 +151,7 @@ pub fn draw_with_scratch(
             scratch, state, &plan, height, primitive, vertices, 0, changes,
         );
         if config.draw_pipeline {
-            let (draw, known) = fb.target_mut().draw(&plan);
-            let mut sink = MarkingSink::new(TargetSink { draw, phong: None }, known, &plan);
+            let mut sink = target_sink(fb.target_mut(), &plan, None);
             stage_part(
                 StageBuffers::of(scratch),
                 &config,
@@ -168,29 +167,6 @@ pub fn draw_with_scratch(
         // whose eight lights keep this side the busier, 1.13 against 1.03 now).
         let assemble_here = compact && fb.caller_assembles(BACKLOG_TO_ASSEMBLE);
         fb.hand_over(|batch| {
-            if assemble_here && stage::snap_batch(&scratch.window, &mut batch.snapped) {
-                batch.triangles.clear();
-                let mut list = stage::TriangleList {
-                    config: &config,
-                    snapped: &batch.snapped,
-                    triangles: &mut batch.triangles,
-                };
-                assemble::assemble_direct(primitive, vertices.len(), config.flat, &mut list);
-                batch.work = worker::Work::Triangles {
-                    flat: config.flat,
-                    plan,
-                };
-                batch.compact.clear();
-                let window = scratch.window.iter();
-                batch.compact.extend(window.map(worker::CompactVertex::of));
-                return;
-            }
-            batch.work = worker::Work::Draw {
-                config,
-                plan,
-                primitive,
-                compact,
-            };
             if compact {
                 batch.compact.clear();
                 let window = scratch.window.iter();
@@ -198,18 +174,31 @@ pub fn draw_with_scratch(
             } else {
                 core::mem::swap(&mut batch.window, &mut scratch.window);
             }
+            batch.work = if assemble_here && stage::snap_batch(&scratch.window, &mut batch.snapped)
+            {
+                batch.triangles.clear();
+                let mut list = stage::TriangleList {
+                    config: &config,
+                    snapped: &batch.snapped,
+                    triangles: &mut batch.triangles,
+                };
+                assemble::assemble_direct(primitive, vertices.len(), config.flat, &mut list);
+                worker::Work::Triangles {
+                    flat: config.flat,
+                    plan,
+                }
+            } else {
+                worker::Work::Draw {
+                    config,
+                    plan,
+                    primitive,
+                    compact,
+                }
+            };
         });
         return;
     }
-    let (draw, known) = fb.target_mut().draw(&plan);
-    let mut sink = MarkingSink::new(
-        TargetSink {
-            draw,
-            phong: phong.as_ref(),
-        },
-        known,
-        &plan,
-    );
+    let mut sink = target_sink(fb.target_mut(), &plan, phong.as_ref());
     run(
         scratch,
         state,
@@ -248,8 +237,7 @@ fn draw_batch(
             } else {
                 &batch.window[..]
             };
-            let (draw, known) = fb.draw(plan);
-            let mut sink = MarkingSink::new(TargetSink { draw, phong: None }, known, plan);
+            let mut sink = target_sink(fb, plan, None);
             let buffers = StageBuffers {
                 // (The direct route reads neither clip-space vertices nor outcodes.)
                 vertices: &[],
@@ -262,8 +250,7 @@ fn draw_batch(
         }
         worker::Work::Triangles { flat, plan } => {
             let window = unpack(&batch.compact, unpacked);
-            let (draw, known) = fb.draw(plan);
-            let mut sink = MarkingSink::new(TargetSink { draw, phong: None }, known, plan);
+            let mut sink = target_sink(fb, plan, None);
             for &(v, ccw) in &batch.triangles {
                 let w = v.map(|i| &window[i as usize]);
                 let s = v.map(|i| batch.snapped[i as usize]);
@@ -288,6 +275,17 @@ fn unpack<'a>(
         c.unpack_into(v);
     }
     unpacked
+}
+
+/// The sink of a draw into `fb` under `plan`: its primitives set up and recorded (or drawn),
+/// each marked in the target's known contents first.
+fn target_sink<'a>(
+    fb: &'a mut TrackedTarget,
+    plan: &'a RasterPlan,
+    phong: Option<&'a lighting::PixelLighting>,
+) -> MarkingSink<'a, TargetSink<'a>> {
+    let (draw, known) = fb.draw(plan);
+    MarkingSink::new(TargetSink { draw, phong }, known, plan)
 }
 
 /// A raster sink that marks the pixels each primitive may write in the target's
@@ -392,23 +390,16 @@ fn run<R: RasterSink>(
 ) {
     // (Per-pixel lighting takes its inputs for the whole batch.)
     let in_parts = primitive == Primitive::Points && sink.per_pixel_lighting().is_none();
-    for (first, part) in parts(in_parts, vertices) {
-        let changes = material_changes;
-        run_part(
-            scratch, state, plan, fb_height, primitive, part, first, changes, sink,
-        );
-    }
-}
-
-/// The parts a batch is drawn in, with the index of each part's first vertex: the whole
-/// batch, or parts of [`POINT_PART`] when `in_parts`. (An empty batch is one part of no
-/// vertices.)
-fn parts(in_parts: bool, vertices: &[ObjVertex]) -> impl Iterator<Item = (usize, &[ObjVertex])> {
     let n = vertices.len();
     let part = if in_parts { POINT_PART } else { n.max(1) };
-    (0..n.max(1))
-        .step_by(part)
-        .map(move |first| (first, &vertices[first..(first + part).min(n)]))
+    // (An empty batch still runs once, as a part of no vertices.)
+    for first in (0..n.max(1)).step_by(part) {
+        let vertices = &vertices[first..(first + part).min(n)];
+        let changes = material_changes;
+        run_part(
+            scratch, state, plan, fb_height, primitive, vertices, first, changes, sink,
+        );
+    }
 }
 
 /// [`run`] for `vertices`, which start at index `first` of their batch (`material_changes`

@@ -182,8 +182,8 @@ fn draw_thread_mode() -> usize {
 pub struct DrawTarget {
     shared: Arc<Shared>,
     thread: Option<JoinHandle<()>>,
-    /// The process the thread runs in (a child of `fork` has no such thread).
-    thread_process: u32,
+    /// [`crate::ffi::forks`] when the thread started (a child of `fork` has no such thread).
+    thread_forks: u32,
     /// [`draw_thread_mode`], for this target.
     mode: usize,
     /// Lit vertex work since the last flush.
@@ -244,7 +244,7 @@ impl DrawTarget {
                 stop: AtomicBool::new(false),
             }),
             thread: None,
-            thread_process: 0,
+            thread_forks: 0,
             mode: draw_thread_mode(),
             frame_work: 0,
             pipelined: false,
@@ -308,7 +308,6 @@ impl DrawTarget {
             }
             shared.caller_waiting.store(false, Ordering::SeqCst);
         }
-        std::sync::atomic::fence(Ordering::Acquire);
     }
 
     /// The target, once the thread is idle.
@@ -338,26 +337,34 @@ impl DrawTarget {
         if !self.pipelining() || self.no_thread {
             return false;
         }
-        if self.thread.is_some() {
-            if self.thread_process == std::process::id() {
-                return true;
-            }
-            // A child of `fork` taken while the thread was idle: there is no thread to hand
-            // over to (nor to join). Draw here from now on.
-            core::mem::forget(self.thread.take());
-            self.no_thread = true;
+        if self.live_thread() {
+            return true;
+        }
+        if self.no_thread {
             return false;
         }
         let shared = Arc::clone(&self.shared);
+        let forks = crate::ffi::forks();
         match std::thread::Builder::new()
             .name("fixedgl-draw".into())
             .spawn(move || run_thread(&shared))
         {
             Ok(handle) => {
                 self.thread = Some(handle);
-                self.thread_process = std::process::id();
+                self.thread_forks = forks;
             }
             Err(_) => self.no_thread = true,
+        }
+        self.thread.is_some()
+    }
+
+    /// Whether the thread is there (started, and in this process). A child of `fork` taken
+    /// while the thread was idle has no thread to hand over to, nor to join: it draws here
+    /// from then on.
+    fn live_thread(&mut self) -> bool {
+        if self.thread.is_some() && self.thread_forks != crate::ffi::forks() {
+            core::mem::forget(self.thread.take());
+            self.no_thread = true;
         }
         self.thread.is_some()
     }
@@ -373,6 +380,7 @@ impl DrawTarget {
     /// with the caller's). Only after [`DrawTarget::can_hand_over`] said yes.
     pub(crate) fn hand_over(&mut self, fill: impl FnOnce(&mut Batch)) {
         let Some(thread) = &self.thread else {
+            debug_assert!(false, "a batch handed over without a thread");
             return;
         };
         let submitted = self.shared.submitted.load(Ordering::Relaxed);
@@ -410,11 +418,10 @@ impl DrawTarget {
         }
     }
 
-    /// A flush or a read of the pixels ends a frame: the next one goes to the thread if this
-    /// one had [`FRAME_WORK`].
-    /// (A flush followed by reads, with nothing drawn between, ends one frame.) A frame whose
-    /// recorded work was large enough for a flush on several threads is not followed by a
-    /// pipelined one: its rasterization, not its vertices, is the most of it, and the flush's
+    /// A flush or a read of the pixels ends a frame (a flush followed by reads, with nothing
+    /// drawn between, ends one): the next one goes to the thread if this one had
+    /// [`FRAME_WORK`], unless its recorded work was large enough for a flush on several
+    /// threads. Then its rasterization, not its vertices, is the most of it, and the flush's
     /// threads draw it sooner than the draw thread (light_sphere_64x32_512: 1.3 of its time
     /// pipelined).
     ///
@@ -472,7 +479,7 @@ impl DrawTarget {
     /// [`TrackedTarget::clear`], after the batches handed over (on their thread, while this
     /// frame's batches go there).
     pub fn clear(&mut self, params: &ClearParams) {
-        if self.thread.is_some() && self.pipelining() {
+        if self.live_thread() && self.pipelining() {
             self.hand_over(|batch| batch.work = Work::Clear(*params));
         } else {
             self.target_mut().clear(params);
@@ -485,7 +492,7 @@ impl Drop for DrawTarget {
         let Some(thread) = self.thread.take() else {
             return;
         };
-        if self.thread_process != std::process::id() {
+        if self.thread_forks != crate::ffi::forks() {
             // (See `can_hand_over`: the thread is not in this process.)
             core::mem::forget(thread);
             return;

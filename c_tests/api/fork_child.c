@@ -1,10 +1,14 @@
 /* fork after drawing: a context whose frames went to its draw thread keeps drawing in a
  * forked child (which has no such thread) with the parent's pixels, and the parent carries
  * on. Before the fix the child's first glClear went to the missing thread and its glFinish
- * waited for ever; alarm() in both turns such a hang into a failure. */
+ * waited for ever; alarm() in both turns such a hang into a failure. The child reports
+ * through a pipe and then ends by SIGKILL: what the vanished thread owned (its stack's
+ * buffers, the runtime's record of it) cannot be freed in the child, and valgrind's or
+ * LeakSanitizer's check at a normal exit would count it as leaked. */
 #define _POSIX_C_SOURCE 200809L
 #include <GL/gl.h>
 #include <GL/osmesa.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,19 +53,27 @@ int main(void)
         frame();
     unsigned long parent_sum = sum(pixels);
     CHECK(parent_sum > 0);
+    int report[2];
+    CHECK(pipe(report) == 0);
     pid_t child = fork();
     CHECK(child >= 0);
     if (child == 0) {
         alarm(30); /* (alarms are not inherited) */
         for (int i = 0; i < 4; i++)
             frame();
-        int same = sum(pixels) == parent_sum && glGetError() == GL_NO_ERROR;
+        char same = sum(pixels) == parent_sum && glGetError() == GL_NO_ERROR ? 'y' : 'n';
         OSMesaDestroyContext(ctx);
-        _exit(same ? 0 : 1);
+        if (write(report[1], &same, 1) != 1)
+            _exit(1);
+        raise(SIGKILL);
     }
+    close(report[1]);
+    char verdict = 0;
+    CHECK(read(report[0], &verdict, 1) == 1);
+    CHECK(verdict == 'y');
     int status = 0;
     CHECK(waitpid(child, &status, 0) == child);
-    CHECK(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+    CHECK(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
     frame();
     CHECK(sum(pixels) == parent_sum);
     CHECK_ERROR(GL_NO_ERROR);

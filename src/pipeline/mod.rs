@@ -1061,17 +1061,112 @@ mod tests {
             images
         };
         let new = || Framebuffer::new(W, W, 24, 0);
-        let mut here = DrawTarget::with_mode(new(), 0);
-        let mut there = DrawTarget::with_mode(new(), 2);
-        for seed in [0, 40, 80] {
-            let (mut a, mut b) = (state.clone(), state.clone());
-            assert_eq!(
-                frame(&mut here, &mut a, seed),
-                frame(&mut there, &mut b, seed)
-            );
+        // Every batch handed over; assembled by the caller; primitives left to the flush.
+        for mode in [2, 3, 4] {
+            let mut here = DrawTarget::with_mode(new(), 0);
+            let mut there = DrawTarget::with_mode(new(), mode);
+            for seed in [0, 40, 80] {
+                let (mut a, mut b) = (state.clone(), state.clone());
+                assert_eq!(
+                    frame(&mut here, &mut a, seed),
+                    frame(&mut there, &mut b, seed),
+                    "mode {mode}"
+                );
+            }
+            assert!(there.has_thread(), "the batches went to the draw thread");
+            assert!(!here.has_thread());
         }
-        assert!(there.has_thread(), "the batches went to the draw thread");
-        assert!(!here.has_thread());
+    }
+
+    #[test]
+    fn the_draw_thread_helps_flushes_with_the_calling_threads_pixels() {
+        use crate::raster::Framebuffer;
+        const W: usize = 160;
+        let mut state = State::new(W as i32, W as i32);
+        state.caps.depth_test = true;
+        // Unlit (never handed over): large overlapping quads at several depths, some
+        // blended, and small ones (drawn at once when nothing is recorded).
+        let quad = |k: usize, size: f32| -> Vec<ObjVertex> {
+            let (x, y) = (0.37 * (k % 5) as f32 - 0.8, 0.29 * (k % 7) as f32 - 0.9);
+            let z = 0.13 * (k % 9) as f32 - 0.5;
+            [(0.0, 0.0), (size, 0.05), (size, size), (0.03, size)]
+                .iter()
+                .enumerate()
+                .map(|(j, (dx, dy))| {
+                    let mut v = vertex(x + dx, y + dy, j + k);
+                    v.position[2] = z + 0.1 * j as f32;
+                    v.color = [0.1 * (k % 10) as f32, 0.3, 0.07 * (j + k % 5) as f32, 0.6];
+                    v
+                })
+                .collect()
+        };
+        let frame = |fb: &mut DrawTarget, state: &mut State, frame: usize| {
+            fb.clear(&crate::raster::ClearParams {
+                color: Some([0.2, 0.1 * (frame % 3) as f32, 0.3, 1.0]),
+                depth: Some(1.0),
+                stencil: None,
+                color_mask: [true; 4],
+                depth_write: true,
+                clip_rect: crate::raster::plan::PixelRect {
+                    x0: 0,
+                    y0: 0,
+                    x1: W as i32,
+                    y1: W as i32,
+                },
+            });
+            for k in 0..30 {
+                state.caps.blend = k % 4 == 3;
+                let size = if k % 3 == 0 { 0.05 } else { 1.1 };
+                draw(state, fb, Primitive::Quads, &quad(frame + k, size), &[]);
+            }
+            fb.pixels().color.to_vec()
+        };
+        const FRAMES: usize = 12;
+        let mut fb = DrawTarget::with_mode(Framebuffer::new(W, W, 24, 0), 0);
+        let mut alone = state.clone();
+        let reference: Vec<_> = (0..FRAMES).map(|k| frame(&mut fb, &mut alone, k)).collect();
+        // The thread takes an offer only if it comes in time (on a busy machine it may not for
+        // a while): draw until it has taken some, each frame compared.
+        let mut fb = DrawTarget::with_mode(Framebuffer::new(W, W, 24, 0), 1);
+        let mut helped = state.clone();
+        let mut frames = 0;
+        while frames < FRAMES || (fb.flushes_helped() < 3 && frames < 5000) {
+            let image = frame(&mut fb, &mut helped, frames % FRAMES);
+            assert!(
+                image == reference[frames % FRAMES],
+                "frame {frames} differs"
+            );
+            frames += 1;
+        }
+        assert!(
+            fb.flushes_helped() >= 3,
+            "the draw thread took part in flushes"
+        );
+        // Under the caller's rounding (set after the thread started, and no batch handed over
+        // since to carry it): round towards zero, flush denormals.
+        #[cfg(target_arch = "x86_64")]
+        {
+            let saved = crate::threads::float_settings();
+            crate::threads::set_float_settings(0x6000 | 0x8040);
+            let mut alone_fb = DrawTarget::with_mode(Framebuffer::new(W, W, 24, 0), 0);
+            let toward_zero = frame(&mut alone_fb, &mut alone, 0);
+            let before = fb.flushes_helped();
+            let mut frames = 0;
+            while fb.flushes_helped() < before + 3 && frames < 5000 {
+                let image = frame(&mut fb, &mut helped, 0);
+                frames += 1;
+                if image != toward_zero {
+                    crate::threads::set_float_settings(saved);
+                    panic!("a helped flush does not round as its caller (frame {frames})");
+                }
+            }
+            crate::threads::set_float_settings(saved);
+            assert!(
+                toward_zero != reference[0],
+                "the rounding mode shows in the pixels"
+            );
+            assert!(fb.flushes_helped() >= before + 3);
+        }
     }
 
     #[test]
@@ -1124,12 +1219,6 @@ mod tests {
         let mut state = State::new(64, 64);
         let mut fb = DrawTarget::with_mode(Framebuffer::new(64, 64, 24, 0), 1);
         let strip = band(64);
-        // Unlit: never, however much.
-        for _ in 0..200 {
-            draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
-        }
-        fb.flush();
-        assert!(!fb.has_thread() && !fb.is_pipelining());
         // Lit with one light: 64 x 3 = 192 a batch; ten batches a frame stay here.
         state.lighting.enabled = true;
         state.lighting.lights[0].enabled = true;
@@ -1139,13 +1228,21 @@ mod tests {
             }
             let _ = fb.pixels();
         }
-        assert!(!fb.has_thread() && !fb.is_pipelining());
+        assert!(!fb.is_pipelining());
+        // Unlit: never, however much (the thread starts, to help the flushes).
+        state.lighting.enabled = false;
+        for _ in 0..200 {
+            draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
+        }
+        fb.flush();
+        assert!(fb.has_thread() && !fb.is_pipelining());
+        state.lighting.enabled = true;
         // Twenty a frame (3840) reach the threshold mid-frame; the next frame is pipelined
         // from its start, even after a flush and a read with nothing drawn between.
         for _ in 0..20 {
             draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
         }
-        assert!(fb.has_thread() && fb.is_pipelining());
+        assert!(fb.is_pipelining());
         fb.flush();
         let _ = fb.pixels();
         assert!(fb.is_pipelining());

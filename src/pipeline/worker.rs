@@ -7,10 +7,17 @@
 //! finished every batch it was given.
 //!
 //! glClear goes to the thread too, in order, so the pixels stay in its core's cache; a flush
-//! runs the recorded work on the caller (with helpers when there is much of it), after the
-//! thread's batches. A context hands batches over only in frames with enough lit vertex work
-//! ([`FRAME_WORK`]): below that, the hand-over and the pixels moving between caches cost more
-//! than the overlap gains.
+//! runs the recorded work on the caller after the thread's batches. A context hands batches
+//! over only in frames with enough lit vertex work ([`FRAME_WORK`]): below that, the hand-over
+//! and the pixels moving between caches cost more than the overlap gains.
+//!
+//! The idle thread is also the caller's flush helper ([`FlushHelper`]): a flush offers it its
+//! tiles, and the two take them in turn until none is left (the tiles are independent, so the
+//! bytes do not depend on who drew which). Unlike a thread spawned per flush, it is already
+//! running, so flushes of a few thousand pixels of work gain from it. Within a pipelined
+//! frame, the thread draws each batch's small primitives as they come, or, when the last
+//! timed frame says it is sooner ([`DrawTarget::choose_deferral`]), leaves them all to the
+//! frame's flush, which the two share.
 //!
 //! The hand-over is a ring of [`SLOTS`] batches between two counters. Only the caller writes
 //! `submitted`; only the thread writes `done`. Slot `i % SLOTS` belongs to the thread while
@@ -23,14 +30,15 @@
 
 use std::cell::UnsafeCell;
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, AtomicUsize, Ordering};
+use std::sync::{Arc, Mutex, OnceLock, Weak};
 use std::thread::{JoinHandle, Thread};
 use std::time::{Duration, Instant};
 
 use super::Primitive;
 use super::clip::ClippedPolygon;
 use super::stage::StageConfig;
+use crate::raster::deferred::FlushHelper;
 use crate::raster::framebuffer::{BufferLayout, ColorPlane, KnownContents, TrackedTarget};
 use crate::raster::{ClearParams, Framebuffer, RasterPlan, WindowVertex};
 
@@ -123,6 +131,35 @@ impl CompactVertex {
     }
 }
 
+/// How much longer rasterization takes in a flush at the frame's end, per thread, than
+/// as the primitives come (their set-up data has left the cache).
+const DEFERRED_COST: f64 = 1.25;
+/// One frame in this many is timed for [`DrawTarget::choose_deferral`] (taking the time
+/// around every batch cost 3-5% of the time of scenes of many small batches).
+const TIMED_EVERY: u64 = 8;
+/// How much sooner the other way must look to switch to it (the times are noisy).
+const SWITCH_GAIN: f64 = 1.1;
+
+/// No flush is offering tiles to the thread.
+const HELP_NONE: u32 = 0;
+/// A flush offers tiles: the thread may take the offer (compare-exchange to [`HELP_TAKEN`]),
+/// or the flush withdraw it (back to [`HELP_NONE`]), whichever comes first.
+const HELP_OFFERED: u32 = 1;
+/// The thread took the offer and runs the flush's work.
+const HELP_TAKEN: u32 = 2;
+/// The thread has returned from the flush's work.
+const HELP_FINISHED: u32 = 3;
+
+/// A flush's work lent to the thread: valid while the offer stands or is taken, until the
+/// thread reports [`HELP_FINISHED`] (the flush waits for that before it returns).
+struct HelpJob {
+    work: *const (dyn Fn() + Sync + 'static),
+    float_settings: u32,
+}
+
+// SAFETY: `work` is `Sync`, and the protocol above keeps it alive while the thread uses it.
+unsafe impl Send for HelpJob {}
+
 /// A value alone in its cache lines (two, for the adjacent-line prefetcher): the counters
 /// are read in a spin loop by one thread while the other writes what sits beside them.
 #[derive(Default)]
@@ -151,22 +188,100 @@ struct Shared {
     caller: Mutex<Option<Thread>>,
     /// The CPU the caller last handed over from (`usize::MAX`: unknown).
     caller_cpu: Alone<AtomicUsize>,
+    /// The thread leaves the small primitives of this frame's batches to the frame's flush,
+    /// which the caller shares (see [`DrawTarget::choose_deferral`]).
+    defer: AtomicBool,
+    /// The thread times its batches (one frame in [`TIMED_EVERY`]).
+    timing: AtomicBool,
+    /// Nanoseconds the thread spent on timed batches since the caller last looked, and within
+    /// them on flushes.
+    thread_busy: AtomicU64,
+    thread_raster: AtomicU64,
     /// The thread flushed recorded work on several threads (the queue was full of big
     /// primitives) since the caller last looked.
     raster_bound: AtomicBool,
     stop: AtomicBool,
+    /// A flush's offer of tiles to the thread: [`HELP_NONE`] and so on.
+    help_state: Alone<AtomicU32>,
+    /// The offered work: written by the flush while the state is [`HELP_NONE`], read by the
+    /// thread once it has taken the offer.
+    help_job: UnsafeCell<Option<HelpJob>>,
+    /// The thread, and [`crate::ffi::forks`] when it started.
+    thread: OnceLock<(Thread, u32)>,
+    /// Offers the thread took.
+    helped: AtomicUsize,
 }
 
 // SAFETY: the target and each slot are reached by one thread at a time, as the module comment
 // sets out: the thread only within `done..submitted`, read with acquire ordering after the
 // caller's release of `submitted`, and the caller only outside it, after the thread's release
-// of `done`. Both are `Send`.
+// of `done`. Both are `Send`. `help_job` is written by the flush only while no offer stands
+// (`help_state` is `HELP_NONE`) and read by the thread only after taking one, and the flush
+// withdraws its offer or waits for `HELP_FINISHED` before it writes again.
 unsafe impl Sync for Shared {}
+
+impl FlushHelper for Shared {
+    fn available(&self) -> bool {
+        self.thread.get().is_some_and(|(thread, forks)| {
+            *forks == crate::ffi::forks()
+                && thread.id() != std::thread::current().id()
+                && !self.stop.load(Ordering::Relaxed)
+        })
+    }
+
+    fn run_beside(&self, work: &(dyn Fn() + Sync)) {
+        let Some((thread, _)) = self.thread.get() else {
+            work();
+            return;
+        };
+        // (The lifetime is erased: the thread uses `work` only until it reports
+        // `HELP_FINISHED`, and this function does not return before that or before the offer
+        // is withdrawn untaken.)
+        let work: *const (dyn Fn() + Sync + '_) = work;
+        // SAFETY: the two pointer types differ only in the lifetime bound.
+        let work: *const (dyn Fn() + Sync + 'static) = unsafe { core::mem::transmute(work) };
+        // SAFETY: no offer stands (the state is `HELP_NONE`: every offer ends in it), so the
+        // thread does not read the job.
+        unsafe {
+            *self.help_job.get() = Some(HelpJob {
+                work,
+                float_settings: crate::threads::float_settings(),
+            });
+        }
+        let cpu = crate::threads::current_cpu().unwrap_or(usize::MAX);
+        self.caller_cpu.store(cpu, Ordering::Relaxed);
+        // (Sequentially consistent with the thread's `sleeping` store and `help_state` load,
+        // as for `submitted`.)
+        self.help_state.store(HELP_OFFERED, Ordering::SeqCst);
+        if self.sleeping.load(Ordering::SeqCst) {
+            thread.unpark();
+        }
+        // SAFETY: as above; the flush runs its work here too. (A panic in it, a bug, must not
+        // leave this frame while the thread may still be using what the work borrows.)
+        let outcome = catch_unwind(AssertUnwindSafe(|| unsafe { (*work)() }));
+        let withdrawn = self.help_state.compare_exchange(
+            HELP_OFFERED,
+            HELP_NONE,
+            Ordering::AcqRel,
+            Ordering::Acquire,
+        );
+        if withdrawn.is_err() {
+            // Taken: the thread is finishing its last tile.
+            let finished = || self.help_state.load(Ordering::Acquire) == HELP_FINISHED;
+            while !spin_until(CALLER_SPIN, finished) {}
+            self.help_state.store(HELP_NONE, Ordering::Relaxed);
+        }
+        if let Err(panic) = outcome {
+            std::panic::resume_unwind(panic);
+        }
+    }
+}
 
 /// `FIXEDGL_DRAW_THREAD`: 1 (the default when `FIXEDGL_THREADS` allows more than one thread)
 /// hands batches to a draw thread as [`DrawTarget::can_hand_over`] says; 0 draws on the
 /// calling thread only; 2 hands every batch over, 3 too with the caller assembling every
-/// compact one (tests).
+/// compact one, 4 as 2 with the thread leaving every small primitive to the frame's flush
+/// (tests).
 fn draw_thread_mode() -> usize {
     static MODE: OnceLock<usize> = OnceLock::new();
     if crate::threads::thread_count() > 1 {
@@ -194,6 +309,14 @@ pub struct DrawTarget {
     parallel_flushes: u64,
     /// The thread could not be started: draw on the calling thread.
     no_thread: bool,
+    /// When this frame's first batch was handed over.
+    frame_start: Option<Instant>,
+    /// Time this frame's caller waited for a free slot.
+    caller_wait: Duration,
+    /// This frame's batches leave their small primitives to the frame's flush.
+    deferring: bool,
+    /// Frames ended so far.
+    frames: u64,
     layout: BufferLayout,
 }
 
@@ -230,9 +353,12 @@ impl DrawTarget {
     /// `fb`, whose contents are taken as unknown; the thread starts with the first batch.
     pub fn new(fb: Framebuffer) -> DrawTarget {
         let layout = BufferLayout::from(&fb);
-        DrawTarget {
-            shared: Arc::new(Shared {
-                target: Alone(UnsafeCell::new(TrackedTarget::new(fb))),
+        let shared = Arc::new_cyclic(|shared: &Weak<Shared>| {
+            let mut target = TrackedTarget::new(fb);
+            let helper: Weak<dyn FlushHelper> = shared.clone();
+            target.set_helper(helper);
+            Shared {
+                target: Alone(UnsafeCell::new(target)),
                 slots: Default::default(),
                 submitted: Alone::default(),
                 done: Alone::default(),
@@ -240,16 +366,33 @@ impl DrawTarget {
                 caller_waiting: Alone::default(),
                 caller: Mutex::new(None),
                 caller_cpu: Alone(AtomicUsize::new(usize::MAX)),
+                defer: AtomicBool::new(false),
+                timing: AtomicBool::new(true),
+                thread_busy: AtomicU64::new(0),
+                thread_raster: AtomicU64::new(0),
                 raster_bound: AtomicBool::new(false),
                 stop: AtomicBool::new(false),
-            }),
+                help_state: Alone::default(),
+                help_job: UnsafeCell::new(None),
+                thread: OnceLock::new(),
+                helped: AtomicUsize::new(0),
+            }
+        });
+        let mode = draw_thread_mode();
+        shared.defer.store(mode == 4, Ordering::Relaxed);
+        DrawTarget {
+            shared,
             thread: None,
             thread_forks: 0,
-            mode: draw_thread_mode(),
+            mode,
             frame_work: 0,
             pipelined: false,
             parallel_flushes: 0,
             no_thread: false,
+            frame_start: None,
+            caller_wait: Duration::ZERO,
+            deferring: mode == 4,
+            frames: 0,
             layout,
         }
     }
@@ -260,6 +403,8 @@ impl DrawTarget {
     pub(crate) fn with_mode(fb: Framebuffer, mode: usize) -> DrawTarget {
         let mut target = DrawTarget::new(fb);
         target.mode = mode;
+        target.deferring = mode == 4;
+        target.shared.defer.store(mode == 4, Ordering::Relaxed);
         target
     }
 
@@ -272,6 +417,12 @@ impl DrawTarget {
     #[cfg(test)]
     pub(crate) fn has_thread(&self) -> bool {
         self.thread.is_some()
+    }
+
+    /// How many flushes the thread helped.
+    #[cfg(test)]
+    pub(crate) fn flushes_helped(&self) -> usize {
+        self.shared.helped.load(Ordering::Relaxed)
     }
 
     /// The buffer's size and formats (they never change: a new size is a new target).
@@ -337,10 +488,12 @@ impl DrawTarget {
         if !self.pipelining() || self.no_thread {
             return false;
         }
-        if self.live_thread() {
-            return true;
-        }
-        if self.no_thread {
+        self.live_thread() || self.start_thread()
+    }
+
+    /// Start the thread (when there is none and none could not be started): true if it runs.
+    fn start_thread(&mut self) -> bool {
+        if self.no_thread || self.mode == 0 {
             return false;
         }
         let shared = Arc::clone(&self.shared);
@@ -350,12 +503,26 @@ impl DrawTarget {
             .spawn(move || run_thread(&shared))
         {
             Ok(handle) => {
+                // (A target starts one thread: a child of fork never starts another.)
+                let _ = self.shared.thread.set((handle.thread().clone(), forks));
                 self.thread = Some(handle);
                 self.thread_forks = forks;
             }
             Err(_) => self.no_thread = true,
         }
         self.thread.is_some()
+    }
+
+    /// Before a flush: start the thread to help flushes, if the work recorded since the
+    /// last look wanted a helper.
+    fn ready_helper(&mut self) {
+        if !self.live_thread()
+            && !self.no_thread
+            && self.mode != 0
+            && self.target_mut().helper_wanted()
+        {
+            self.start_thread();
+        }
     }
 
     /// Whether the thread is there (started, and in this process). A child of `fork` taken
@@ -385,7 +552,15 @@ impl DrawTarget {
         };
         let submitted = self.shared.submitted.load(Ordering::Relaxed);
         if submitted >= SLOTS {
-            self.wait_for_done(submitted - SLOTS + 1);
+            let needed = submitted - SLOTS + 1;
+            if self.shared.done.load(Ordering::Acquire) < needed {
+                let start = Instant::now();
+                self.wait_for_done(needed);
+                self.caller_wait += start.elapsed();
+            }
+        }
+        if self.frame_start.is_none() {
+            self.frame_start = Some(Instant::now());
         }
         // SAFETY: the thread has finished slot `submitted - SLOTS` (`done` acquired above) and
         // takes no slot at or beyond `submitted` until it is released below.
@@ -430,9 +605,28 @@ impl DrawTarget {
     /// caller (the mesh of `bench.c` at 2048x2048, which flushes once for all its frames: 12.6
     /// ms a frame pipelined throughout, 7.7 without the thread).
     fn end_frame(&mut self) {
+        self.ready_helper();
         if self.frame_work > 0 {
+            let frame_end = Instant::now();
+            let timed = self.frames.is_multiple_of(TIMED_EVERY);
             let target = self.target_mut();
+            target.set_timed(timed);
+            let (flushed_before, _) = target.flush_time();
             target.flush();
+            let (flushed_after, helped) = target.flush_time();
+            target.set_timed(false);
+            let caller_wait = core::mem::take(&mut self.caller_wait);
+            if let Some(start) = self.frame_start.take()
+                && timed
+            {
+                let busy = frame_end.saturating_duration_since(start);
+                let caller = busy.saturating_sub(caller_wait);
+                self.choose_deferral(caller, flushed_after - flushed_before, helped);
+            }
+            self.frames += 1;
+            let timing = self.frames.is_multiple_of(TIMED_EVERY);
+            self.shared.timing.store(timing, Ordering::Relaxed);
+            let target = self.target_mut();
             let parallel_flushes = target.parallel_flushes();
             let raster_bound = parallel_flushes != self.parallel_flushes
                 || self.shared.raster_bound.swap(false, Ordering::Relaxed);
@@ -440,6 +634,38 @@ impl DrawTarget {
             self.pipelined = self.frame_work >= FRAME_WORK && !raster_bound;
             self.frame_work = 0;
         }
+    }
+
+    /// Whether the next pipelined frame's small primitives wait for the frame's flush, which
+    /// the caller and the thread share, or are drawn by the thread as they come, while the
+    /// caller lights the next batches: the one the last frame's times say is sooner. With the
+    /// caller's busy time `caller`, the thread's on set-up and on rasterization, and the
+    /// frame's flush's `flush` (`helped` by the thread):
+    /// drawn as they come, a frame takes the longer of the caller's time and the thread's;
+    /// waiting, the longer of the caller's and the set-up, then half the rasterization, by
+    /// [`DEFERRED_COST`] slower (its primitives' data is no longer in cache).
+    fn choose_deferral(&mut self, caller: Duration, flush: Duration, helped: bool) {
+        let thread_busy = self.shared.thread_busy.swap(0, Ordering::Relaxed) as f64;
+        let thread_raster = self.shared.thread_raster.swap(0, Ordering::Relaxed) as f64;
+        let caller = caller.as_nanos() as f64;
+        let flush = flush.as_nanos() as f64;
+        let set_up = (thread_busy - thread_raster).max(0.0);
+        let raster = thread_raster
+            + if helped {
+                flush * 2.0 / DEFERRED_COST
+            } else {
+                flush
+            };
+        let as_they_come = caller.max(set_up + raster);
+        let waiting = caller.max(set_up) + raster * DEFERRED_COST / 2.0;
+        self.deferring = if self.mode == 4 {
+            true
+        } else if self.deferring {
+            as_they_come * SWITCH_GAIN >= waiting
+        } else {
+            waiting * SWITCH_GAIN < as_they_come
+        };
+        self.shared.defer.store(self.deferring, Ordering::Relaxed);
     }
 
     /// [`TrackedTarget::pixels`].
@@ -504,58 +730,127 @@ impl Drop for DrawTarget {
     }
 }
 
-/// The thread: take batches in order until told to stop.
+/// The thread: take batches in order, and flushes' offers of tiles, until told to stop.
 fn run_thread(shared: &Shared) {
     let mut polygon = ClippedPolygon::default();
     // Compact batches unpacked (fields they do not hold stay at their defaults).
     let mut window = Vec::new();
     let mut next = 0usize;
-    // The CPUs this thread may use, and the one it is kept to (`usize::MAX`: none yet).
-    let allowed = crate::threads::CpuSet::of_this_thread();
-    let mut own_cpu = usize::MAX;
+    let mut placement = Placement {
+        allowed: crate::threads::CpuSet::of_this_thread(),
+        own_cpu: usize::MAX,
+    };
     // The floating-point result settings this thread runs under (inherited from its starter).
     let mut float_settings = crate::threads::float_settings();
-    while wait_for_batch(shared, next) {
-        // Stay off the caller's CPU: left to itself, Linux often put the two on one CPU for
-        // many frames (light_rescale_normal: 0.48 to 0.92 ms a frame over ten runs, against
-        // 0.47 to 0.49 kept apart). Moving is a system call, and rare.
-        let caller_cpu = shared.caller_cpu.load(Ordering::Relaxed);
-        if let Some(allowed) = &allowed
-            && caller_cpu != usize::MAX
-            && (own_cpu == usize::MAX || own_cpu == caller_cpu)
-        {
-            allowed.keep_to_one_but(caller_cpu);
-            own_cpu = crate::threads::current_cpu().unwrap_or(usize::MAX);
+    let mut take_settings = |settings: u32| {
+        if settings != float_settings {
+            float_settings = settings;
+            crate::threads::set_float_settings(settings);
         }
-        // SAFETY: `next < submitted` (acquired): slot `next` and the target are this thread's
-        // until `done` passes `next`.
-        let (batch, target) = unsafe {
-            (
-                &mut *shared.slots[next % SLOTS].get(),
-                &mut *shared.target.get(),
-            )
-        };
-        // A panic (a bug) loses the batch's pixels, not the caller, who would wait forever.
-        if batch.float_settings != float_settings {
-            float_settings = batch.float_settings;
-            crate::threads::set_float_settings(float_settings);
-        }
-        let parallel_flushes = target.parallel_flushes();
-        let _ = catch_unwind(AssertUnwindSafe(|| {
-            super::draw_batch(batch, target, &mut polygon, &mut window);
-        }));
-        if target.parallel_flushes() != parallel_flushes {
-            shared.raster_bound.store(true, Ordering::Relaxed);
-        }
-        next += 1;
-        shared.done.store(next, Ordering::SeqCst);
-        if shared.caller_waiting.load(Ordering::SeqCst)
-            && let Ok(caller) = shared.caller.lock()
-            && let Some(caller) = &*caller
-        {
-            caller.unpark();
+    };
+    loop {
+        match wait_for_work(shared, next) {
+            Next::Stop => return,
+            Next::Help => {
+                let taken = shared.help_state.compare_exchange(
+                    HELP_OFFERED,
+                    HELP_TAKEN,
+                    Ordering::Acquire,
+                    Ordering::Relaxed,
+                );
+                if taken.is_err() {
+                    // (Withdrawn: the flush ran out of tiles first.)
+                    continue;
+                }
+                shared.helped.fetch_add(1, Ordering::Relaxed);
+                placement.keep_apart(shared.caller_cpu.load(Ordering::Relaxed));
+                // SAFETY: the offer is taken (acquired after the flush wrote the job), so the
+                // job stays as it is, and its work alive, until `HELP_FINISHED` below.
+                if let Some(job) = unsafe { &*shared.help_job.get() } {
+                    take_settings(job.float_settings);
+                    // SAFETY: as above. A panic (a bug) loses the tiles this side took.
+                    let _ = catch_unwind(AssertUnwindSafe(|| unsafe { (*job.work)() }));
+                }
+                shared.help_state.store(HELP_FINISHED, Ordering::Release);
+            }
+            Next::Batch => {
+                placement.keep_apart(shared.caller_cpu.load(Ordering::Relaxed));
+                // SAFETY: `next < submitted` (acquired): slot `next` and the target are this
+                // thread's until `done` passes `next`.
+                let (batch, target) = unsafe {
+                    (
+                        &mut *shared.slots[next % SLOTS].get(),
+                        &mut *shared.target.get(),
+                    )
+                };
+                take_settings(batch.float_settings);
+                let parallel_flushes = target.parallel_flushes();
+                let timing = shared.timing.load(Ordering::Relaxed);
+                let start = timing.then(Instant::now);
+                let (flushed_before, _) = target.flush_time();
+                target.set_timed(timing);
+                target.set_defer(shared.defer.load(Ordering::Relaxed));
+                // A panic (a bug) loses the batch's pixels, not the caller, who would wait
+                // forever.
+                let _ = catch_unwind(AssertUnwindSafe(|| {
+                    super::draw_batch(batch, target, &mut polygon, &mut window);
+                }));
+                target.set_defer(false);
+                target.set_timed(false);
+                if let Some(start) = start {
+                    let (flushed_after, _) = target.flush_time();
+                    let nanos = |time: Duration| u64::try_from(time.as_nanos()).unwrap_or(u64::MAX);
+                    let raster = nanos(flushed_after - flushed_before);
+                    shared.thread_raster.fetch_add(raster, Ordering::Relaxed);
+                    shared
+                        .thread_busy
+                        .fetch_add(nanos(start.elapsed()), Ordering::Relaxed);
+                }
+                if target.parallel_flushes() != parallel_flushes {
+                    shared.raster_bound.store(true, Ordering::Relaxed);
+                }
+                next += 1;
+                shared.done.store(next, Ordering::SeqCst);
+                if shared.caller_waiting.load(Ordering::SeqCst)
+                    && let Ok(caller) = shared.caller.lock()
+                    && let Some(caller) = &*caller
+                {
+                    caller.unpark();
+                }
+            }
         }
     }
+}
+
+/// The CPUs the thread may use, and the one it is kept to (`usize::MAX`: none yet).
+struct Placement {
+    allowed: Option<crate::threads::CpuSet>,
+    own_cpu: usize,
+}
+
+impl Placement {
+    /// Stay off the caller's CPU (`caller_cpu`): left to itself, Linux often put the two on
+    /// one CPU for many frames (light_rescale_normal: 0.48 to 0.92 ms a frame over ten runs,
+    /// against 0.47 to 0.49 kept apart). Moving is a system call, and rare.
+    fn keep_apart(&mut self, caller_cpu: usize) {
+        if let Some(allowed) = &self.allowed
+            && caller_cpu != usize::MAX
+            && (self.own_cpu == usize::MAX || self.own_cpu == caller_cpu)
+        {
+            allowed.keep_to_one_but(caller_cpu);
+            self.own_cpu = crate::threads::current_cpu().unwrap_or(usize::MAX);
+        }
+    }
+}
+
+/// What the thread waits for.
+enum Next {
+    /// Batch `next` is handed over.
+    Batch,
+    /// A flush offers tiles.
+    Help,
+    /// The thread is told to stop.
+    Stop,
 }
 
 /// Spin until `done()` (true) or for `limit` (false), yielding the core every 64 spins (to
@@ -577,21 +872,30 @@ fn spin_until(limit: Duration, mut done: impl FnMut() -> bool) -> bool {
     true
 }
 
-/// Wait until batch `next` is handed over (true) or the thread is told to stop (false).
-fn wait_for_batch(shared: &Shared, next: usize) -> bool {
-    let ready = |order| shared.submitted.load(order) > next;
+/// Wait until batch `next` is handed over, a flush offers tiles or the thread is told to stop.
+fn wait_for_work(shared: &Shared, next: usize) -> Next {
+    let ready = |order| {
+        if shared.submitted.load(order) > next {
+            Some(Next::Batch)
+        } else if shared.help_state.load(order) == HELP_OFFERED {
+            Some(Next::Help)
+        } else if shared.stop.load(order) {
+            Some(Next::Stop)
+        } else {
+            None
+        }
+    };
+    let mut found = None;
     spin_until(IDLE_SPIN, || {
-        ready(Ordering::Acquire) || shared.stop.load(Ordering::Relaxed)
+        found = ready(Ordering::Acquire);
+        found.is_some()
     });
     loop {
-        if ready(Ordering::Acquire) {
-            return true;
-        }
-        if shared.stop.load(Ordering::SeqCst) {
-            return false;
+        if let Some(next) = found.take().or_else(|| ready(Ordering::SeqCst)) {
+            return next;
         }
         shared.sleeping.store(true, Ordering::SeqCst);
-        if !ready(Ordering::SeqCst) && !shared.stop.load(Ordering::SeqCst) {
+        if ready(Ordering::SeqCst).is_none() {
             std::thread::park();
         }
         shared.sleeping.store(false, Ordering::SeqCst);

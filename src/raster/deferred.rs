@@ -3,14 +3,17 @@
 //! plans); clears are recorded in order among them. Everything runs when something needs the
 //! pixels ([`RenderTarget::flush`]): each tile replays its primitives and the clears in
 //! submission order, so the pixels are those of drawing immediately, and tiles are
-//! independent, so they run on several threads with the same bytes.
+//! independent, so they run on several threads with the same bytes: the context's draw thread
+//! when there is a few thousand pixels of work ([`FlushHelper`]), and threads spawned for the
+//! flush as well when there is much more.
 //!
 //! A tile is a band of 64 rows across the whole buffer: the span loops work a row at a time,
 //! and cutting rows into 64-pixel pieces as well would repeat each row's edge arithmetic in
 //! every piece (measured: +18% instructions on fill_heavy_512) for no gain in locality (a
 //! 512-pixel band's colour and depth fit in L2).
 
-use std::sync::{Mutex, OnceLock};
+use std::sync::{Mutex, OnceLock, Weak};
+use std::time::{Duration, Instant};
 
 use super::clear::clear_rows;
 use super::coverage::intersect;
@@ -37,6 +40,10 @@ const MAX_CLEARS: usize = 1024;
 /// workers would cost more than it saves); `FIXEDGL_PARALLEL_MIN_WORK` overrides it (tests set
 /// 0 to run every flush on the workers).
 const PARALLEL_MIN_WORK: u64 = 1024 * 1024;
+/// Estimated pixels of primitive work from which a flush takes a [`FlushHelper`] (already
+/// running, so far cheaper to bring in than a spawned thread); `FIXEDGL_HELP_MIN_WORK`
+/// overrides it.
+const HELP_MIN_WORK: u64 = 16 * 1024;
 /// Estimated cost of one bin entry beyond its pixels (choosing the span loop, clipping).
 const ENTRY_COST: u64 = 64;
 /// [`PARALLEL_MIN_WORK`] or its override (read once).
@@ -44,6 +51,26 @@ fn parallel_min_work() -> u64 {
     static MIN: OnceLock<usize> = OnceLock::new();
     let default = PARALLEL_MIN_WORK as usize;
     crate::threads::env_usize(&MIN, "FIXEDGL_PARALLEL_MIN_WORK", default) as u64
+}
+
+/// [`HELP_MIN_WORK`] or its override (read once).
+fn help_min_work() -> u64 {
+    static MIN: OnceLock<usize> = OnceLock::new();
+    let default = HELP_MIN_WORK as usize;
+    crate::threads::env_usize(&MIN, "FIXEDGL_HELP_MIN_WORK", default) as u64
+}
+
+/// A thread that takes part of a flush's tiles beside the flushing one: a context's draw
+/// thread, running and in cache, where a thread spawned for the flush takes tens of
+/// microseconds to start.
+pub trait FlushHelper: Send + Sync {
+    /// Whether the helper can take work from the calling thread (it is not the helper
+    /// itself, and it is in this process).
+    fn available(&self) -> bool;
+    /// Offer `work` to the helper and run it on the calling thread too; return once the
+    /// helper, if it took the offer, has returned from it. (`work` takes tiles until there
+    /// are none left, so it does not matter how much of it each side does.)
+    fn run_beside(&self, work: &(dyn Fn() + Sync));
 }
 
 /// A set-up primitive and the index of its raster plan.
@@ -78,6 +105,8 @@ struct Queue {
     entries: usize,
     /// Estimated pixels of primitive work (decides whether to use threads).
     work: u64,
+    /// The least work a flush of this queue runs on several threads.
+    min_parallel_work: u64,
 }
 
 impl Queue {
@@ -97,7 +126,7 @@ impl Queue {
         // the recorded set-up data to stay in L1.
         count >= SMALL_BATCH
             && (crate::threads::thread_count() == 1
-                || self.work * ((MAX_PRIMITIVES / SMALL_BATCH) as u64) < parallel_min_work())
+                || self.work * ((MAX_PRIMITIVES / SMALL_BATCH) as u64) < self.min_parallel_work)
     }
 
     /// Size the bins for a `width` x `height` buffer (only when the queue is empty).
@@ -216,12 +245,35 @@ fn tile_rect(ty: usize, width: usize, height: usize) -> PixelRect {
 /// A context's drawing buffer and the work recorded for it. Reading the buffer's size and
 /// formats goes through `Deref`; reading or writing pixels must go through
 /// [`RenderTarget::pixels`] / [`RenderTarget::pixels_mut`], which run the recorded work first.
-#[derive(Debug, Default)]
 pub struct RenderTarget {
     fb: Framebuffer,
     queue: Queue,
-    /// Flushes so far that ran on several threads.
+    /// Flushes so far that ran on threads started for them.
     parallel_flushes: u64,
+    helper: Option<Weak<dyn FlushHelper>>,
+    /// Record as though a helper could take part: set by the helper while it draws, so that
+    /// the work waits for a flush the two share.
+    defer: bool,
+    /// Work flushed or drawn at once since [`RenderTarget::helper_wanted`] last looked.
+    flushed_work: u64,
+    /// Flushes are timed (into `flush_time`).
+    timed: bool,
+    /// Time spent in timed flushes so far.
+    flush_time: Duration,
+    /// The last flush had the helper's help.
+    last_flush_helped: bool,
+}
+
+impl core::fmt::Debug for RenderTarget {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("RenderTarget")
+            .field("fb", &self.fb)
+            .field("queue", &self.queue)
+            .field("parallel_flushes", &self.parallel_flushes)
+            .field("helper", &self.helper.is_some())
+            .field("defer", &self.defer)
+            .finish()
+    }
 }
 
 impl core::ops::Deref for RenderTarget {
@@ -229,6 +281,12 @@ impl core::ops::Deref for RenderTarget {
     /// The buffer's layout; its pixels may be behind the recorded work.
     fn deref(&self) -> &Framebuffer {
         &self.fb
+    }
+}
+
+impl Default for RenderTarget {
+    fn default() -> RenderTarget {
+        RenderTarget::new(Framebuffer::default())
     }
 }
 
@@ -240,13 +298,65 @@ impl From<Framebuffer> for RenderTarget {
 
 impl RenderTarget {
     pub fn new(fb: Framebuffer) -> RenderTarget {
-        let mut queue = Queue::default();
+        let mut queue = Queue {
+            min_parallel_work: parallel_min_work(),
+            ..Queue::default()
+        };
         queue.fit(fb.width, fb.height);
         RenderTarget {
             fb,
             queue,
             parallel_flushes: 0,
+            helper: None,
+            defer: false,
+            flushed_work: 0,
+            timed: false,
+            flush_time: Duration::ZERO,
+            last_flush_helped: false,
         }
+    }
+
+    /// Let flushes with at least [`HELP_MIN_WORK`] take `helper` (while it is there).
+    pub fn set_helper(&mut self, helper: Weak<dyn FlushHelper>) {
+        self.helper = Some(helper);
+    }
+
+    /// Size an empty queue for the buffer, and choose the least work it is run on several
+    /// threads from: lower when the helper can take part. (The helper itself records with
+    /// the higher one, so that the small batches it draws while the caller lights run at once,
+    /// while their set-up data is in cache.)
+    fn start_queue(&mut self) {
+        self.queue.fit(self.fb.width, self.fb.height);
+        let helped = self.defer
+            || (self.helper.as_ref().and_then(Weak::upgrade)).is_some_and(|h| h.available());
+        self.queue.min_parallel_work = if helped {
+            parallel_min_work().min(help_min_work())
+        } else {
+            parallel_min_work()
+        };
+    }
+
+    /// Time the flushes from now on (or not).
+    pub fn set_timed(&mut self, timed: bool) {
+        self.timed = timed;
+    }
+
+    /// Time spent in timed flushes so far, and whether the last flush had the helper's help.
+    pub fn flush_time(&self) -> (Duration, bool) {
+        (self.flush_time, self.last_flush_helped)
+    }
+
+    /// Record the next draws as though a helper could take part in the flush (see
+    /// [`RenderTarget::start_queue`]).
+    pub fn set_defer(&mut self, defer: bool) {
+        self.defer = defer;
+    }
+
+    /// Whether the work recorded since the last call (flushed or waiting) was enough for a
+    /// flush to take a helper.
+    pub fn helper_wanted(&mut self) -> bool {
+        let work = core::mem::take(&mut self.flushed_work) + self.queue.work;
+        work >= help_min_work().min(parallel_min_work()) && crate::threads::thread_count() > 1
     }
 
     /// The pixels, with all recorded work done.
@@ -272,7 +382,7 @@ impl RenderTarget {
         self.queue.is_empty()
     }
 
-    /// How many flushes ran on several threads so far.
+    /// How many flushes ran on threads started for them so far.
     pub fn parallel_flushes(&self) -> u64 {
         self.parallel_flushes
     }
@@ -283,7 +393,7 @@ impl RenderTarget {
             self.flush();
         }
         if self.queue.is_empty() {
-            self.queue.fit(self.fb.width, self.fb.height);
+            self.start_queue();
         }
         let after = self.queue.recorded as u32;
         self.queue.clears.push(QueuedClear {
@@ -295,7 +405,7 @@ impl RenderTarget {
     /// Start recording the primitives of one draw under `plan`.
     pub fn draw<'a>(&'a mut self, plan: &'a RasterPlan) -> TargetDraw<'a> {
         if self.queue.is_empty() {
-            self.queue.fit(self.fb.width, self.fb.height);
+            self.start_queue();
         }
         let clip = setup::clip_rect(plan, self.fb.width, self.fb.height);
         TargetDraw {
@@ -312,8 +422,13 @@ impl RenderTarget {
         if self.queue.is_empty() {
             return;
         }
+        let start = self.timed.then(Instant::now);
+        self.flushed_work = self.flushed_work.saturating_add(self.queue.work);
         self.execute(crate::threads::thread_count(), parallel_min_work());
         self.queue.reset();
+        if let Some(start) = start {
+            self.flush_time += start.elapsed();
+        }
     }
 
     /// [`RenderTarget::flush`] on `threads` threads however little the work (tests compare
@@ -330,14 +445,29 @@ impl RenderTarget {
         let queue = &self.queue;
         let tiles = queue.bins.len();
         let workers = threads.min(tiles);
-        if workers <= 1 || queue.work < min_work {
+        let helper = match &self.helper {
+            Some(helper) if workers > 1 && queue.work >= min_work.min(help_min_work()) => {
+                helper.upgrade().filter(|helper| helper.available())
+            }
+            _ => None,
+        };
+        // Threads started for this flush, beside the calling one and the helper.
+        let spawned = if queue.work >= min_work {
+            workers.saturating_sub(1 + usize::from(helper.is_some()))
+        } else {
+            0
+        };
+        self.last_flush_helped = helper.is_some();
+        if helper.is_none() && spawned == 0 {
             let mut rows = self.fb.all_rows();
             for ty in 0..tiles {
                 queue.run_tile(&mut rows, ty);
             }
             return;
         }
-        self.parallel_flushes += 1;
+        if spawned > 0 {
+            self.parallel_flushes += 1;
+        }
         let next = Mutex::new(self.fb.bands(TILE_ROWS).into_iter().enumerate());
         let take = || match next.lock() {
             Ok(mut tiles) => tiles.next(),
@@ -350,7 +480,7 @@ impl RenderTarget {
         };
         let starter_cpu = crate::threads::current_cpu();
         std::thread::scope(|scope| {
-            for _ in 1..workers {
+            for _ in 0..spawned {
                 scope.spawn(|| {
                     // (A draw thread's helpers would inherit its one CPU.)
                     if let Some(cpu) = starter_cpu {
@@ -359,7 +489,10 @@ impl RenderTarget {
                     work();
                 });
             }
-            work();
+            match &helper {
+                Some(helper) => helper.run_beside(&work),
+                None => work(),
+            }
         });
     }
 }
@@ -380,7 +513,12 @@ impl TargetDraw<'_> {
     #[inline]
     fn record(&mut self, setup: impl FnOnce(&mut SetupTriangle, &RasterPlan, PixelRect) -> bool) {
         let (plan, clip) = (self.plan, self.clip);
-        let RenderTarget { fb, queue, .. } = &mut *self.target;
+        let RenderTarget {
+            fb,
+            queue,
+            flushed_work,
+            ..
+        } = &mut *self.target;
         if !setup(&mut queue.next_slot().setup, plan, clip) {
             return;
         }
@@ -397,6 +535,11 @@ impl TargetDraw<'_> {
                 unprepared => unprepared.insert(PreparedPlan::new(&rows, plan, smooth, clip)),
             };
             prepared.rasterize(&mut rows, set_up);
+            // (Counted as a flush would count it: see `helper_wanted`.)
+            let bounds = set_up.coverage.bounds;
+            let pixels =
+                (bounds.x1 - bounds.x0).max(0) as u64 * (bounds.y1 - bounds.y0).max(0) as u64;
+            *flushed_work += pixels + ENTRY_COST;
             return;
         }
         let queue = &mut self.target.queue;
@@ -694,6 +837,64 @@ mod tests {
                     let got = deferred(&plans, &ops, threads, flush_every);
                     assert_same(&got, &reference, &format!("seed {seed} threads {threads}"));
                 }
+            }
+        }
+    }
+
+    /// A helper that runs the offered work on a thread of its own (when `available`).
+    struct ScopedHelper {
+        available: bool,
+        offers: std::sync::atomic::AtomicUsize,
+    }
+
+    impl FlushHelper for ScopedHelper {
+        fn available(&self) -> bool {
+            self.available
+        }
+        fn run_beside(&self, work: &(dyn Fn() + Sync)) {
+            self.offers
+                .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            std::thread::scope(|scope| {
+                scope.spawn(work);
+                work();
+            });
+        }
+    }
+
+    #[test]
+    fn a_helper_takes_part_in_flushes_with_the_same_bytes() {
+        let (plans, ops) = workload(4, 400);
+        let reference = immediate(&plans, &ops);
+        for available in [true, false] {
+            let helper = std::sync::Arc::new(ScopedHelper {
+                available,
+                offers: Default::default(),
+            });
+            let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 8));
+            let weak = std::sync::Arc::downgrade(&helper);
+            target.set_helper(weak);
+            for (i, op) in ops.iter().enumerate() {
+                match op {
+                    Op::Triangle(p, v) => target.draw(&plans[*p]).triangle(v),
+                    Op::Line(p, v) => target.draw(&plans[*p]).line(v),
+                    Op::Point(p, v) => target.draw(&plans[*p]).point(v),
+                    Op::Clear(params) => target.clear(params),
+                }
+                if i % 50 == 49 {
+                    target.flush();
+                }
+            }
+            target.flush();
+            assert_same(
+                &target.fb,
+                &reference,
+                &format!("helper available: {available}"),
+            );
+            let offers = helper.offers.load(std::sync::atomic::Ordering::Relaxed);
+            if crate::threads::thread_count() > 1 && available {
+                assert!(offers > 0, "the helper was offered work");
+            } else {
+                assert_eq!(offers, 0, "an unavailable helper is left alone");
             }
         }
     }

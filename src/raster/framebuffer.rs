@@ -725,9 +725,34 @@ impl TrackedTarget {
         self.target.is_flushed()
     }
 
-    /// How many flushes ran on several threads so far.
+    /// How many flushes ran on threads started for them so far.
     pub fn parallel_flushes(&self) -> u64 {
         self.target.parallel_flushes()
+    }
+
+    /// [`RenderTarget::set_helper`].
+    pub fn set_helper(&mut self, helper: std::sync::Weak<dyn super::deferred::FlushHelper>) {
+        self.target.set_helper(helper);
+    }
+
+    /// [`RenderTarget::set_defer`].
+    pub fn set_defer(&mut self, defer: bool) {
+        self.target.set_defer(defer);
+    }
+
+    /// [`RenderTarget::set_timed`].
+    pub fn set_timed(&mut self, timed: bool) {
+        self.target.set_timed(timed);
+    }
+
+    /// [`RenderTarget::flush_time`].
+    pub fn flush_time(&self) -> (std::time::Duration, bool) {
+        self.target.flush_time()
+    }
+
+    /// [`RenderTarget::helper_wanted`].
+    pub fn helper_wanted(&mut self) -> bool {
+        self.target.helper_wanted()
     }
 
     /// Put `plane` in place of the colour plane, recorded work left waiting; the old plane's

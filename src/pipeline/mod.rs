@@ -142,8 +142,7 @@ pub fn draw_with_scratch(
         .then(|| lighting::PixelLighting::new(state, material_changes));
     let work = transform::vertex_work(state, vertices.len());
     let compact = worker::CompactVertex::suits(&plan);
-    let lit = work > vertices.len();
-    if phong.is_none() && primitive.is_polygonal() && fb.can_hand_over(lit, compact, work) {
+    if phong.is_none() && primitive.is_polygonal() && fb.can_hand_over(work) {
         // The vertex stage here; the triangles of the direct route set up and rasterized on
         // the draw thread, the others here after its batches.
         let changes = material_changes;
@@ -151,14 +150,27 @@ pub fn draw_with_scratch(
             scratch, state, &plan, height, primitive, vertices, 0, changes,
         );
         if config.draw_pipeline {
-            let mut sink = target_sink(fb.target_mut(), &plan, None);
-            stage_part(
-                StageBuffers::of(scratch),
-                &config,
-                primitive,
-                vertices.len(),
-                &mut sink,
-            );
+            if config.unfilled {
+                let mut sink = target_sink(fb.target_mut(), &plan, None);
+                let buffers = StageBuffers::of(scratch);
+                stage_part(buffers, &config, primitive, vertices.len(), &mut sink);
+                return;
+            }
+            // Clipped (or through the draw module's stages) here, the filled triangles that
+            // come out set up and rasterized on the thread.
+            fb.hand_over(|batch| {
+                batch.compact.clear();
+                batch.window.clear();
+                batch.clipped.clear();
+                let mut sink = worker::TriangleCollector {
+                    compact: compact.then_some(&mut batch.compact),
+                    window: &mut batch.window,
+                    triangles: &mut batch.clipped,
+                };
+                let buffers = StageBuffers::of(scratch);
+                stage_part(buffers, &config, primitive, vertices.len(), &mut sink);
+                batch.work = worker::Work::Collected { plan, compact };
+            });
             return;
         }
         // While the thread is behind, compact batches that snap are assembled and culled
@@ -255,6 +267,20 @@ fn draw_batch(
                 let w = v.map(|i| &window[i as usize]);
                 let s = v.map(|i| batch.snapped[i as usize]);
                 sink.snapped_triangle(w, flat.then_some(w[2]), s, ccw);
+            }
+        }
+        worker::Work::Collected { plan, compact } => {
+            let window = if *compact {
+                unpack(&batch.compact, unpacked)
+            } else {
+                &batch.window[..]
+            };
+            let mut sink = target_sink(fb, plan, None);
+            for &[a, b, c, provoking] in &batch.clipped {
+                let v = [a, b, c].map(|i| &window[i as usize]);
+                // (The provoking vertex is the first unless the stage named another: what
+                // the target's sink takes for none.)
+                sink.triangle(v, Some(&window[provoking as usize]));
             }
         }
         worker::Work::Clear(params) => fb.clear(params),
@@ -1214,11 +1240,20 @@ mod tests {
     }
 
     #[test]
-    fn only_frames_with_enough_lit_work_go_to_the_draw_thread() {
+    fn only_frames_with_enough_vertex_work_go_to_the_draw_thread() {
         use crate::raster::Framebuffer;
         let mut state = State::new(64, 64);
         let mut fb = DrawTarget::with_mode(Framebuffer::new(64, 64, 24, 0), 1);
         let strip = band(64);
+        // Unlit: 64 a batch; forty batches a frame (2560) stay here.
+        for _ in 0..3 {
+            for _ in 0..40 {
+                draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
+            }
+            let _ = fb.pixels();
+        }
+        assert!(!fb.is_pipelining());
+        assert!(fb.has_thread(), "the thread starts to help the flushes");
         // Lit with one light: 64 x 3 = 192 a batch; ten batches a frame stay here.
         state.lighting.enabled = true;
         state.lighting.lights[0].enabled = true;
@@ -1229,14 +1264,6 @@ mod tests {
             let _ = fb.pixels();
         }
         assert!(!fb.is_pipelining());
-        // Unlit: never, however much (the thread starts, to help the flushes).
-        state.lighting.enabled = false;
-        for _ in 0..200 {
-            draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
-        }
-        fb.flush();
-        assert!(fb.has_thread() && !fb.is_pipelining());
-        state.lighting.enabled = true;
         // Twenty a frame (3840) reach the threshold mid-frame; the next frame is pipelined
         // from its start, even after a flush and a read with nothing drawn between.
         for _ in 0..20 {

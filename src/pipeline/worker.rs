@@ -44,14 +44,15 @@ use crate::raster::{ClearParams, Framebuffer, RasterPlan, WindowVertex};
 
 /// Batches that may wait for the thread.
 const SLOTS: usize = 8;
-/// The lit vertex work of a frame (vertices x (1 + 2 x enabled lights) of its lit batches,
-/// half of it for plans whose vertices cannot cross in [`CompactVertex`] form) from which its
-/// batches go to the draw thread. Below it the overlap does not pay for the hand-over and for
-/// the pixels moving between the cores' caches. On two threads, every batch handed over:
-/// light_fig6_flat (1260) took 1.23 of its time, light_two_sided (1878, two-sided) 1.04,
-/// frag_lit_fog_blend (3678, fog) 1.03; dlist_gears (3672) 0.88, light_fig3_ambient_one_light
-/// (4920) 0.86, light_fig5_high_shininess (7056) 0.83. Unlit vertices cost the caller too
-/// little to count (mesh_jitter_flat: 1.19, prim_quads_smooth 1.2).
+/// The vertex work of a frame (vertices x (1 + 2 x enabled lights) of its polygon batches)
+/// from which its batches go to the draw thread. Below it the overlap does not pay for the
+/// hand-over and for the pixels moving between the cores' caches. On two threads, every batch
+/// handed over (before the thread helped flushes): light_fig6_flat (1260) took 1.23 of its
+/// time, light_two_sided (1878) 1.04; dlist_gears (3672) 0.88, light_fig3_ambient_one_light
+/// (4920) 0.86, light_fig5_high_shininess (7056) 0.83. Unlit batches and plans whose vertices
+/// cannot cross in [`CompactVertex`] form had counted nothing and half; since the thread helps
+/// the frame's flush, counting them in full gave frag_lit_fog_blend (fog) 0.86 of its time,
+/// mesh_jitter_smooth_512 and mesh_jitter_flat (unlit) 0.81 and 0.83, color_size_quirk 1.05.
 const FRAME_WORK: usize = 3072;
 /// How long a waiting caller spins before it parks: much longer than a batch takes, since
 /// waking a parked thread took tens of microseconds here (parking after 50 us cost
@@ -81,7 +82,54 @@ pub(crate) enum Work {
         flat: bool,
         plan: RasterPlan,
     },
+    /// The filled triangles a batch's primitive stage gave (after clipping), kept by a
+    /// [`TriangleCollector`] in `compact` (when the plan reads only what it holds) or
+    /// `window`, and listed in `clipped`.
+    Collected {
+        plan: RasterPlan,
+        compact: bool,
+    },
     Clear(ClearParams),
+}
+
+/// A raster sink that keeps the filled triangles of a batch for the thread: their vertices
+/// (three a triangle, and its provoking vertex when named), in compact form when given
+/// `compact`, and their indices. Only for filled polygons: the stage gives it no lines or
+/// points.
+pub(crate) struct TriangleCollector<'a> {
+    pub compact: Option<&'a mut Vec<CompactVertex>>,
+    pub window: &'a mut Vec<WindowVertex>,
+    pub triangles: &'a mut Vec<[u32; 4]>,
+}
+
+impl TriangleCollector<'_> {
+    /// Keep `v`, returning its index.
+    fn keep(&mut self, v: &WindowVertex) -> u32 {
+        match &mut self.compact {
+            Some(compact) => {
+                compact.push(CompactVertex::of(v));
+                (compact.len() - 1) as u32
+            }
+            None => {
+                self.window.push(*v);
+                (self.window.len() - 1) as u32
+            }
+        }
+    }
+}
+
+impl super::stage::RasterSink for TriangleCollector<'_> {
+    fn triangle(&mut self, v: [&WindowVertex; 3], flat_from: Option<&WindowVertex>) {
+        let [a, b, c] = v.map(|v| self.keep(v));
+        let provoking = flat_from.map_or(a, |v| self.keep(v));
+        self.triangles.push([a, b, c, provoking]);
+    }
+    fn line(&mut self, _: &[WindowVertex; 2]) {
+        debug_assert!(false, "a filled batch gave a line");
+    }
+    fn point(&mut self, _: &WindowVertex) {
+        debug_assert!(false, "a filled batch gave a point");
+    }
 }
 
 /// One slot of the ring: the work and the window vertices of a batch. `window` is swapped
@@ -96,6 +144,8 @@ pub(crate) struct Batch {
     pub snapped: Vec<[i32; 2]>,
     /// For [`Work::Triangles`]: vertex indices and facing.
     pub triangles: Vec<([u32; 3], bool)>,
+    /// For [`Work::Collected`]: the indices of each triangle's vertices and provoking vertex.
+    pub clipped: Vec<[u32; 4]>,
     /// The caller's floating-point result settings ([`crate::threads::float_settings`]), so
     /// that the batch is drawn as on the caller.
     pub float_settings: u32,
@@ -301,7 +351,7 @@ pub struct DrawTarget {
     thread_forks: u32,
     /// [`draw_thread_mode`], for this target.
     mode: usize,
-    /// Lit vertex work since the last flush.
+    /// Vertex work since the last flush.
     frame_work: usize,
     /// The frame before the last flush had [`FRAME_WORK`].
     pipelined: bool,
@@ -476,15 +526,11 @@ impl DrawTarget {
         unsafe { &mut *self.shared.target.get() }
     }
 
-    /// Whether a batch of vertex work `work` (vertices x (1 + 2 x lights), `lit` or not, under
-    /// a plan whose vertices are `compact` or not) goes to the thread: in a frame (the draws
-    /// between two flushes or reads) after one with at least [`FRAME_WORK`] of lit work, or
-    /// once this frame's reaches it. The thread starts then.
-    pub(crate) fn can_hand_over(&mut self, lit: bool, compact: bool, work: usize) -> bool {
-        if lit {
-            let counted = if compact { work } else { work / 2 };
-            self.frame_work = self.frame_work.saturating_add(counted);
-        }
+    /// Whether a batch of vertex work `work` (vertices x (1 + 2 x lights)) goes to the thread:
+    /// in a frame (the draws between two flushes or reads) after one with at least
+    /// [`FRAME_WORK`], or once this frame's reaches it. The thread starts then.
+    pub(crate) fn can_hand_over(&mut self, work: usize) -> bool {
+        self.frame_work = self.frame_work.saturating_add(work);
         if !self.pipelining() || self.no_thread {
             return false;
         }

@@ -1245,16 +1245,16 @@ mod tests {
         let mut state = State::new(64, 64);
         let mut fb = DrawTarget::with_mode(Framebuffer::new(64, 64, 24, 0), 1);
         let strip = band(64);
-        // Unlit: 64 a batch; forty batches a frame (2560) stay here.
+        // Unlit: 64 a batch; thirty batches a frame (1920) stay here.
         for _ in 0..3 {
-            for _ in 0..40 {
+            for _ in 0..30 {
                 draw(&state, &mut fb, Primitive::QuadStrip, &strip, &[]);
             }
             let _ = fb.pixels();
         }
         assert!(!fb.is_pipelining());
         assert!(fb.has_thread(), "the thread starts to help the flushes");
-        // Lit with one light: 64 x 3 = 192 a batch; ten batches a frame stay here.
+        // Lit with one light: 64 x 3 = 192 a batch; ten batches a frame (1920) stay here.
         state.lighting.enabled = true;
         state.lighting.lights[0].enabled = true;
         for _ in 0..3 {

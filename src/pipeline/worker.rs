@@ -52,8 +52,10 @@ const SLOTS: usize = 8;
 /// (4920) 0.86, light_fig5_high_shininess (7056) 0.83. Unlit batches and plans whose vertices
 /// cannot cross in [`CompactVertex`] form had counted nothing and half; since the thread helps
 /// the frame's flush, counting them in full gave frag_lit_fog_blend (fog) 0.86 of its time,
-/// mesh_jitter_smooth_512 and mesh_jitter_flat (unlit) 0.81 and 0.83, color_size_quirk 1.05.
-const FRAME_WORK: usize = 3072;
+/// mesh_jitter_smooth_512 and mesh_jitter_flat (unlit) 0.81 and 0.83, color_size_quirk 1.05;
+/// and 2048 instead of 3072 gave light_separate_specular 0.85, prog_robot_arm 1.03 (fastest
+/// of 9).
+const FRAME_WORK: usize = 2048;
 /// How long a waiting caller spins before it parks: much longer than a batch takes, since
 /// waking a parked thread took tens of microseconds here (parking after 50 us cost
 /// light_attenuation 1.5 of its time).

@@ -249,7 +249,7 @@ struct Shared {
     /// them on flushes.
     thread_busy: AtomicU64,
     thread_raster: AtomicU64,
-    /// The thread flushed recorded work on several threads (the queue was full of big
+    /// The thread flushed recorded work on spawned threads (the queue was full of big
     /// primitives) since the caller last looked.
     raster_bound: AtomicBool,
     stop: AtomicBool,
@@ -643,13 +643,14 @@ impl DrawTarget {
 
     /// A flush or a read of the pixels ends a frame (a flush followed by reads, with nothing
     /// drawn between, ends one): the next one goes to the thread if this one had
-    /// [`FRAME_WORK`], unless its recorded work was large enough for a flush on several
-    /// threads. Then its rasterization, not its vertices, is the most of it, and the flush's
-    /// threads draw it sooner than the draw thread (light_sphere_64x32_512: 1.3 of its time
-    /// pipelined).
+    /// [`FRAME_WORK`], unless a flush needed threads spawned for it (more work than the
+    /// draw thread as a helper is brought in for: big primitives). Then its rasterization, not
+    /// its vertices, is the most of it, and spawned threads beside the caller draw it sooner
+    /// than the draw thread alone (before the thread helped flushes, light_sphere_64x32_512
+    /// took 1.3 of its time pipelined).
     ///
     /// The same holds within a frame (or for a program that never flushes): once the thread
-    /// has flushed recorded work on several threads, the frame's remaining batches stay on the
+    /// has flushed recorded work on spawned threads, the frame's remaining batches stay on the
     /// caller (the mesh of `bench.c` at 2048x2048, which flushes once for all its frames: 12.6
     /// ms a frame pipelined throughout, 7.7 without the thread).
     fn end_frame(&mut self) {

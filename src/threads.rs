@@ -156,3 +156,33 @@ pub fn set_float_settings(settings: u32) {
     #[cfg(not(target_arch = "x86_64"))]
     let _ = settings;
 }
+
+/// A thread's CPU-time clock: how long it has actually run, against the wall clock, shows
+/// whether it has its CPU to itself.
+#[derive(Clone, Copy, Debug)]
+pub struct CpuClock(libc::clockid_t);
+
+impl CpuClock {
+    /// The CPU-time clock of the thread of `handle` (not yet joined).
+    pub fn of<T>(handle: &std::thread::JoinHandle<T>) -> Option<CpuClock> {
+        use std::os::unix::thread::JoinHandleExt;
+        let mut clock: libc::clockid_t = 0;
+        // SAFETY: the thread has not been joined, so its pthread_t is valid; the call writes
+        // only `clock`.
+        let status = unsafe { libc::pthread_getcpuclockid(handle.as_pthread_t(), &mut clock) };
+        (status == 0).then_some(CpuClock(clock))
+    }
+
+    /// The CPU time the thread has run so far.
+    pub fn now(&self) -> Option<std::time::Duration> {
+        let mut time = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: the call writes only `time`.
+        let status = unsafe { libc::clock_gettime(self.0, &mut time) };
+        let secs = u64::try_from(time.tv_sec).ok()?;
+        let nanos = u32::try_from(time.tv_nsec).ok()?;
+        (status == 0).then(|| std::time::Duration::new(secs, nanos))
+    }
+}

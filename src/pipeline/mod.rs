@@ -1154,6 +1154,7 @@ mod tests {
         // The thread takes an offer only if it comes in time (on a busy machine it may not for
         // a while): draw until it has taken some, each frame compared.
         let mut fb = DrawTarget::with_mode(Framebuffer::new(W, W, 24, 0), 1);
+        fb.never_rest();
         let mut helped = state.clone();
         let mut frames = 0;
         while frames < FRAMES || (fb.flushes_helped() < 3 && frames < 5000) {
@@ -1240,10 +1241,42 @@ mod tests {
     }
 
     #[test]
+    fn a_starved_draw_thread_is_left_alone_for_longer_and_longer() {
+        use crate::raster::Framebuffer;
+        let mut fb = DrawTarget::with_mode(Framebuffer::new(64, 64, 24, 0), 1);
+        // Waiting half as long as working, or little: fine.
+        fb.end_timed_frame(1000, 500);
+        fb.end_timed_frame(50, 150);
+        assert_eq!(fb.resting_frames(), 0);
+        // Over twice as long (and over 200 us), twice in a row: sixteen frames without the
+        // thread.
+        fb.end_timed_frame(400, 900);
+        assert_eq!(fb.resting_frames(), 0);
+        fb.end_timed_frame(400, 900);
+        assert_eq!(fb.resting_frames(), 16);
+        assert!(!fb.is_pipelining());
+        for _ in 0..16 {
+            fb.end_timed_frame(1000, 0);
+        }
+        assert_eq!(fb.resting_frames(), 0);
+        // Starved again at once: thirty-two; a good frame after the rest halves the next one.
+        fb.end_timed_frame(400, 900);
+        fb.end_timed_frame(400, 900);
+        assert_eq!(fb.resting_frames(), 32);
+        for _ in 0..33 {
+            fb.end_timed_frame(1000, 0);
+        }
+        fb.end_timed_frame(400, 900);
+        fb.end_timed_frame(400, 900);
+        assert_eq!(fb.resting_frames(), 32);
+    }
+
+    #[test]
     fn only_frames_with_enough_vertex_work_go_to_the_draw_thread() {
         use crate::raster::Framebuffer;
         let mut state = State::new(64, 64);
         let mut fb = DrawTarget::with_mode(Framebuffer::new(64, 64, 24, 0), 1);
+        fb.never_rest();
         let strip = band(64);
         // Unlit: 64 a batch; thirty batches a frame (1920) stay here.
         for _ in 0..3 {

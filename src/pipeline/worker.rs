@@ -28,7 +28,7 @@
 //! is a few microseconds of work, and waking a parked thread took tens of microseconds here.
 //! The thread keeps off the caller's CPU (see [`crate::threads::CpuSet::keep_to_one_but`]).
 
-use std::cell::UnsafeCell;
+use std::cell::{Cell, UnsafeCell};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, AtomicU32, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex, OnceLock, Weak};
@@ -189,6 +189,22 @@ const DEFERRED_COST: f64 = 1.25;
 /// One frame in this many is timed for [`DrawTarget::choose_deferral`] (taking the time
 /// around every batch cost 3-5% of the time of scenes of many small batches).
 const TIMED_EVERY: u64 = 8;
+/// A caller that waited at least this many times as long as it worked in a frame, and at
+/// least [`STARVED_MIN_WAIT`], while the thread ran less than [`THREAD_SHARE`] of the frame,
+/// found the thread starved (a thread that has its CPU runs or spins throughout a pipelined
+/// frame; mesh_jitter_smooth_512, whose thread has most of the work, has the caller wait 2.6
+/// times as long as it works).
+const STARVED_RATIO: u32 = 1;
+const THREAD_SHARE: f64 = 0.7;
+const STARVED_MIN_WAIT: Duration = Duration::from_micros(200);
+/// Consecutive frames that must find the thread starved for a rest (one may be a page-fault
+/// storm or a burst of work elsewhere).
+const STARVED_FRAMES: u32 = 2;
+/// A flush that waited this long for the thread's last tile found it starved.
+const STALLED_TILE: Duration = Duration::from_millis(1);
+/// Frames of the first rest of a starved thread, and of the longest.
+const FIRST_REST: u32 = 16;
+const LONGEST_REST: u32 = 1024;
 /// How much sooner the other way must look to switch to it (the times are noisy).
 const SWITCH_GAIN: f64 = 1.1;
 
@@ -262,6 +278,10 @@ struct Shared {
     thread: OnceLock<(Thread, u32)>,
     /// Offers the thread took.
     helped: AtomicUsize,
+    /// The thread is left alone for now (see [`DrawTarget::rest_if_starved`]).
+    resting: AtomicBool,
+    /// A flush waited [`STALLED_TILE`] or more for the thread's last tile.
+    helper_stalled: AtomicBool,
 }
 
 // SAFETY: the target and each slot are reached by one thread at a time, as the module comment
@@ -278,6 +298,7 @@ impl FlushHelper for Shared {
             *forks == crate::ffi::forks()
                 && thread.id() != std::thread::current().id()
                 && !self.stop.load(Ordering::Relaxed)
+                && !self.resting.load(Ordering::Relaxed)
         })
     }
 
@@ -320,7 +341,11 @@ impl FlushHelper for Shared {
         if withdrawn.is_err() {
             // Taken: the thread is finishing its last tile.
             let finished = || self.help_state.load(Ordering::Acquire) == HELP_FINISHED;
+            let start = Instant::now();
             while !spin_until(CALLER_SPIN, finished) {}
+            if start.elapsed() >= STALLED_TILE {
+                self.helper_stalled.store(true, Ordering::Relaxed);
+            }
             self.help_state.store(HELP_NONE, Ordering::Relaxed);
         }
         if let Err(panic) = outcome {
@@ -363,8 +388,23 @@ pub struct DrawTarget {
     no_thread: bool,
     /// When this frame's first batch was handed over.
     frame_start: Option<Instant>,
-    /// Time this frame's caller waited for a free slot.
-    caller_wait: Duration,
+    /// Time the caller waited for the thread in this frame.
+    caller_wait: Cell<Duration>,
+    /// Frames left in which the thread, found starved of CPU time, is left alone, and how
+    /// many the next such rest lasts.
+    rest_frames: u32,
+    rest_length: u32,
+    /// Starved threads get rests (tests of other rules turn this off: on a loaded machine any
+    /// frame may look starved).
+    may_rest: bool,
+    /// Consecutive frames that found the thread starved.
+    starved_frames: u32,
+    /// The thread started in this frame (its start-up is not starvation).
+    started_now: bool,
+    /// The thread's CPU-time clock, and its reading when this frame's first batch was handed
+    /// over.
+    thread_clock: Option<crate::threads::CpuClock>,
+    frame_thread_cpu: Option<Duration>,
     /// This frame's batches leave their small primitives to the frame's flush.
     deferring: bool,
     /// Frames ended so far.
@@ -428,6 +468,8 @@ impl DrawTarget {
                 help_job: UnsafeCell::new(None),
                 thread: OnceLock::new(),
                 helped: AtomicUsize::new(0),
+                resting: AtomicBool::new(false),
+                helper_stalled: AtomicBool::new(false),
             }
         });
         let mode = draw_thread_mode();
@@ -442,7 +484,14 @@ impl DrawTarget {
             parallel_flushes: 0,
             no_thread: false,
             frame_start: None,
-            caller_wait: Duration::ZERO,
+            caller_wait: Cell::new(Duration::ZERO),
+            rest_frames: 0,
+            rest_length: FIRST_REST,
+            may_rest: true,
+            starved_frames: 0,
+            started_now: false,
+            thread_clock: None,
+            frame_thread_cpu: None,
             deferring: mode == 4,
             frames: 0,
             layout,
@@ -471,6 +520,26 @@ impl DrawTarget {
         self.thread.is_some()
     }
 
+    /// Never rest the thread ([`DrawTarget::rest_if_starved`]).
+    #[cfg(test)]
+    pub(crate) fn never_rest(&mut self) {
+        self.may_rest = false;
+    }
+
+    /// [`DrawTarget::rest_if_starved`] for a frame in which the caller worked `caller` and
+    /// waited `waited` microseconds, and the thread was short of CPU time.
+    #[cfg(test)]
+    pub(crate) fn end_timed_frame(&mut self, caller: u64, waited: u64) {
+        let us = Duration::from_micros;
+        self.rest_if_starved(us(caller), us(waited), true, false);
+    }
+
+    /// Frames the thread is left alone for now.
+    #[cfg(test)]
+    pub(crate) fn resting_frames(&self) -> u32 {
+        self.rest_frames
+    }
+
     /// How many flushes the thread helped.
     #[cfg(test)]
     pub(crate) fn flushes_helped(&self) -> usize {
@@ -492,6 +561,19 @@ impl DrawTarget {
     /// Wait until the thread has finished `count` batches: spin (yielding now and then) for
     /// up to [`CALLER_SPIN`], then park.
     fn wait_for_done(&self, count: usize) {
+        let shared = &*self.shared;
+        let finished = |order| shared.done.load(order) >= count;
+        if finished(Ordering::Acquire) {
+            return;
+        }
+        let start = Instant::now();
+        self.wait_until_done(count);
+        self.caller_wait
+            .set(self.caller_wait.get() + start.elapsed());
+    }
+
+    /// [`DrawTarget::wait_for_done`] without the accounting.
+    fn wait_until_done(&self, count: usize) {
         let shared = &*self.shared;
         let finished = |order| shared.done.load(order) >= count;
         // (Yielding, in case the thread shares this core: parking instead moved the caller
@@ -553,7 +635,9 @@ impl DrawTarget {
             Ok(handle) => {
                 // (A target starts one thread: a child of fork never starts another.)
                 let _ = self.shared.thread.set((handle.thread().clone(), forks));
+                self.thread_clock = crate::threads::CpuClock::of(&handle);
                 self.thread = Some(handle);
+                self.started_now = true;
                 self.thread_forks = forks;
             }
             Err(_) => self.no_thread = true,
@@ -600,15 +684,11 @@ impl DrawTarget {
         };
         let submitted = self.shared.submitted.load(Ordering::Relaxed);
         if submitted >= SLOTS {
-            let needed = submitted - SLOTS + 1;
-            if self.shared.done.load(Ordering::Acquire) < needed {
-                let start = Instant::now();
-                self.wait_for_done(needed);
-                self.caller_wait += start.elapsed();
-            }
+            self.wait_for_done(submitted - SLOTS + 1);
         }
         if self.frame_start.is_none() {
             self.frame_start = Some(Instant::now());
+            self.frame_thread_cpu = self.thread_clock.and_then(|clock| clock.now());
         }
         // SAFETY: the thread has finished slot `submitted - SLOTS` (`done` acquired above) and
         // takes no slot at or beyond `submitted` until it is released below.
@@ -630,6 +710,9 @@ impl DrawTarget {
         match self.mode {
             0 => false,
             1 => {
+                if self.rest_frames > 0 {
+                    return false;
+                }
                 if self.shared.raster_bound.load(Ordering::Relaxed) {
                     // (For the rest of the frame, and the next: see `end_frame`.)
                     self.pipelined = false;
@@ -656,6 +739,7 @@ impl DrawTarget {
     fn end_frame(&mut self) {
         self.ready_helper();
         if self.frame_work > 0 {
+            self.wait();
             let frame_end = Instant::now();
             let timed = self.frames.is_multiple_of(TIMED_EVERY);
             let target = self.target_mut();
@@ -664,13 +748,23 @@ impl DrawTarget {
             target.flush();
             let (flushed_after, helped) = target.flush_time();
             target.set_timed(false);
-            let caller_wait = core::mem::take(&mut self.caller_wait);
-            if let Some(start) = self.frame_start.take()
-                && timed
-            {
-                let busy = frame_end.saturating_duration_since(start);
-                let caller = busy.saturating_sub(caller_wait);
-                self.choose_deferral(caller, flushed_after - flushed_before, helped);
+            let caller_wait = self.caller_wait.take();
+            let stalled = self.shared.helper_stalled.swap(false, Ordering::Relaxed);
+            if let Some(start) = self.frame_start.take() {
+                let span = frame_end.saturating_duration_since(start);
+                let caller = span.saturating_sub(caller_wait);
+                // The thread's CPU time over the frame (it works or spins throughout).
+                let ran = self.frame_thread_cpu.take().and_then(|before| {
+                    let now = self.thread_clock?.now()?;
+                    Some(now.saturating_sub(before))
+                });
+                let short_of_cpu = ran.is_some_and(|ran| ran < span.mul_f64(THREAD_SHARE));
+                self.rest_if_starved(caller, caller_wait, short_of_cpu, stalled);
+                if timed {
+                    self.choose_deferral(caller, flushed_after - flushed_before, helped);
+                }
+            } else {
+                self.rest_if_starved(Duration::MAX, Duration::ZERO, false, stalled);
             }
             self.frames += 1;
             let timing = self.frames.is_multiple_of(TIMED_EVERY);
@@ -682,6 +776,49 @@ impl DrawTarget {
             self.parallel_flushes = parallel_flushes;
             self.pipelined = self.frame_work >= FRAME_WORK && !raster_bound;
             self.frame_work = 0;
+        }
+    }
+
+    /// Leave the thread alone for a while (no batches, no flushes to help) when it was starved
+    /// of CPU time: another busy process on its CPU, say, where it gets time slices of
+    /// milliseconds and the caller waits through them. Either the caller waited longer than
+    /// it worked in the frame (`waited` against `caller`) while the thread ran for less than
+    /// [`THREAD_SHARE`] of it (`short_of_cpu`, from its CPU-time clock), or a flush waited
+    /// long for the thread's last tile (`stalled`). With a busy loop on the thread's CPU,
+    /// light_attenuation took 4.1 ms a frame pipelined against 1.6 on the caller alone,
+    /// frag_lit_fog_blend 5.5 against 0.35. It takes [`STARVED_FRAMES`] such frames in a row,
+    /// not counting the one in which the thread started. The rests double while the thread
+    /// stays starved (from [`FIRST_REST`] frames up to [`LONGEST_REST`]) and shrink back after
+    /// frames that went well.
+    fn rest_if_starved(
+        &mut self,
+        caller: Duration,
+        waited: Duration,
+        short_of_cpu: bool,
+        stalled: bool,
+    ) {
+        if self.rest_frames > 0 {
+            self.rest_frames -= 1;
+            if self.rest_frames == 0 {
+                self.shared.resting.store(false, Ordering::Relaxed);
+            }
+            return;
+        }
+        let starved = self.may_rest
+            && !core::mem::take(&mut self.started_now)
+            && (stalled
+                || (short_of_cpu
+                    && waited > STARVED_MIN_WAIT
+                    && waited > caller.saturating_mul(STARVED_RATIO)));
+        self.starved_frames = if starved { self.starved_frames + 1 } else { 0 };
+        if self.starved_frames >= STARVED_FRAMES {
+            self.starved_frames = 0;
+            self.rest_frames = self.rest_length;
+            self.rest_length = (self.rest_length * 2).min(LONGEST_REST);
+            self.shared.resting.store(true, Ordering::Relaxed);
+            self.pipelined = false;
+        } else if !starved {
+            self.rest_length = (self.rest_length / 2).max(FIRST_REST);
         }
     }
 

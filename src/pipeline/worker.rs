@@ -1,15 +1,18 @@
-//! The draw thread. A batch whose triangles go straight to setup (no vertex outside, polygon
-//! fill, no per-pixel lighting) is handed over, once its vertices are lit and in window space,
-//! to a second thread that assembles, sets up and rasterizes it while the calling thread
-//! lights the next batch. The thread takes the batches one at a time in submission order,
+//! The draw thread. A batch of filled polygons without per-pixel lighting is handed over,
+//! once its vertices are lit and in window space, to a second thread that assembles, sets up
+//! and rasterizes it while the calling thread lights the next batch; a batch that needs
+//! clipping is clipped first, on the caller, and its triangles handed over
+//! ([`TriangleCollector`]). The thread takes the batches one at a time in submission order,
 //! through the code the calling thread would have run, into the same target, so the pixels
-//! are the same; anything else that touches the target first waits until the thread has
-//! finished every batch it was given.
+//! are the same; anything else that touches the target (lines, points, unfilled polygons,
+//! reads) first waits until the thread has finished every batch it was given.
 //!
 //! glClear goes to the thread too, in order, so the pixels stay in its core's cache; a flush
 //! runs the recorded work on the caller after the thread's batches. A context hands batches
-//! over only in frames with enough lit vertex work ([`FRAME_WORK`]): below that, the hand-over
-//! and the pixels moving between caches cost more than the overlap gains.
+//! over only in frames with enough vertex work ([`FRAME_WORK`]): below that, the hand-over
+//! and the pixels moving between caches cost more than the overlap gains. A thread starved of
+//! CPU time (another busy process on its CPU) is left alone for a while
+//! ([`DrawTarget::rest_if_starved`]).
 //!
 //! The idle thread is also the caller's flush helper ([`FlushHelper`]): a flush offers it its
 //! tiles, and the two take them in turn until none is left (the tiles are independent, so the

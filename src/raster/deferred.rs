@@ -316,7 +316,7 @@ impl RenderTarget {
         }
     }
 
-    /// Let flushes with at least [`HELP_MIN_WORK`] take `helper` (while it is there).
+    /// Let flushes with at least `HELP_MIN_WORK` of work take `helper` (while it is there).
     pub fn set_helper(&mut self, helper: Weak<dyn FlushHelper>) {
         self.helper = Some(helper);
     }
@@ -347,7 +347,7 @@ impl RenderTarget {
     }
 
     /// Record the next draws as though a helper could take part in the flush (see
-    /// [`RenderTarget::start_queue`]).
+    /// `start_queue`).
     pub fn set_defer(&mut self, defer: bool) {
         self.defer = defer;
     }

@@ -244,11 +244,7 @@ fn draw_batch(
             primitive,
             compact,
         } => {
-            let window = if *compact {
-                unpack(&batch.compact, unpacked)
-            } else {
-                &batch.window[..]
-            };
+            let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
             let mut sink = target_sink(fb, plan, None);
             let buffers = StageBuffers {
                 // (The direct route reads neither clip-space vertices nor outcodes.)
@@ -270,11 +266,7 @@ fn draw_batch(
             }
         }
         worker::Work::Collected { plan, compact } => {
-            let window = if *compact {
-                unpack(&batch.compact, unpacked)
-            } else {
-                &batch.window[..]
-            };
+            let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
             let mut sink = target_sink(fb, plan, None);
             for &[a, b, c, provoking] in &batch.clipped {
                 let v = [a, b, c].map(|i| &window[i as usize]);
@@ -284,6 +276,21 @@ fn draw_batch(
             }
         }
         worker::Work::Clear(params) => fb.clear(params),
+    }
+}
+
+/// A batch's window vertices: `compact` unpacked into `unpacked` when the batch crossed in
+/// compact form (`is_compact`), else `window`.
+fn batch_vertices<'a>(
+    is_compact: bool,
+    compact: &[worker::CompactVertex],
+    window: &'a [WindowVertex],
+    unpacked: &'a mut Vec<WindowVertex>,
+) -> &'a [WindowVertex] {
+    if is_compact {
+        unpack(compact, unpacked)
+    } else {
+        window
     }
 }
 

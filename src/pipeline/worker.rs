@@ -377,8 +377,6 @@ fn draw_thread_mode() -> usize {
 pub struct DrawTarget {
     shared: Arc<Shared>,
     thread: Option<JoinHandle<()>>,
-    /// [`crate::ffi::forks`] when the thread started (a child of `fork` has no such thread).
-    thread_forks: u32,
     /// [`draw_thread_mode`], for this target.
     mode: usize,
     /// Vertex work since the last flush.
@@ -480,7 +478,6 @@ impl DrawTarget {
         DrawTarget {
             shared,
             thread: None,
-            thread_forks: 0,
             mode,
             frame_work: 0,
             pipelined: false,
@@ -618,10 +615,7 @@ impl DrawTarget {
     /// [`FRAME_WORK`], or once this frame's reaches it. The thread starts then.
     pub(crate) fn can_hand_over(&mut self, work: usize) -> bool {
         self.frame_work = self.frame_work.saturating_add(work);
-        if !self.pipelining() || self.no_thread {
-            return false;
-        }
-        self.live_thread() || self.start_thread()
+        self.pipelining() && (self.live_thread() || self.start_thread())
     }
 
     /// Start the thread (when there is none and none could not be started): true if it runs.
@@ -641,7 +635,6 @@ impl DrawTarget {
                 self.thread_clock = crate::threads::CpuClock::of(&handle);
                 self.thread = Some(handle);
                 self.started_now = true;
-                self.thread_forks = forks;
             }
             Err(_) => self.no_thread = true,
         }
@@ -651,11 +644,7 @@ impl DrawTarget {
     /// Before a flush: start the thread to help flushes, if the work recorded since the
     /// last look wanted a helper.
     fn ready_helper(&mut self) {
-        if !self.live_thread()
-            && !self.no_thread
-            && self.mode != 0
-            && self.target_mut().helper_wanted()
-        {
+        if !self.live_thread() && self.target_mut().helper_wanted() {
             self.start_thread();
         }
     }
@@ -664,11 +653,21 @@ impl DrawTarget {
     /// while the thread was idle has no thread to hand over to, nor to join: it draws here
     /// from then on.
     fn live_thread(&mut self) -> bool {
-        if self.thread.is_some() && self.thread_forks != crate::ffi::forks() {
+        if self.thread.is_some() && !self.thread_in_this_process() {
             core::mem::forget(self.thread.take());
             self.no_thread = true;
         }
         self.thread.is_some()
+    }
+
+    /// The thread was started in this process, not before the last `fork`
+    /// ([`crate::ffi::forks`] is what it was then).
+    fn thread_in_this_process(&self) -> bool {
+        let forks = crate::ffi::forks();
+        self.shared
+            .thread
+            .get()
+            .is_some_and(|&(_, then)| then == forks)
     }
 
     /// Whether the caller assembles and culls the next compact batch itself: while at
@@ -907,8 +906,8 @@ impl Drop for DrawTarget {
         let Some(thread) = self.thread.take() else {
             return;
         };
-        if self.thread_forks != crate::ffi::forks() {
-            // (See `can_hand_over`: the thread is not in this process.)
+        if !self.thread_in_this_process() {
+            // (See `live_thread`.)
             core::mem::forget(thread);
             return;
         }

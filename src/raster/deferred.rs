@@ -46,6 +46,12 @@ const PARALLEL_MIN_WORK: u64 = 1024 * 1024;
 const HELP_MIN_WORK: u64 = 16 * 1024;
 /// Estimated cost of one bin entry beyond its pixels (choosing the span loop, clipping).
 const ENTRY_COST: u64 = 64;
+/// The estimated work of a bin entry covering at most `rect`.
+fn entry_work(rect: PixelRect) -> u64 {
+    let side = |from: i32, to: i32| u64::try_from(to - from).unwrap_or(0);
+    side(rect.x0, rect.x1) * side(rect.y0, rect.y1) + ENTRY_COST
+}
+
 /// [`PARALLEL_MIN_WORK`] or its override (read once).
 fn parallel_min_work() -> u64 {
     static MIN: OnceLock<usize> = OnceLock::new();
@@ -193,8 +199,7 @@ impl Queue {
             }
             self.bins[ty].push(index as u32);
             self.entries += 1;
-            let pixels = (rect.x1 - rect.x0) as u64 * (rect.y1 - rect.y0) as u64;
-            self.work += pixels + ENTRY_COST;
+            self.work += entry_work(rect);
             binned = true;
         }
         if binned {
@@ -536,10 +541,7 @@ impl TargetDraw<'_> {
             };
             prepared.rasterize(&mut rows, set_up);
             // (Counted as a flush would count it: see `helper_wanted`.)
-            let bounds = set_up.coverage.bounds;
-            let pixels =
-                (bounds.x1 - bounds.x0).max(0) as u64 * (bounds.y1 - bounds.y0).max(0) as u64;
-            *flushed_work += pixels + ENTRY_COST;
+            *flushed_work += entry_work(set_up.coverage.bounds);
             return;
         }
         let queue = &mut self.target.queue;
@@ -794,6 +796,16 @@ mod tests {
         fb
     }
 
+    /// Record `op` (under `plans`) in `target`.
+    fn record(target: &mut RenderTarget, plans: &[RasterPlan], op: &Op) {
+        match op {
+            Op::Triangle(p, v) => target.draw(&plans[*p]).triangle(v),
+            Op::Line(p, v) => target.draw(&plans[*p]).line(v),
+            Op::Point(p, v) => target.draw(&plans[*p]).point(v),
+            Op::Clear(params) => target.clear(params),
+        }
+    }
+
     /// Record `ops` (one draw per run of the same plan) and flush on `threads` threads
     /// every `flush_every` operations (and at the end).
     fn deferred(
@@ -804,12 +816,7 @@ mod tests {
     ) -> Framebuffer {
         let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 8));
         for (i, op) in ops.iter().enumerate() {
-            match op {
-                Op::Triangle(p, v) => target.draw(&plans[*p]).triangle(v),
-                Op::Line(p, v) => target.draw(&plans[*p]).line(v),
-                Op::Point(p, v) => target.draw(&plans[*p]).point(v),
-                Op::Clear(params) => target.clear(params),
-            }
+            record(&mut target, plans, op);
             if (i + 1) % flush_every == 0 {
                 target.flush_with(threads);
             }
@@ -874,12 +881,7 @@ mod tests {
             let weak = std::sync::Arc::downgrade(&helper);
             target.set_helper(weak);
             for (i, op) in ops.iter().enumerate() {
-                match op {
-                    Op::Triangle(p, v) => target.draw(&plans[*p]).triangle(v),
-                    Op::Line(p, v) => target.draw(&plans[*p]).line(v),
-                    Op::Point(p, v) => target.draw(&plans[*p]).point(v),
-                    Op::Clear(params) => target.clear(params),
-                }
+                record(&mut target, &plans, op);
                 if i % 50 == 49 {
                     target.flush();
                 }
@@ -986,12 +988,7 @@ mod tests {
         let (plans, ops) = workload(5, 120);
         let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 8));
         for (i, op) in ops.iter().enumerate() {
-            match op {
-                Op::Triangle(p, v) => target.draw(&plans[*p]).triangle(v),
-                Op::Line(p, v) => target.draw(&plans[*p]).line(v),
-                Op::Point(p, v) => target.draw(&plans[*p]).point(v),
-                Op::Clear(params) => target.clear(params),
-            }
+            record(&mut target, &plans, op);
             if i % 29 == 7 {
                 let reference = immediate(&plans, &ops[..=i]);
                 assert_same(target.pixels(), &reference, &format!("after op {i}"));

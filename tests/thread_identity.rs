@@ -2,7 +2,7 @@
 //! without the vector span loop: every scene of c_tests/scenes/ is built against
 //! libfixedgl.so and rendered with FIXEDGL_THREADS = 1, 2, 3, 4 and FIXEDGL_SIMD = 0, 1, every
 //! flush forced onto the workers (FIXEDGL_PARALLEL_MIN_WORK=0), and with the draw thread
-//! (FIXEDGL_DRAW_THREAD=1, 2, 3 and 4 on two threads, 1 on three). Needs a C compiler.
+//! (FIXEDGL_DRAW_THREAD=1 to 5 on two threads, 1 on three). Needs a C compiler.
 
 mod common;
 
@@ -95,9 +95,10 @@ fn every_scene_is_identical_on_any_thread_count_with_and_without_simd() {
                 );
             }
             // The draw thread (which also helps every flush): every batch handed over
-            // (assembled there, or here, or with its primitives left to the flush), and as it
-            // starts by itself, on two threads and, beside a flush's spawned worker, on three.
-            for (mode, threads) in [("2", 2), ("3", 2), ("4", 2), ("1", 2), ("1", 3)] {
+            // (assembled there, or here, or with its primitives left to the flush, or held
+            // back and drawn in bands by both threads), and as it starts by itself, on two
+            // threads and, beside a flush's spawned worker, on three.
+            for (mode, threads) in [("2", 2), ("3", 2), ("4", 2), ("5", 2), ("1", 2), ("1", 3)] {
                 let got = render_with(&exe, threads, simd, mode, &image);
                 assert!(
                     got == reference,

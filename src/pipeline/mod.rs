@@ -13,8 +13,10 @@ mod worker;
 
 use std::cell::RefCell;
 
+use crate::raster::fragment::PreparedPlan;
 use crate::raster::framebuffer::{KnownContents, PlanesWritten, TrackedTarget};
-use crate::raster::{RasterPlan, WindowVertex};
+use crate::raster::plan::PixelRect;
+use crate::raster::{FramebufferRows, RasterPlan, SetupTriangle, WindowVertex, setup};
 use crate::state::State;
 use crate::state::lighting::MaterialChange;
 use clip::ClippedPolygon;
@@ -173,11 +175,12 @@ pub fn draw_with_scratch(
             });
             return;
         }
-        // While the thread is behind, compact batches that snap are assembled and culled
-        // here too (fastest of 9: light_attenuation 0.96, light_emission 0.92,
-        // light_rescale_normal 0.94 of their time; doing so always cost light_eight_mixed,
-        // whose eight lights keep this side the busier, 1.13 against 1.03 now).
-        let assemble_here = compact && fb.caller_assembles(BACKLOG_TO_ASSEMBLE);
+        // While the thread is behind, batches that snap are assembled and culled here too
+        // (fastest of 9: light_attenuation 0.96, light_emission 0.92, light_rescale_normal
+        // 0.94 of their time; doing so always cost light_eight_mixed, whose eight lights keep
+        // this side the busier, 1.13 against 1.03 now); then they can also be held back from
+        // the thread ([`DrawTarget::hand_over`]).
+        let assemble_here = fb.caller_assembles(BACKLOG_TO_ASSEMBLE);
         fb.hand_over(|batch| {
             if compact {
                 batch.compact.clear();
@@ -186,8 +189,12 @@ pub fn draw_with_scratch(
             } else {
                 core::mem::swap(&mut batch.window, &mut scratch.window);
             }
-            batch.work = if assemble_here && stage::snap_batch(&scratch.window, &mut batch.snapped)
-            {
+            let window = if compact {
+                &scratch.window
+            } else {
+                &batch.window
+            };
+            batch.work = if assemble_here && stage::snap_batch(window, &mut batch.snapped) {
                 batch.triangles.clear();
                 let mut list = stage::TriangleList {
                     config: &config,
@@ -198,6 +205,7 @@ pub fn draw_with_scratch(
                 worker::Work::Triangles {
                     flat: config.flat,
                     plan,
+                    compact,
                 }
             } else {
                 worker::Work::Draw {
@@ -256,8 +264,12 @@ fn draw_batch(
             };
             stage_part(buffers, config, *primitive, window.len(), &mut sink);
         }
-        worker::Work::Triangles { flat, plan } => {
-            let window = unpack(&batch.compact, unpacked);
+        worker::Work::Triangles {
+            flat,
+            plan,
+            compact,
+        } => {
+            let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
             let mut sink = target_sink(fb, plan, None);
             for &(v, ccw) in &batch.triangles {
                 let w = v.map(|i| &window[i as usize]);
@@ -276,6 +288,102 @@ fn draw_batch(
             }
         }
         worker::Work::Clear(params) => fb.clear(params),
+    }
+}
+
+/// Batches the caller held back from a busy draw thread (all [`worker::Work::Triangles`]),
+/// drawn into `fb` in bands of rows, on the caller and the thread together: each band takes
+/// every batch's triangles that reach it, sets them up as the thread would and rasterizes
+/// their pixels in the band, in submission order, so the pixels are the thread's. Marked in
+/// the known contents first, as the thread's sink would mark them.
+pub(crate) fn draw_held(held: &[worker::Batch], fb: &mut TrackedTarget) {
+    let mark = |known: &mut KnownContents| {
+        let mut unpacked = Vec::new();
+        for batch in held {
+            let worker::Work::Triangles { plan, compact, .. } = &batch.work else {
+                continue;
+            };
+            let planes = known.tracked(PlanesWritten::of(plan));
+            if !planes.any() {
+                continue;
+            }
+            let window = batch_vertices(*compact, &batch.compact, &batch.window, &mut unpacked);
+            for &(v, _) in &batch.triangles {
+                known.mark_around(v.map(|i| &window[i as usize]), TRIANGLE_MARGIN, planes);
+            }
+        }
+    };
+    fb.draw_in_bands(mark, &|rows, band| {
+        let mut unpacked = Vec::new();
+        let mut set_up = SetupTriangle::default();
+        for batch in held {
+            draw_triangles_in_band(batch, rows, band, &mut unpacked, &mut set_up);
+        }
+    });
+}
+
+/// The triangles of held batch `batch` that reach the pixels of `band`, drawn there (see
+/// [`draw_held`]).
+fn draw_triangles_in_band(
+    batch: &worker::Batch,
+    rows: &mut FramebufferRows,
+    band: PixelRect,
+    unpacked: &mut Vec<WindowVertex>,
+    set_up: &mut SetupTriangle,
+) {
+    let worker::Work::Triangles {
+        flat,
+        plan,
+        compact,
+    } = &batch.work
+    else {
+        debug_assert!(false, "a held batch that is not a triangle list");
+        return;
+    };
+    let clip = setup::clip_rect(plan, rows.width, rows.height);
+    if crate::raster::coverage::intersect(clip, band).is_none() {
+        return;
+    }
+    // Rows a triangle can cover, from its snapped positions (pixel centres at whole multiples
+    // of one pixel's subpixels), with a row of slack on each side.
+    let (first_row, end_row) = (i64::from(band.y0) - 1, i64::from(band.y1) + 1);
+    let subpixel_bits = crate::raster::convert::SUBPIXEL_BITS;
+    let outside = |low: i64, high: i64| {
+        (high >> subpixel_bits) < first_row || (low >> subpixel_bits) >= end_row
+    };
+    let (low, high) = batch
+        .snapped
+        .iter()
+        .fold((i64::MAX, i64::MIN), |(low, high), p| {
+            (low.min(i64::from(p[1])), high.max(i64::from(p[1])))
+        });
+    if batch.snapped.is_empty() || outside(low, high) {
+        return;
+    }
+    let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
+    let mut prepared: Option<PreparedPlan> = None;
+    for &(v, ccw) in &batch.triangles {
+        let s = v.map(|i| batch.snapped[i as usize]);
+        let ys = s.map(|p| i64::from(p[1]));
+        if outside(ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2])) {
+            continue;
+        }
+        let w = v.map(|i| &window[i as usize]);
+        let provoking = if *flat { w[2] } else { w[0] };
+        let xs = s.map(|p| i64::from(p[0]));
+        if !setup::setup_facing_triangle_into(set_up, plan, w, provoking, clip, xs, ys, true, ccw) {
+            continue;
+        }
+        let bounds = set_up.coverage.bounds;
+        if bounds.y1 <= band.y0 || bounds.y0 >= band.y1 {
+            continue;
+        }
+        let smooth = set_up.shading.smooth;
+        let prepared = match &mut prepared {
+            Some(prepared) if prepared.fits(smooth) => prepared,
+            unprepared => unprepared.insert(PreparedPlan::new(rows, plan, smooth, band)),
+        };
+        prepared.rasterize(rows, set_up);
     }
 }
 
@@ -1094,8 +1202,9 @@ mod tests {
             images
         };
         let new = || Framebuffer::new(W, W, 24, 0);
-        // Every batch handed over; assembled by the caller; primitives left to the flush.
-        for mode in [2, 3, 4] {
+        // Every batch handed over; assembled by the caller; primitives left to the flush;
+        // batches held back and drawn in bands by the caller and the thread.
+        for mode in [2, 3, 4, 5] {
             let mut here = DrawTarget::with_mode(new(), 0);
             let mut there = DrawTarget::with_mode(new(), mode);
             for seed in [0, 40, 80] {
@@ -1108,7 +1217,77 @@ mod tests {
             }
             assert!(there.has_thread(), "the batches went to the draw thread");
             assert!(!here.has_thread());
+            if mode == 5 {
+                // Every strip but the clipped ones.
+                let held = (0..120).filter(|i| i % 5 != 0).count();
+                assert_eq!(there.batches_held(), held);
+            }
         }
+    }
+
+    #[test]
+    fn held_batches_drawn_in_bands_give_the_calling_threads_pixels() {
+        use crate::raster::Framebuffer;
+        // Three bands of 64 rows; small thin triangles whose rows reach just across the bands'
+        // edges by fractions of a pixel (and near the buffer's), flat and smooth, both
+        // facings, culled and not, and some large ones across all the bands. Each triangle
+        // has a colour of its own, so that a pixel a band left out shows.
+        const W: usize = 80;
+        const H: usize = 150;
+        let state = State::new(W as i32, H as i32);
+        let mut seed = 0x2545_f491_u32;
+        let mut unit = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed as f32 / u32::MAX as f32
+        };
+        let ndc = |x: f32, row: f32| (2.0 * x / W as f32 - 1.0, 1.0 - 2.0 * row / H as f32);
+        let mut batches = Vec::new();
+        for k in 0..80 {
+            // (Within the buffer: a vertex outside the view volume would be clipped here.)
+            let edge = [1.5, 64.0, 128.0, H as f32 - 1.5][k % 4];
+            let large = k % 7 == 6;
+            let mut triangles = Vec::new();
+            for t in 0..8 {
+                let (cx, height) = (4.0 + unit() * (W as f32 - 8.0), 0.6 + unit() * 2.4);
+                let color = (k * 8 + t) as f32;
+                for _ in 0..3 {
+                    let (x, row) = if large {
+                        (unit() * W as f32, unit() * H as f32)
+                    } else {
+                        (cx + (unit() - 0.5) * 8.0, edge + (unit() - 0.5) * height)
+                    };
+                    let (x, y) = ndc(x, row);
+                    triangles.push(ObjVertex {
+                        position: [x, y, 0.0, 1.0],
+                        color: [
+                            (color % 256.0) / 255.0,
+                            (color / 256.0).floor() / 255.0,
+                            0.5,
+                            1.0,
+                        ],
+                        normal: [0.0, 0.0, 1.0],
+                    });
+                }
+            }
+            batches.push(triangles);
+        }
+        let frame = |fb: &mut DrawTarget, state: &mut State| {
+            for (k, triangles) in batches.iter().enumerate() {
+                state.shade_model = if k % 3 == 0 { GL_FLAT } else { GL_SMOOTH };
+                state.caps.cull_face = k % 5 == 1;
+                draw(state, fb, Primitive::Triangles, triangles, &[]);
+            }
+            fb.pixels().color.to_vec()
+        };
+        let mut here = DrawTarget::with_mode(Framebuffer::new(W, H, 0, 0), 0);
+        let mut there = DrawTarget::with_mode(Framebuffer::new(W, H, 0, 0), 5);
+        let (mut a, mut b) = (state.clone(), state.clone());
+        let (expected, got) = (frame(&mut here, &mut a), frame(&mut there, &mut b));
+        let differing = expected.iter().zip(&got).filter(|(a, b)| a != b).count();
+        assert_eq!(differing, 0);
+        assert_eq!(there.batches_held(), batches.len());
     }
 
     #[test]

@@ -22,6 +22,11 @@
 //! timed frame says it is sooner ([`DrawTarget::choose_deferral`]), leaves them all to the
 //! frame's flush, which the two share.
 //!
+//! When the thread is the slower side (its ring full), the caller holds its assembled batches
+//! back instead of waiting, feeding them to the ring as it frees up; whatever is still held
+//! when the target is needed is drawn by the two threads together, in bands of rows
+//! ([`super::draw_held`]), where each band sets up the batches' triangles that reach it.
+//!
 //! The hand-over is a ring of [`SLOTS`] batches between two counters. Only the caller writes
 //! `submitted`; only the thread writes `done`. Slot `i % SLOTS` belongs to the thread while
 //! `done <= i < submitted`, else to the caller, and the target belongs to the thread while
@@ -47,6 +52,12 @@ use crate::raster::{ClearParams, Framebuffer, RasterPlan, WindowVertex};
 
 /// Batches that may wait for the thread.
 const SLOTS: usize = 8;
+/// Batches the caller may hold back while the ring is full ([`DrawTarget::hand_over`]) before
+/// it draws them (a few hundred kilobytes of vertices and triangle lists).
+const MAX_HELD: usize = 256;
+/// Batches the ring is kept at while batches are held: enough that the thread does not run
+/// dry between two hand-overs, few enough that drawing the held ones waits little for it.
+const RING_WHILE_HOLDING: usize = 3;
 /// The vertex work of a frame (vertices x (1 + 2 x enabled lights) of its polygon batches)
 /// from which its batches go to the draw thread. Below it the overlap does not pay for the
 /// hand-over and for the pixels moving between the cores' caches. On two threads, every batch
@@ -81,11 +92,13 @@ pub(crate) enum Work {
         primitive: Primitive,
         compact: bool,
     },
-    /// The listed triangles (assembled, snapped and culled by the caller) of a batch whose
-    /// vertices are in `compact`, under the rasterizer's plan.
+    /// The listed triangles (assembled, snapped and culled by the caller) of a batch, under
+    /// the rasterizer's plan: its vertices in `compact` when the plan reads only what it holds,
+    /// else in `window`.
     Triangles {
         flat: bool,
         plan: RasterPlan,
+        compact: bool,
     },
     /// The filled triangles a batch's primitive stage gave (after clipping), kept by a
     /// [`TriangleCollector`] in `compact` (when the plan reads only what it holds) or
@@ -360,8 +373,8 @@ impl FlushHelper for Shared {
 /// `FIXEDGL_DRAW_THREAD`: 1 (the default when `FIXEDGL_THREADS` allows more than one thread)
 /// hands batches to a draw thread as [`DrawTarget::can_hand_over`] says; 0 draws on the
 /// calling thread only; 2 hands every batch over, 3 too with the caller assembling every
-/// compact one, 4 as 2 with the thread leaving every small primitive to the frame's flush
-/// (tests).
+/// compact one, 4 as 2 with the thread leaving every small primitive to the frame's flush,
+/// 5 as 3 with every batch that can be held back from the thread held (tests).
 fn draw_thread_mode() -> usize {
     static MODE: OnceLock<usize> = OnceLock::new();
     if crate::threads::thread_count() > 1 {
@@ -410,6 +423,13 @@ pub struct DrawTarget {
     deferring: bool,
     /// Frames ended so far.
     frames: u64,
+    /// Batches held back from the thread while its ring was full, in order after the ring's,
+    /// and spare batches (their buffers keep their capacity).
+    held: std::collections::VecDeque<Batch>,
+    spare: Vec<Batch>,
+    /// Batches drawn in bands so far (tests).
+    #[cfg(test)]
+    held_drawn: usize,
     layout: BufferLayout,
 }
 
@@ -494,6 +514,10 @@ impl DrawTarget {
             frame_thread_cpu: None,
             deferring: mode == 4,
             frames: 0,
+            held: std::collections::VecDeque::new(),
+            spare: Vec::new(),
+            #[cfg(test)]
+            held_drawn: 0,
             layout,
         }
     }
@@ -538,6 +562,12 @@ impl DrawTarget {
     #[cfg(test)]
     pub(crate) fn resting_frames(&self) -> u32 {
         self.rest_frames
+    }
+
+    /// How many batches were held back and drawn in bands.
+    #[cfg(test)]
+    pub(crate) fn batches_held(&self) -> usize {
+        self.held_drawn
     }
 
     /// How many flushes the thread helped.
@@ -603,8 +633,9 @@ impl DrawTarget {
         unsafe { &*self.shared.target.get() }
     }
 
-    /// The target for changes, once the thread is idle.
+    /// The target for changes, once the thread is idle and the batches held back are drawn.
     pub fn target_mut(&mut self) -> &mut TrackedTarget {
+        self.draw_held();
         self.wait();
         // SAFETY: as in `target`, and `&mut self` makes this the only borrow on this side.
         unsafe { &mut *self.shared.target.get() }
@@ -674,29 +705,89 @@ impl DrawTarget {
     /// least `backlog` batches wait for the thread (or always, in mode 3).
     pub(crate) fn caller_assembles(&self, backlog: usize) -> bool {
         let submitted = self.shared.submitted.load(Ordering::Relaxed);
-        self.mode == 3 || submitted - self.shared.done.load(Ordering::Acquire) >= backlog
+        self.mode == 3
+            || self.mode == 5
+            || !self.held.is_empty()
+            || submitted - self.shared.done.load(Ordering::Acquire) >= backlog
     }
 
     /// Hand a batch to the thread: `fill` writes it into a free slot (swapping its buffers
     /// with the caller's). Only after [`DrawTarget::can_hand_over`] said yes.
+    ///
+    /// While the ring is full (the thread is the slower side), a batch of triangles the caller
+    /// assembled is held back instead of waited for, and later ones after it; they go to the
+    /// ring as it frees up, in order. What is still held when the target is needed (at the end
+    /// of the frame, say) is drawn by the caller and the thread together, in bands of rows
+    /// ([`super::draw_held`]): so the caller works instead of waiting, and the frame takes
+    /// about the two sides' mean time rather than the thread's.
     pub(crate) fn hand_over(&mut self, fill: impl FnOnce(&mut Batch)) {
-        let Some(thread) = &self.thread else {
+        if self.thread.is_none() {
             debug_assert!(false, "a batch handed over without a thread");
             return;
-        };
-        let submitted = self.shared.submitted.load(Ordering::Relaxed);
-        if submitted >= SLOTS {
-            self.wait_for_done(submitted - SLOTS + 1);
         }
         if self.frame_start.is_none() {
             self.frame_start = Some(Instant::now());
             self.frame_thread_cpu = self.thread_clock.and_then(|clock| clock.now());
         }
+        self.submit_held();
+        let float_settings = crate::threads::float_settings();
+        let may_hold = self.mode == 5 || self.ring_full();
+        if self.held.is_empty() && !may_hold {
+            let batch = self.free_slot();
+            fill(batch);
+            batch.float_settings = float_settings;
+            self.publish();
+            return;
+        }
+        let mut batch = self.spare.pop().unwrap_or_default();
+        fill(&mut batch);
+        batch.float_settings = float_settings;
+        let same_settings = self
+            .held
+            .front()
+            .is_none_or(|first| first.float_settings == float_settings);
+        if matches!(batch.work, Work::Triangles { .. })
+            && same_settings
+            && self.held.len() < MAX_HELD
+        {
+            self.held.push_back(batch);
+            return;
+        }
+        // Not a batch the bands take (or too many held): what is held first.
+        self.draw_held();
+        core::mem::swap(self.free_slot(), &mut batch);
+        self.publish();
+        self.spare.push(batch);
+    }
+
+    /// Whether every slot of the ring holds a batch the thread has not finished.
+    fn ring_full(&self) -> bool {
+        self.in_ring() >= SLOTS
+    }
+
+    /// Batches handed to the thread it has not finished.
+    fn in_ring(&self) -> usize {
+        let submitted = self.shared.submitted.load(Ordering::Relaxed);
+        submitted - self.shared.done.load(Ordering::Acquire)
+    }
+
+    /// The next slot, once the thread has finished the batch it held before.
+    fn free_slot(&mut self) -> &mut Batch {
+        let submitted = self.shared.submitted.load(Ordering::Relaxed);
+        if submitted >= SLOTS {
+            self.wait_for_done(submitted - SLOTS + 1);
+        }
         // SAFETY: the thread has finished slot `submitted - SLOTS` (`done` acquired above) and
-        // takes no slot at or beyond `submitted` until it is released below.
-        let batch = unsafe { &mut *self.shared.slots[submitted % SLOTS].get() };
-        fill(batch);
-        batch.float_settings = crate::threads::float_settings();
+        // takes no slot at or beyond `submitted` until `publish` releases it.
+        unsafe { &mut *self.shared.slots[submitted % SLOTS].get() }
+    }
+
+    /// Give the thread the batch written into the next slot.
+    fn publish(&mut self) {
+        let Some(thread) = &self.thread else {
+            return;
+        };
+        let submitted = self.shared.submitted.load(Ordering::Relaxed);
         let cpu = crate::threads::current_cpu().unwrap_or(usize::MAX);
         self.shared.caller_cpu.store(cpu, Ordering::Relaxed);
         // (Sequentially consistent with the thread's `sleeping` store and `submitted` load: one
@@ -705,6 +796,50 @@ impl DrawTarget {
         if self.shared.sleeping.load(Ordering::SeqCst) {
             thread.thread().unpark();
         }
+    }
+
+    /// Move held batches into the ring while it has fewer than [`RING_WHILE_HOLDING`] (not in
+    /// mode 5, which holds them to the end).
+    fn submit_held(&mut self) {
+        if self.mode == 5 {
+            return;
+        }
+        while !self.held.is_empty() && self.in_ring() < RING_WHILE_HOLDING {
+            let Some(mut batch) = self.held.pop_front() else {
+                break;
+            };
+            core::mem::swap(self.free_slot(), &mut batch);
+            self.publish();
+            self.spare.push(batch);
+        }
+    }
+
+    /// Draw the held batches, after the thread's, on this thread and the thread together.
+    fn draw_held(&mut self) {
+        if self.held.is_empty() {
+            return;
+        }
+        self.wait();
+        let held = self.held.make_contiguous();
+        // (Drawn under the settings they were held under, should the caller have changed its
+        // own since.)
+        let settings = held[0].float_settings;
+        let own = crate::threads::float_settings();
+        if settings != own {
+            crate::threads::set_float_settings(settings);
+        }
+        // SAFETY: the thread has finished every batch handed to it (`wait`), and it takes no
+        // batch until `publish`, which needs `&mut self`.
+        let target = unsafe { &mut *self.shared.target.get() };
+        super::draw_held(held, target);
+        #[cfg(test)]
+        {
+            self.held_drawn += held.len();
+        }
+        if settings != own {
+            crate::threads::set_float_settings(own);
+        }
+        self.spare.extend(self.held.drain(..));
     }
 
     /// Whether this frame's batches go to the thread.
@@ -739,6 +874,7 @@ impl DrawTarget {
     /// caller (the mesh of `bench.c` at 2048x2048, which flushes once for all its frames: 12.6
     /// ms a frame pipelined throughout, 7.7 without the thread).
     fn end_frame(&mut self) {
+        self.draw_held();
         self.ready_helper();
         if self.frame_work > 0 {
             self.wait();
@@ -868,9 +1004,9 @@ impl DrawTarget {
         self.target_mut().pixels_and_known()
     }
 
-    /// Nothing recorded or handed over is waiting.
+    /// Nothing recorded, handed over or held is waiting.
     pub fn is_flushed(&self) -> bool {
-        self.target().is_flushed()
+        self.held.is_empty() && self.target().is_flushed()
     }
 
     /// [`TrackedTarget::replace_color`].
@@ -903,6 +1039,8 @@ impl DrawTarget {
 
 impl Drop for DrawTarget {
     fn drop(&mut self) {
+        // (Batches still held are dropped with the pixels they would have drawn, as recorded
+        // work is.)
         let Some(thread) = self.thread.take() else {
             return;
         };

@@ -502,6 +502,37 @@ impl RenderTarget {
     }
 }
 
+impl RenderTarget {
+    /// Run `band_work` once for every tile band of the pixels (its rows and its rectangle),
+    /// after the recorded work: on the calling thread and the helper, when one is available,
+    /// which take bands in turn (so `band_work` must give a band the same pixels whoever runs
+    /// it). For work that comes as a whole, not primitive by primitive: the batches the caller
+    /// held back from a busy draw thread.
+    pub fn run_bands(&mut self, band_work: &(dyn Fn(&mut FramebufferRows, PixelRect) + Sync)) {
+        self.flush();
+        let (width, height) = (self.fb.width, self.fb.height);
+        let helper = self
+            .helper
+            .as_ref()
+            .and_then(Weak::upgrade)
+            .filter(|helper| helper.available());
+        let next = Mutex::new(self.fb.bands(TILE_ROWS).into_iter().enumerate());
+        let take = || match next.lock() {
+            Ok(mut bands) => bands.next(),
+            Err(_) => None,
+        };
+        let work = || {
+            while let Some((ty, mut rows)) = take() {
+                band_work(&mut rows, tile_rect(ty, width, height));
+            }
+        };
+        match &helper {
+            Some(helper) => helper.run_beside(&work),
+            None => work(),
+        }
+    }
+}
+
 /// One draw being recorded: set up each primitive under the draw's plan and bin it.
 pub struct TargetDraw<'a> {
     target: &'a mut RenderTarget,

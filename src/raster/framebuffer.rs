@@ -778,6 +778,17 @@ impl TrackedTarget {
         self.target.flush();
     }
 
+    /// Mark with `mark`, then run `band_work` on every band of the pixels after the recorded
+    /// work ([`RenderTarget::run_bands`]).
+    pub fn draw_in_bands(
+        &mut self,
+        mark: impl FnOnce(&mut KnownContents),
+        band_work: &(dyn Fn(&mut FramebufferRows, PixelRect) + Sync),
+    ) {
+        mark(&mut self.known);
+        self.target.run_bands(band_work);
+    }
+
     /// Start recording the primitives of one draw under `plan`; each must be marked in the
     /// returned contents (with [`KnownContents::mark_around`]) as it is recorded.
     pub fn draw<'a>(&'a mut self, plan: &'a RasterPlan) -> (TargetDraw<'a>, &'a mut KnownContents) {

@@ -291,25 +291,37 @@ fn draw_batch(
     }
 }
 
-/// Batches the caller held back from a busy draw thread (all [`worker::Work::Triangles`]),
-/// drawn into `fb` in bands of rows, on the caller and the thread together: each band takes
-/// every batch's triangles that reach it, sets them up as the thread would and rasterizes
-/// their pixels in the band, in submission order, so the pixels are the thread's. Marked in
-/// the known contents first, as the thread's sink would mark them.
+/// Batches the caller held back from a busy draw thread (triangle lists it assembled or
+/// clipped, [`worker::Work::Triangles`] and [`worker::Work::Collected`]), drawn into `fb` in
+/// bands of rows, on the caller and the thread together: each band takes every batch's
+/// triangles that reach it, sets them up as the thread would and rasterizes their pixels in
+/// the band, in submission order, so the pixels are the thread's. Marked in the known contents
+/// first, as the thread's sink would mark them.
 pub(crate) fn draw_held(held: &[worker::Batch], fb: &mut TrackedTarget) {
     let mark = |known: &mut KnownContents| {
         let mut unpacked = Vec::new();
         for batch in held {
-            let worker::Work::Triangles { plan, compact, .. } = &batch.work else {
+            let Some((plan, compact)) = held_plan(batch) else {
                 continue;
             };
             let planes = known.tracked(PlanesWritten::of(plan));
             if !planes.any() {
                 continue;
             }
-            let window = batch_vertices(*compact, &batch.compact, &batch.window, &mut unpacked);
-            for &(v, _) in &batch.triangles {
+            let window = batch_vertices(compact, &batch.compact, &batch.window, &mut unpacked);
+            let mut mark = |v: [u32; 3]| {
                 known.mark_around(v.map(|i| &window[i as usize]), TRIANGLE_MARGIN, planes);
+            };
+            // (Only the list of the batch's kind: a batch's other lists keep what an earlier
+            // use of its buffers left there.)
+            match &batch.work {
+                worker::Work::Triangles { .. } => {
+                    batch.triangles.iter().for_each(|&(v, _)| mark(v))
+                }
+                _ => batch
+                    .clipped
+                    .iter()
+                    .for_each(|&[a, b, c, _]| mark([a, b, c])),
             }
         }
     };
@@ -317,73 +329,130 @@ pub(crate) fn draw_held(held: &[worker::Batch], fb: &mut TrackedTarget) {
         let mut unpacked = Vec::new();
         let mut set_up = SetupTriangle::default();
         for batch in held {
-            draw_triangles_in_band(batch, rows, band, &mut unpacked, &mut set_up);
+            let mut band = BandDraw {
+                rows: &mut *rows,
+                band,
+                set_up: &mut set_up,
+                prepared: None,
+            };
+            match &batch.work {
+                worker::Work::Triangles { .. } => band.triangles(batch, &mut unpacked),
+                worker::Work::Collected { .. } => band.collected(batch, &mut unpacked),
+                _ => debug_assert!(false, "a held batch that is not a triangle list"),
+            }
         }
     });
 }
 
-/// The triangles of held batch `batch` that reach the pixels of `band`, drawn there (see
-/// [`draw_held`]).
-fn draw_triangles_in_band(
-    batch: &worker::Batch,
-    rows: &mut FramebufferRows,
+/// A held batch's raster plan and whether its vertices are compact.
+fn held_plan(batch: &worker::Batch) -> Option<(&RasterPlan, bool)> {
+    match &batch.work {
+        worker::Work::Triangles { plan, compact, .. }
+        | worker::Work::Collected { plan, compact } => Some((plan, *compact)),
+        _ => None,
+    }
+}
+
+/// One held batch drawn into one band of rows (see [`draw_held`]).
+struct BandDraw<'a, 'r> {
+    rows: &'a mut FramebufferRows<'r>,
     band: PixelRect,
-    unpacked: &mut Vec<WindowVertex>,
-    set_up: &mut SetupTriangle,
-) {
-    let worker::Work::Triangles {
-        flat,
-        plan,
-        compact,
-    } = &batch.work
-    else {
-        debug_assert!(false, "a held batch that is not a triangle list");
-        return;
-    };
-    let clip = setup::clip_rect(plan, rows.width, rows.height);
-    if crate::raster::coverage::intersect(clip, band).is_none() {
-        return;
-    }
-    // Rows a triangle can cover, from its snapped positions (pixel centres at whole multiples
-    // of one pixel's subpixels), with a row of slack on each side.
-    let (first_row, end_row) = (i64::from(band.y0) - 1, i64::from(band.y1) + 1);
-    let subpixel_bits = crate::raster::convert::SUBPIXEL_BITS;
-    let outside = |low: i64, high: i64| {
-        (high >> subpixel_bits) < first_row || (low >> subpixel_bits) >= end_row
-    };
-    let (low, high) = batch
-        .snapped
-        .iter()
-        .fold((i64::MAX, i64::MIN), |(low, high), p| {
-            (low.min(i64::from(p[1])), high.max(i64::from(p[1])))
-        });
-    if batch.snapped.is_empty() || outside(low, high) {
-        return;
-    }
-    let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
-    let mut prepared: Option<PreparedPlan> = None;
-    for &(v, ccw) in &batch.triangles {
-        let s = v.map(|i| batch.snapped[i as usize]);
-        let ys = s.map(|p| i64::from(p[1]));
-        if outside(ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2])) {
-            continue;
+    set_up: &'a mut SetupTriangle,
+    /// The batch's plan's choices in this band, once a triangle reached it.
+    prepared: Option<PreparedPlan<'a>>,
+}
+
+impl<'a> BandDraw<'a, '_> {
+    /// Rasterize the primitive set up in `set_up` under `plan` where it reaches the band.
+    fn rasterize(&mut self, plan: &'a RasterPlan) {
+        let bounds = self.set_up.coverage.bounds;
+        if bounds.y1 <= self.band.y0 || bounds.y0 >= self.band.y1 {
+            return;
         }
-        let w = v.map(|i| &window[i as usize]);
-        let provoking = if *flat { w[2] } else { w[0] };
-        let xs = s.map(|p| i64::from(p[0]));
-        if !setup::setup_facing_triangle_into(set_up, plan, w, provoking, clip, xs, ys, true, ccw) {
-            continue;
-        }
-        let bounds = set_up.coverage.bounds;
-        if bounds.y1 <= band.y0 || bounds.y0 >= band.y1 {
-            continue;
-        }
-        let smooth = set_up.shading.smooth;
-        let prepared = match &mut prepared {
+        let smooth = self.set_up.shading.smooth;
+        let prepared = match &mut self.prepared {
             Some(prepared) if prepared.fits(smooth) => prepared,
-            unprepared => unprepared.insert(PreparedPlan::new(rows, plan, smooth, band)),
+            unprepared => unprepared.insert(PreparedPlan::new(self.rows, plan, smooth, self.band)),
         };
-        prepared.rasterize(rows, set_up);
+        prepared.rasterize(self.rows, self.set_up);
+    }
+
+    /// The triangles of a [`worker::Work::Triangles`] batch that reach the band.
+    fn triangles(&mut self, batch: &'a worker::Batch, unpacked: &mut Vec<WindowVertex>) {
+        let worker::Work::Triangles {
+            flat,
+            plan,
+            compact,
+        } = &batch.work
+        else {
+            return;
+        };
+        let clip = setup::clip_rect(plan, self.rows.width, self.rows.height);
+        if crate::raster::coverage::intersect(clip, self.band).is_none() {
+            return;
+        }
+        // Rows a triangle can cover, from its snapped positions (pixel centres at whole
+        // multiples of one pixel's subpixels), with a row of slack on each side.
+        let (first_row, end_row) = (i64::from(self.band.y0) - 1, i64::from(self.band.y1) + 1);
+        let subpixel_bits = crate::raster::convert::SUBPIXEL_BITS;
+        let outside = |low: i64, high: i64| {
+            (high >> subpixel_bits) < first_row || (low >> subpixel_bits) >= end_row
+        };
+        let (low, high) = batch
+            .snapped
+            .iter()
+            .fold((i64::MAX, i64::MIN), |(low, high), p| {
+                (low.min(i64::from(p[1])), high.max(i64::from(p[1])))
+            });
+        if batch.snapped.is_empty() || outside(low, high) {
+            return;
+        }
+        let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
+        for &(v, ccw) in &batch.triangles {
+            let s = v.map(|i| batch.snapped[i as usize]);
+            let ys = s.map(|p| i64::from(p[1]));
+            if outside(ys[0].min(ys[1]).min(ys[2]), ys[0].max(ys[1]).max(ys[2])) {
+                continue;
+            }
+            let w = v.map(|i| &window[i as usize]);
+            let provoking = if *flat { w[2] } else { w[0] };
+            let xs = s.map(|p| i64::from(p[0]));
+            let set_up = &mut *self.set_up;
+            if setup::setup_facing_triangle_into(
+                set_up, plan, w, provoking, clip, xs, ys, true, ccw,
+            ) {
+                self.rasterize(plan);
+            }
+        }
+    }
+
+    /// The triangles of a [`worker::Work::Collected`] batch that reach the band.
+    fn collected(&mut self, batch: &'a worker::Batch, unpacked: &mut Vec<WindowVertex>) {
+        let worker::Work::Collected { plan, compact } = &batch.work else {
+            return;
+        };
+        let clip = setup::clip_rect(plan, self.rows.width, self.rows.height);
+        if crate::raster::coverage::intersect(clip, self.band).is_none() {
+            return;
+        }
+        // Rows a triangle can cover, from its window positions, with two rows of slack (NaN
+        // fails the tests, and setup refuses it).
+        let (first_row, end_row) = (self.band.y0 as f32 - 2.0, self.band.y1 as f32 + 2.0);
+        let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
+        for &[a, b, c, provoking] in &batch.clipped {
+            let v = [a, b, c].map(|i| &window[i as usize]);
+            let (low, high) = (
+                v[0].y.min(v[1].y).min(v[2].y),
+                v[0].y.max(v[1].y).max(v[2].y),
+            );
+            if high < first_row || low > end_row {
+                continue;
+            }
+            let provoking = &window[provoking as usize];
+            if setup::setup_triangle_into(self.set_up, plan, v, provoking, clip) {
+                self.rasterize(plan);
+            }
+        }
     }
 }
 
@@ -1218,9 +1287,8 @@ mod tests {
             assert!(there.has_thread(), "the batches went to the draw thread");
             assert!(!here.has_thread());
             if mode == 5 {
-                // Every strip but the clipped ones.
-                let held = (0..120).filter(|i| i % 5 != 0).count();
-                assert_eq!(there.batches_held(), held);
+                // Every strip, clipped or not.
+                assert_eq!(there.batches_held(), 120);
             }
         }
     }
@@ -1424,6 +1492,21 @@ mod tests {
         crate::threads::set_float_settings(saved);
         assert!(here != nearest, "the rounding mode shows in the pixels");
         assert!(here == there, "the draw thread rounds as its caller");
+        // Held back under round-towards-zero and drawn (on both threads) once the caller has
+        // gone back to round-to-nearest: drawn as they were held.
+        let mut fb_held = target(5);
+        crate::threads::set_float_settings(0x6000 | 0x8040);
+        for strip in &strips {
+            draw(&state, &mut fb_held, Primitive::TriangleStrip, strip, &[]);
+        }
+        crate::threads::set_float_settings(saved);
+        let held = fb_held.pixels().color.to_vec();
+        assert_eq!(
+            crate::threads::float_settings(),
+            saved,
+            "the caller's own settings are back"
+        );
+        assert!(held == here, "held batches round as they were held");
     }
 
     #[test]

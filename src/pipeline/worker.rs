@@ -22,8 +22,8 @@
 //! timed frame says it is sooner ([`DrawTarget::choose_deferral`]), leaves them all to the
 //! frame's flush, which the two share.
 //!
-//! When the thread is the slower side (its ring full), the caller holds its assembled batches
-//! back instead of waiting, feeding them to the ring as it frees up; whatever is still held
+//! When the thread is the slower side (its ring full), the caller holds its assembled (or
+//! clipped) batches back instead of waiting, feeding them to the ring as it frees up; whatever is still held
 //! when the target is needed is drawn by the two threads together, in bands of rows
 //! ([`super::draw_held`]), where each band sets up the batches' triangles that reach it.
 //!
@@ -715,7 +715,7 @@ impl DrawTarget {
     /// with the caller's). Only after [`DrawTarget::can_hand_over`] said yes.
     ///
     /// While the ring is full (the thread is the slower side), a batch of triangles the caller
-    /// assembled is held back instead of waited for, and later ones after it; they go to the
+    /// assembled or clipped is held back instead of waited for, and later ones after it; they go to the
     /// ring as it frees up, in order. What is still held when the target is needed (at the end
     /// of the frame, say) is drawn by the caller and the thread together, in bands of rows
     /// ([`super::draw_held`]): so the caller works instead of waiting, and the frame takes
@@ -746,7 +746,7 @@ impl DrawTarget {
             .held
             .front()
             .is_none_or(|first| first.float_settings == float_settings);
-        if matches!(batch.work, Work::Triangles { .. })
+        if matches!(batch.work, Work::Triangles { .. } | Work::Collected { .. })
             && same_settings
             && self.held.len() < MAX_HELD
         {
@@ -820,26 +820,32 @@ impl DrawTarget {
             return;
         }
         self.wait();
-        let held = self.held.make_contiguous();
-        // (Drawn under the settings they were held under, should the caller have changed its
-        // own since.)
-        let settings = held[0].float_settings;
-        let own = crate::threads::float_settings();
-        if settings != own {
-            crate::threads::set_float_settings(settings);
+        // (Taken out first: a panic, a bug, loses their pixels, not the next draw's order.)
+        let mut held = core::mem::take(&mut self.held);
+        let batches = held.make_contiguous();
+        // Drawn under the settings they were held under, should the caller have changed its
+        // own since (and its own back afterwards, on a panic too).
+        struct Restore(u32);
+        impl Drop for Restore {
+            fn drop(&mut self) {
+                crate::threads::set_float_settings(self.0);
+            }
         }
+        let own = crate::threads::float_settings();
+        let _restore = (batches[0].float_settings != own).then(|| {
+            crate::threads::set_float_settings(batches[0].float_settings);
+            Restore(own)
+        });
         // SAFETY: the thread has finished every batch handed to it (`wait`), and it takes no
         // batch until `publish`, which needs `&mut self`.
         let target = unsafe { &mut *self.shared.target.get() };
-        super::draw_held(held, target);
+        super::draw_held(batches, target);
         #[cfg(test)]
         {
-            self.held_drawn += held.len();
+            self.held_drawn += batches.len();
         }
-        if settings != own {
-            crate::threads::set_float_settings(own);
-        }
-        self.spare.extend(self.held.drain(..));
+        self.spare.extend(held.drain(..));
+        self.held = held;
     }
 
     /// Whether this frame's batches go to the thread.

@@ -175,12 +175,12 @@ pub fn draw_with_scratch(
             });
             return;
         }
-        // While the thread is behind, batches that snap are assembled and culled here too
-        // (fastest of 9: light_attenuation 0.96, light_emission 0.92, light_rescale_normal
-        // 0.94 of their time; doing so always cost light_eight_mixed, whose eight lights keep
-        // this side the busier, 1.13 against 1.03 now); then they can also be held back from
-        // the thread ([`DrawTarget::hand_over`]).
-        let assemble_here = fb.caller_assembles(BACKLOG_TO_ASSEMBLE);
+        // While the thread is behind, compact batches that snap are assembled and culled
+        // here too (fastest of 9: light_attenuation 0.96, light_emission 0.92,
+        // light_rescale_normal 0.94 of their time; doing so always cost light_eight_mixed,
+        // whose eight lights keep this side the busier, 1.13 against 1.03 now); then they can
+        // also be held back from the thread ([`DrawTarget::hand_over`]).
+        let assemble_here = compact && fb.caller_assembles(BACKLOG_TO_ASSEMBLE);
         fb.hand_over(|batch| {
             if compact {
                 batch.compact.clear();
@@ -1287,8 +1287,9 @@ mod tests {
             assert!(there.has_thread(), "the batches went to the draw thread");
             assert!(!here.has_thread());
             if mode == 5 {
-                // Every strip, clipped or not.
-                assert_eq!(there.batches_held(), 120);
+                // Every strip but the fogged ones (full-size vertices), clipped or not.
+                let held = (0..120).filter(|i| i % 4 != 1).count();
+                assert_eq!(there.batches_held(), held);
             }
         }
     }

@@ -23,7 +23,7 @@
 //! frame's flush, which the two share.
 //!
 //! When the thread is the slower side (its ring full), the caller holds its assembled (or
-//! clipped) batches back instead of waiting, feeding them to the ring as it frees up; whatever is still held
+//! clipped) compact batches back instead of waiting, feeding them to the ring as it frees up; whatever is still held
 //! when the target is needed is drawn by the two threads together, in bands of rows
 //! ([`super::draw_held`]), where each band sets up the batches' triangles that reach it.
 //!
@@ -715,7 +715,8 @@ impl DrawTarget {
     /// with the caller's). Only after [`DrawTarget::can_hand_over`] said yes.
     ///
     /// While the ring is full (the thread is the slower side), a batch of triangles the caller
-    /// assembled or clipped is held back instead of waited for, and later ones after it; they go to the
+    /// assembled or clipped, in compact form, is held back instead of waited for, and later
+    /// ones after it; they go to the
     /// ring as it frees up, in order. What is still held when the target is needed (at the end
     /// of the frame, say) is drawn by the caller and the thread together, in bands of rows
     /// ([`super::draw_held`]): so the caller works instead of waiting, and the frame takes
@@ -746,10 +747,13 @@ impl DrawTarget {
             .held
             .front()
             .is_none_or(|first| first.float_settings == float_settings);
-        if matches!(batch.work, Work::Triangles { .. } | Work::Collected { .. })
-            && same_settings
-            && self.held.len() < MAX_HELD
-        {
+        // (Only batches in compact form: held at full size, the bands' reads of their
+        // vertices cost more than they gained, frag_lit_fog_blend 1.14 of its time.)
+        let compact = matches!(
+            batch.work,
+            Work::Triangles { compact: true, .. } | Work::Collected { compact: true, .. }
+        );
+        if compact && same_settings && self.held.len() < MAX_HELD {
             self.held.push_back(batch);
             return;
         }

@@ -189,12 +189,8 @@ pub fn draw_with_scratch(
             } else {
                 core::mem::swap(&mut batch.window, &mut scratch.window);
             }
-            let window = if compact {
-                &scratch.window
-            } else {
-                &batch.window
-            };
-            batch.work = if assemble_here && stage::snap_batch(window, &mut batch.snapped) {
+            batch.work = if assemble_here && stage::snap_batch(&scratch.window, &mut batch.snapped)
+            {
                 batch.triangles.clear();
                 let mut list = stage::TriangleList {
                     config: &config,
@@ -205,7 +201,6 @@ pub fn draw_with_scratch(
                 worker::Work::Triangles {
                     flat: config.flat,
                     plan,
-                    compact,
                 }
             } else {
                 worker::Work::Draw {
@@ -264,12 +259,8 @@ fn draw_batch(
             };
             stage_part(buffers, config, *primitive, window.len(), &mut sink);
         }
-        worker::Work::Triangles {
-            flat,
-            plan,
-            compact,
-        } => {
-            let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
+        worker::Work::Triangles { flat, plan } => {
+            let window = unpack(&batch.compact, unpacked);
             let mut sink = target_sink(fb, plan, None);
             for &(v, ccw) in &batch.triangles {
                 let w = v.map(|i| &window[i as usize]);
@@ -347,8 +338,8 @@ pub(crate) fn draw_held(held: &[worker::Batch], fb: &mut TrackedTarget) {
 /// A held batch's raster plan and whether its vertices are compact.
 fn held_plan(batch: &worker::Batch) -> Option<(&RasterPlan, bool)> {
     match &batch.work {
-        worker::Work::Triangles { plan, compact, .. }
-        | worker::Work::Collected { plan, compact } => Some((plan, *compact)),
+        worker::Work::Triangles { plan, .. } => Some((plan, true)),
+        worker::Work::Collected { plan, compact } => Some((plan, *compact)),
         _ => None,
     }
 }
@@ -379,12 +370,7 @@ impl<'a> BandDraw<'a, '_> {
 
     /// The triangles of a [`worker::Work::Triangles`] batch that reach the band.
     fn triangles(&mut self, batch: &'a worker::Batch, unpacked: &mut Vec<WindowVertex>) {
-        let worker::Work::Triangles {
-            flat,
-            plan,
-            compact,
-        } = &batch.work
-        else {
+        let worker::Work::Triangles { flat, plan } = &batch.work else {
             return;
         };
         let clip = setup::clip_rect(plan, self.rows.width, self.rows.height);
@@ -407,7 +393,7 @@ impl<'a> BandDraw<'a, '_> {
         if batch.snapped.is_empty() || outside(low, high) {
             return;
         }
-        let window = batch_vertices(*compact, &batch.compact, &batch.window, unpacked);
+        let window = unpack(&batch.compact, unpacked);
         for &(v, ccw) in &batch.triangles {
             let s = v.map(|i| batch.snapped[i as usize]);
             let ys = s.map(|p| i64::from(p[1]));

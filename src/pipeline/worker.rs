@@ -23,9 +23,10 @@
 //! frame's flush, which the two share.
 //!
 //! When the thread is the slower side (its ring full), the caller holds its assembled (or
-//! clipped) compact batches back instead of waiting, feeding them to the ring as it frees up; whatever is still held
-//! when the target is needed is drawn by the two threads together, in bands of rows
-//! ([`super::draw_held`]), where each band sets up the batches' triangles that reach it.
+//! clipped) compact batches back instead of waiting, feeding them to the ring as it frees
+//! up; whatever is still held when the target is needed is drawn by the two threads
+//! together, in bands of rows ([`super::draw_held`]), where each band sets up the batches'
+//! triangles that reach it.
 //!
 //! The hand-over is a ring of [`SLOTS`] batches between two counters. Only the caller writes
 //! `submitted`; only the thread writes `done`. Slot `i % SLOTS` belongs to the thread while
@@ -92,13 +93,11 @@ pub(crate) enum Work {
         primitive: Primitive,
         compact: bool,
     },
-    /// The listed triangles (assembled, snapped and culled by the caller) of a batch, under
-    /// the rasterizer's plan: its vertices in `compact` when the plan reads only what it holds,
-    /// else in `window`.
+    /// The listed triangles (assembled, snapped and culled by the caller) of a batch whose
+    /// vertices are in `compact`, under the rasterizer's plan.
     Triangles {
         flat: bool,
         plan: RasterPlan,
-        compact: bool,
     },
     /// The filled triangles a batch's primitive stage gave (after clipping), kept by a
     /// [`TriangleCollector`] in `compact` (when the plan reads only what it holds) or
@@ -702,7 +701,8 @@ impl DrawTarget {
     }
 
     /// Whether the caller assembles and culls the next compact batch itself: while at
-    /// least `backlog` batches wait for the thread (or always, in mode 3).
+    /// least `backlog` batches wait for the thread or batches are held (or always, in modes
+    /// 3 and 5).
     pub(crate) fn caller_assembles(&self, backlog: usize) -> bool {
         let submitted = self.shared.submitted.load(Ordering::Relaxed);
         self.mode == 3
@@ -716,11 +716,11 @@ impl DrawTarget {
     ///
     /// While the ring is full (the thread is the slower side), a batch of triangles the caller
     /// assembled or clipped, in compact form, is held back instead of waited for, and later
-    /// ones after it; they go to the
-    /// ring as it frees up, in order. What is still held when the target is needed (at the end
-    /// of the frame, say) is drawn by the caller and the thread together, in bands of rows
-    /// ([`super::draw_held`]): so the caller works instead of waiting, and the frame takes
-    /// about the two sides' mean time rather than the thread's.
+    /// ones after it; they go to the ring as it frees up, in order. What is still held when
+    /// the target is needed (at the end of the frame, say) is drawn by the caller and the
+    /// thread together, in bands of rows ([`super::draw_held`]): so the caller works instead
+    /// of waiting, and the frame takes about the two sides' mean time rather than the
+    /// thread's.
     pub(crate) fn hand_over(&mut self, fill: impl FnOnce(&mut Batch)) {
         if self.thread.is_none() {
             debug_assert!(false, "a batch handed over without a thread");
@@ -751,7 +751,7 @@ impl DrawTarget {
         // vertices cost more than they gained, frag_lit_fog_blend 1.14 of its time.)
         let compact = matches!(
             batch.work,
-            Work::Triangles { compact: true, .. } | Work::Collected { compact: true, .. }
+            Work::Triangles { .. } | Work::Collected { compact: true, .. }
         );
         if compact && same_settings && self.held.len() < MAX_HELD {
             self.held.push_back(batch);

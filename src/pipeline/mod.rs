@@ -354,6 +354,12 @@ struct BandDraw<'a, 'r> {
 }
 
 impl<'a> BandDraw<'a, '_> {
+    /// The plan's clip rectangle in the buffer, when it meets the band.
+    fn clip(&self, plan: &RasterPlan) -> Option<PixelRect> {
+        let clip = setup::clip_rect(plan, self.rows.width, self.rows.height);
+        crate::raster::coverage::intersect(clip, self.band).map(|_| clip)
+    }
+
     /// Rasterize the primitive set up in `set_up` under `plan` where it reaches the band.
     fn rasterize(&mut self, plan: &'a RasterPlan) {
         let bounds = self.set_up.coverage.bounds;
@@ -373,10 +379,9 @@ impl<'a> BandDraw<'a, '_> {
         let worker::Work::Triangles { flat, plan } = &batch.work else {
             return;
         };
-        let clip = setup::clip_rect(plan, self.rows.width, self.rows.height);
-        if crate::raster::coverage::intersect(clip, self.band).is_none() {
+        let Some(clip) = self.clip(plan) else {
             return;
-        }
+        };
         // Rows a triangle can cover, from its snapped positions (pixel centres at whole
         // multiples of one pixel's subpixels), with a row of slack on each side.
         let (first_row, end_row) = (i64::from(self.band.y0) - 1, i64::from(self.band.y1) + 1);
@@ -417,10 +422,9 @@ impl<'a> BandDraw<'a, '_> {
         let worker::Work::Collected { plan, compact } = &batch.work else {
             return;
         };
-        let clip = setup::clip_rect(plan, self.rows.width, self.rows.height);
-        if crate::raster::coverage::intersect(clip, self.band).is_none() {
+        let Some(clip) = self.clip(plan) else {
             return;
-        }
+        };
         // Rows a triangle can cover, from its window positions, with two rows of slack (NaN
         // fails the tests, and setup refuses it).
         let (first_row, end_row) = (self.band.y0 as f32 - 2.0, self.band.y1 as f32 + 2.0);

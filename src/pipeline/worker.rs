@@ -704,11 +704,7 @@ impl DrawTarget {
     /// least `backlog` batches wait for the thread or batches are held (or always, in modes
     /// 3 and 5).
     pub(crate) fn caller_assembles(&self, backlog: usize) -> bool {
-        let submitted = self.shared.submitted.load(Ordering::Relaxed);
-        self.mode == 3
-            || self.mode == 5
-            || !self.held.is_empty()
-            || submitted - self.shared.done.load(Ordering::Acquire) >= backlog
+        self.mode == 3 || self.mode == 5 || !self.held.is_empty() || self.in_ring() >= backlog
     }
 
     /// Hand a batch to the thread: `fill` writes it into a free slot (swapping its buffers

@@ -473,36 +473,11 @@ impl RenderTarget {
         if spawned > 0 {
             self.parallel_flushes += 1;
         }
-        let next = Mutex::new(self.fb.bands(TILE_ROWS).into_iter().enumerate());
-        let take = || match next.lock() {
-            Ok(mut tiles) => tiles.next(),
-            Err(_) => None,
-        };
-        let work = || {
-            while let Some((ty, mut rows)) = take() {
-                queue.run_tile(&mut rows, ty);
-            }
-        };
-        let starter_cpu = crate::threads::current_cpu();
-        std::thread::scope(|scope| {
-            for _ in 0..spawned {
-                scope.spawn(|| {
-                    // (A draw thread's helpers would inherit its one CPU.)
-                    if let Some(cpu) = starter_cpu {
-                        crate::threads::leave_cpu(cpu);
-                    }
-                    work();
-                });
-            }
-            match &helper {
-                Some(helper) => helper.run_beside(&work),
-                None => work(),
-            }
+        share_bands(&mut self.fb, helper.as_deref(), spawned, &|rows, ty, _| {
+            queue.run_tile(rows, ty);
         });
     }
-}
 
-impl RenderTarget {
     /// Run `band_work` once for every tile band of the pixels (its rows and its rectangle),
     /// after the recorded work: on the calling thread and the helper, when one is available,
     /// which take bands in turn (so `band_work` must give a band the same pixels whoever runs
@@ -510,27 +485,49 @@ impl RenderTarget {
     /// held back from a busy draw thread.
     pub fn run_bands(&mut self, band_work: &(dyn Fn(&mut FramebufferRows, PixelRect) + Sync)) {
         self.flush();
-        let (width, height) = (self.fb.width, self.fb.height);
-        let helper = self
-            .helper
-            .as_ref()
-            .and_then(Weak::upgrade)
-            .filter(|helper| helper.available());
-        let next = Mutex::new(self.fb.bands(TILE_ROWS).into_iter().enumerate());
-        let take = || match next.lock() {
-            Ok(mut bands) => bands.next(),
-            Err(_) => None,
-        };
-        let work = || {
-            while let Some((ty, mut rows)) = take() {
-                band_work(&mut rows, tile_rect(ty, width, height));
-            }
-        };
-        match &helper {
+        let helper = self.helper.as_ref().and_then(Weak::upgrade);
+        let helper = helper.filter(|helper| helper.available());
+        share_bands(&mut self.fb, helper.as_deref(), 0, &|rows, _, rect| {
+            band_work(rows, rect);
+        });
+    }
+}
+
+/// Run `band_work` once for every tile band of `fb` (its rows, index and rectangle), the bands
+/// taken in turn by the calling thread, `helper` if given and `spawned` threads started here.
+fn share_bands(
+    fb: &mut Framebuffer,
+    helper: Option<&dyn FlushHelper>,
+    spawned: usize,
+    band_work: &(dyn Fn(&mut FramebufferRows, usize, PixelRect) + Sync),
+) {
+    let (width, height) = (fb.width, fb.height);
+    let next = Mutex::new(fb.bands(TILE_ROWS).into_iter().enumerate());
+    let take = || match next.lock() {
+        Ok(mut bands) => bands.next(),
+        Err(_) => None,
+    };
+    let work = || {
+        while let Some((ty, mut rows)) = take() {
+            band_work(&mut rows, ty, tile_rect(ty, width, height));
+        }
+    };
+    let starter_cpu = crate::threads::current_cpu();
+    std::thread::scope(|scope| {
+        for _ in 0..spawned {
+            scope.spawn(|| {
+                // (A draw thread's helpers would inherit its one CPU.)
+                if let Some(cpu) = starter_cpu {
+                    crate::threads::leave_cpu(cpu);
+                }
+                work();
+            });
+        }
+        match helper {
             Some(helper) => helper.run_beside(&work),
             None => work(),
         }
-    }
+    });
 }
 
 /// One draw being recorded: set up each primitive under the draw's plan and bin it.

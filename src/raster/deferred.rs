@@ -10,7 +10,8 @@
 //! A tile is a band of 64 rows across the whole buffer: the span loops work a row at a time,
 //! and cutting rows into 64-pixel pieces as well would repeat each row's edge arithmetic in
 //! every piece (measured: +18% instructions on fill_heavy_512) for no gain in locality (a
-//! 512-pixel band's colour and depth fit in L2).
+//! 512-pixel band's colour and depth fit in L2). Only when one tile holds much more work than
+//! the others does a shared flush cut it into bands of fewer rows.
 
 use std::sync::{Mutex, OnceLock, Weak};
 use std::time::{Duration, Instant};
@@ -44,6 +45,8 @@ const PARALLEL_MIN_WORK: u64 = 1024 * 1024;
 /// running, so far cheaper to bring in than a spawned thread); `FIXEDGL_HELP_MIN_WORK`
 /// overrides it.
 const HELP_MIN_WORK: u64 = 16 * 1024;
+/// Rows of the pieces a shared flush cuts its heavy tiles into (see [`Queue::band_heights`]).
+const SPLIT_ROWS: usize = 16;
 /// Estimated cost of one bin entry beyond its pixels (choosing the span loop, clipping).
 const ENTRY_COST: u64 = 64;
 /// The estimated work of a bin entry covering at most `rect`.
@@ -109,8 +112,10 @@ struct Queue {
     width: usize,
     height: usize,
     entries: usize,
-    /// Estimated pixels of primitive work (decides whether to use threads).
+    /// Estimated pixels of primitive work (decides whether to use threads), in all and per
+    /// tile.
     work: u64,
+    tile_work: Vec<u64>,
     /// The least work a flush of this queue runs on several threads.
     min_parallel_work: u64,
 }
@@ -142,6 +147,7 @@ impl Queue {
             self.height = height;
             self.bins.clear();
             self.bins.resize_with(height.div_ceil(TILE_ROWS), Vec::new);
+            self.tile_work = vec![0; self.bins.len()];
         }
     }
 
@@ -154,6 +160,30 @@ impl Queue {
         }
         self.entries = 0;
         self.work = 0;
+        self.tile_work.fill(0);
+    }
+
+    /// The heights of the bands a flush on `threads` threads shares out, top first: the tiles,
+    /// or, when one tile holds more work than a thread's share by a quarter (the threads,
+    /// taking tiles in turn, would wait for the one drawing it), the heavy tiles (over half a
+    /// share) cut into pieces of [`SPLIT_ROWS`]. Each piece replays its tile's work within its
+    /// rows: more set-up per primitive, but threads that take pieces in turn end together.
+    /// frag_stencil, three quarters of its work in one of four tiles, took 0.72-0.87 of its
+    /// time (fastest of 5-7); cutting every tile cost frag_lit_fog_blend, its work even over
+    /// two tiles, 1.10.
+    fn band_heights(&self, threads: usize) -> Vec<usize> {
+        let threads = threads.max(1) as u64;
+        let heaviest = self.tile_work.iter().copied().max().unwrap_or(0);
+        let uneven = heaviest * threads * 4 > self.work * 5;
+        (0..self.bins.len())
+            .flat_map(|ty| {
+                let tile = self.tile(ty);
+                let rows = usize::try_from(tile.y1 - tile.y0).unwrap_or(0);
+                let heavy = uneven && self.tile_work[ty] * threads * 2 > self.work;
+                let piece = if heavy { SPLIT_ROWS } else { TILE_ROWS };
+                (0..rows).step_by(piece).map(move |y| piece.min(rows - y))
+            })
+            .collect()
     }
 
     /// The pixels of tile `ty`.
@@ -200,6 +230,7 @@ impl Queue {
             self.bins[ty].push(index as u32);
             self.entries += 1;
             self.work += entry_work(rect);
+            self.tile_work[ty] += entry_work(rect);
             binned = true;
         }
         if binned {
@@ -473,9 +504,16 @@ impl RenderTarget {
         if spawned > 0 {
             self.parallel_flushes += 1;
         }
-        share_bands(&mut self.fb, helper.as_deref(), spawned, &|rows, ty, _| {
-            queue.run_tile(rows, ty);
-        });
+        let heights = queue.band_heights(1 + usize::from(helper.is_some()) + spawned);
+        share_bands(
+            &mut self.fb,
+            helper.as_deref(),
+            spawned,
+            &heights,
+            &|rows, _| {
+                queue.run_tile(rows, rows.y0 / TILE_ROWS);
+            },
+        );
     }
 
     /// Run `band_work` once for every tile band of the pixels (its rows and its rectangle),
@@ -487,29 +525,37 @@ impl RenderTarget {
         self.flush();
         let helper = self.helper.as_ref().and_then(Weak::upgrade);
         let helper = helper.filter(|helper| helper.available());
-        share_bands(&mut self.fb, helper.as_deref(), 0, &|rows, _, rect| {
-            band_work(rows, rect);
-        });
+        let heights = vec![TILE_ROWS; self.fb.height.div_ceil(TILE_ROWS)];
+        share_bands(&mut self.fb, helper.as_deref(), 0, &heights, band_work);
     }
 }
 
-/// Run `band_work` once for every tile band of `fb` (its rows, index and rectangle), the bands
-/// taken in turn by the calling thread, `helper` if given and `spawned` threads started here.
+/// Run `band_work` once for every band of `fb` (of the given heights, top first: its rows
+/// and its rectangle), the bands taken in turn by the calling thread, `helper` if given and
+/// `spawned` threads started here.
 fn share_bands(
     fb: &mut Framebuffer,
     helper: Option<&dyn FlushHelper>,
     spawned: usize,
-    band_work: &(dyn Fn(&mut FramebufferRows, usize, PixelRect) + Sync),
+    heights: &[usize],
+    band_work: &(dyn Fn(&mut FramebufferRows, PixelRect) + Sync),
 ) {
-    let (width, height) = (fb.width, fb.height);
-    let next = Mutex::new(fb.bands(TILE_ROWS).into_iter().enumerate());
+    let width = fb.width;
+    let next = Mutex::new(fb.bands_of(heights).into_iter());
     let take = || match next.lock() {
         Ok(mut bands) => bands.next(),
         Err(_) => None,
     };
     let work = || {
-        while let Some((ty, mut rows)) = take() {
-            band_work(&mut rows, ty, tile_rect(ty, width, height));
+        while let Some(mut rows) = take() {
+            let to_i32 = |v: usize| i32::try_from(v).unwrap_or(i32::MAX);
+            let rect = PixelRect {
+                x0: 0,
+                y0: to_i32(rows.y0),
+                x1: to_i32(width),
+                y1: to_i32(rows.y0 + rows.rows),
+            };
+            band_work(&mut rows, rect);
         }
     };
     let starter_cpu = crate::threads::current_cpu();
@@ -868,6 +914,41 @@ mod tests {
             let lit = reference.color.iter().filter(|&&c| c != [0; 4]).count();
             assert!(lit > W * H / 2, "the workload draws most of the buffer");
             for threads in [1, 2, 3, 4] {
+                for flush_every in [usize::MAX, 37] {
+                    let got = deferred(&plans, &ops, threads, flush_every);
+                    assert_same(&got, &reference, &format!("seed {seed} threads {threads}"));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_tile_with_most_of_the_work_is_shared_in_pieces_with_the_same_bytes() {
+        // The workload's primitives squeezed into rows 70-120 (the middle tile); clears stay.
+        let squeeze =
+            |v: &mut WindowVertex| v.y = 70.0 + v.y.clamp(0.0, H as f32) * 50.0 / H as f32;
+        for seed in [5, 6] {
+            let (plans, mut ops) = workload(seed, 300);
+            for op in &mut ops {
+                match op {
+                    Op::Triangle(_, v) => v.iter_mut().for_each(squeeze),
+                    Op::Line(_, v) => v.iter_mut().for_each(squeeze),
+                    Op::Point(_, v) => squeeze(v),
+                    Op::Clear(_) => {}
+                }
+            }
+            let mut target = RenderTarget::new(Framebuffer::new(W, H, 24, 8));
+            for op in &ops {
+                record(&mut target, &plans, op);
+            }
+            assert_eq!(target.queue.band_heights(2), [64, 16, 16, 16, 16, 22]);
+            assert_eq!(
+                target.queue.band_heights(1),
+                [64, 64, 22],
+                "one thread: tiles"
+            );
+            let reference = immediate(&plans, &ops);
+            for threads in [2, 3] {
                 for flush_every in [usize::MAX, 37] {
                     let got = deferred(&plans, &ops, threads, flush_every);
                     assert_same(&got, &reference, &format!("seed {seed} threads {threads}"));

@@ -256,37 +256,60 @@ impl Framebuffer {
     /// The buffer cut into bands of `band_rows` rows (the last may be shorter), top first
     /// (the planes' last rows first).
     pub fn bands(&mut self, band_rows: usize) -> Vec<FramebufferRows<'_>> {
-        let (width, height) = (self.width, self.height);
         let band_rows = band_rows.max(1);
+        let heights: Vec<usize> = (0..self.height)
+            .step_by(band_rows)
+            .map(|y0| band_rows.min(self.height - y0))
+            .collect();
+        self.bands_of(&heights)
+    }
+
+    /// The buffer cut into bands of the given heights, top first (the planes' last rows
+    /// first); rows past the heights' sum are left out.
+    pub fn bands_of(&mut self, heights: &[usize]) -> Vec<FramebufferRows<'_>> {
+        let (width, height) = (self.width, self.height);
         let pixels = width * height;
-        let count = height.div_ceil(band_rows);
-        let mut out = Vec::with_capacity(count);
-        // A plane shorter than the buffer (absent) gives every band an empty slice.
-        fn split<T>(plane: &mut [T], pixels: usize, chunk: usize, count: usize) -> Vec<&mut [T]> {
-            if plane.len() < pixels || chunk == 0 {
-                return (0..count).map(|_| <&mut [T]>::default()).collect();
+        let mut out = Vec::with_capacity(heights.len());
+        // The planes hold the rows bottom first: each band is cut off the end of what is
+        // left. A plane shorter than the buffer (absent) gives every band an empty slice.
+        fn whole<T>(plane: &mut [T], pixels: usize) -> &mut [T] {
+            if plane.len() < pixels {
+                &mut []
+            } else {
+                &mut plane[..pixels]
             }
-            plane[..pixels].rchunks_mut(chunk).collect()
         }
-        let chunk = width * band_rows;
-        let colors = split(&mut self.color, pixels, chunk, count);
-        let depths = split(&mut self.depth, pixels, chunk, count);
-        let stencils = split(&mut self.stencil, pixels, chunk, count);
-        for (i, ((color, depth), stencil)) in
-            colors.into_iter().zip(depths).zip(stencils).enumerate()
-        {
-            let y0 = i * band_rows;
+        fn cut<'a, T>(rest: &mut &'a mut [T], len: usize) -> &'a mut [T] {
+            let taken = core::mem::take(rest);
+            if taken.len() < len {
+                *rest = &mut [];
+                return &mut [];
+            }
+            let (left, band) = taken.split_at_mut(taken.len() - len);
+            *rest = left;
+            band
+        }
+        let (mut color, mut depth, mut stencil) = (
+            whole(&mut self.color, pixels),
+            whole(&mut self.depth, pixels),
+            whole(&mut self.stencil, pixels),
+        );
+        let mut y0 = 0;
+        for &rows in heights {
+            let rows = rows.min(height - y0);
+            let len = width * rows;
             out.push(FramebufferRows {
                 width,
                 height,
                 y0,
-                rows: band_rows.min(height - y0),
-                color,
-                depth,
+                rows,
+                color: cut(&mut color, len),
+                depth: cut(&mut depth, len),
                 depth_bits: self.depth_bits,
-                stencil,
+                stencil: cut(&mut stencil, len),
                 stencil_bits: self.stencil_bits,
             });
+            y0 += rows;
         }
         out
     }

@@ -10,8 +10,9 @@
 use std::arch::x86_64::*;
 
 use super::coverage::{BlockMask, Coverage, block_columns};
-use super::fragment::{SpanInputs, span_body};
+use super::fragment::{NO_FOG, SpanInputs, fog_rows_ops, span_body};
 use super::framebuffer::FramebufferRows;
+use super::lanes::FogLanes;
 use super::plan::{DepthFunc, PixelRect};
 use super::setup::Plane;
 use super::span_simd::ChunkPlanes;
@@ -188,7 +189,8 @@ unsafe fn store_half<const N: usize>(rows: [*mut u32; 4], half: usize, value: __
     }
 }
 
-/// The spans of `coverage` within `area` one by one (blocks the sixteen lanes cannot take).
+/// The spans of `coverage` within `area` one by one (blocks the sixteen lanes cannot take);
+/// under fog, by the fragment-op loop.
 #[target_feature(enable = "avx2,fma")]
 #[cold]
 #[inline(never)]
@@ -198,19 +200,24 @@ fn spans_one_by_one<
     const SMOOTH: bool,
     const SPEC: bool,
     const MASKED: bool,
+    const FOG: u8,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     coverage: &Coverage,
     area: PixelRect,
 ) {
+    if FOG != 0 {
+        return fog_rows_ops::<SMOOTH, SPEC>(fb, inputs, coverage, area);
+    }
     coverage.for_each_span(area, |y, x0, x1| {
         span_body::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>(fb, inputs, y as usize, x0, x1)
     });
 }
 
 /// A block primitive within `area` (the writable part of its bounds), sixteen lanes a step:
-/// four rows of four pixels, two of eight or one of sixteen, as its mask has them.
+/// four rows of four pixels, two of eight or one of sixteen, as its mask has them; under fog
+/// mode `FOG` (0: none; fog takes the 256-bit steps).
 ///
 /// # Safety
 /// The CPU must support AVX2, FMA, AVX-512F and AVX-512VL.
@@ -222,6 +229,7 @@ pub(super) unsafe fn block_avx512<
     const SPEC: bool,
     const MASKED: bool,
     const WIDE: bool,
+    const FOG: u8,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
@@ -230,20 +238,22 @@ pub(super) unsafe fn block_avx512<
 ) {
     match coverage.block_mask() {
         Some(block) if block.row_shift == 2 => {
-            block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 4, WIDE>(
+            block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 4, WIDE, FOG>(
                 fb, inputs, coverage, block, area,
             )
         }
         Some(block) if block.row_shift == 3 => {
-            block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 8, WIDE>(
+            block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 8, WIDE, FOG>(
                 fb, inputs, coverage, block, area,
             )
         }
-        Some(block) => block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 16, WIDE>(
+        Some(block) => block_steps::<DEPTH, Z16, SMOOTH, SPEC, MASKED, 16, WIDE, FOG>(
             fb, inputs, coverage, block, area,
         ),
         // (Chosen for block coverages only.)
-        None => spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area),
+        None => {
+            spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED, FOG>(fb, inputs, coverage, area)
+        }
     }
 }
 
@@ -260,6 +270,7 @@ fn block_steps<
     const MASKED: bool,
     const N: usize,
     const WIDE: bool,
+    const FOG: u8,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
@@ -306,7 +317,7 @@ fn block_steps<
             }
             // (A block at the buffer's right edge: its spans one by one.)
             let Some(start) = row_index(fb, bounds.x0, row) else {
-                return spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(
+                return spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED, FOG>(
                     fb, inputs, coverage, area,
                 );
             };
@@ -314,7 +325,7 @@ fn block_steps<
         }
         // SAFETY: the indices are checked above; the features are this function's.
         return unsafe {
-            block_step::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N, WIDE>(
+            block_step::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N, WIDE, FOG>(
                 fb,
                 inputs,
                 (bounds.x0, bounds.y0),
@@ -329,7 +340,9 @@ fn block_steps<
     let width = fb.width as i32;
     let x = bounds.x0.min(width - side);
     if x < 0 {
-        return spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED>(fb, inputs, coverage, area);
+        return spans_one_by_one::<DEPTH, Z16, SMOOTH, SPEC, MASKED, FOG>(
+            fb, inputs, coverage, area,
+        );
     }
     let shift = bounds.x0 - x;
     let row_mask = ((1u32 << N) - 1) as u16;
@@ -350,7 +363,7 @@ fn block_steps<
         let y0 = bounds.y0 + (step * step_rows) as i32;
         // SAFETY: the indices are checked above; the features are this function's.
         unsafe {
-            block_step::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N, WIDE>(
+            block_step::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N, WIDE, FOG>(
                 fb,
                 inputs,
                 (x, y0),
@@ -376,6 +389,7 @@ unsafe fn block_step<
     const MASKED: bool,
     const N: usize,
     const WIDE: bool,
+    const FOG: u8,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
@@ -385,10 +399,10 @@ unsafe fn block_step<
 ) {
     // SAFETY: the caller's guarantee.
     unsafe {
-        if WIDE {
+        if WIDE && FOG == 0 {
             step_512::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N>(fb, inputs, corner, pass, first)
         } else {
-            step_256::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N>(fb, inputs, corner, pass, first)
+            step_256::<DEPTH, Z16, SMOOTH, SPEC, MASKED, N, FOG>(fb, inputs, corner, pass, first)
         }
     }
 }
@@ -537,6 +551,7 @@ unsafe fn step_256<
     const SPEC: bool,
     const MASKED: bool,
     const N: usize,
+    const FOG: u8,
 >(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
@@ -546,6 +561,11 @@ unsafe fn step_256<
 ) {
     // (Inlined into the loop over steps, the broadcasts are made once.)
     let planes = ChunkPlanes::new(inputs);
+    // (Fog is chosen only with a fog plan.)
+    let fog = (FOG != 0).then(|| {
+        let fog = FogLanes::new(inputs.shading, &inputs.fragment.fog.unwrap_or(NO_FOG));
+        (fog, inputs.shading.flat_color.map(|v| _mm256_set1_ps(v)))
+    });
     // The pixel offsets of the lanes of each half (small integers: the sums are exact).
     let (columns, rows) = match N {
         4 => (
@@ -610,7 +630,10 @@ unsafe fn step_256<
                     store_half::<N>(depth_rows, half, merged);
                 }
             }
-            let rgba = planes.rgba::<SMOOTH, SPEC>(xv, yv);
+            let rgba = match &fog {
+                Some((fog, flat)) => planes.rgba_fogged::<SMOOTH, SPEC, FOG>(fog, flat, xv, yv),
+                None => planes.rgba::<SMOOTH, SPEC>(xv, yv),
+            };
             let dst = load_half::<N>(color_rows, half);
             let written = if MASKED {
                 planes.masked(rgba, dst)

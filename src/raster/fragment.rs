@@ -352,7 +352,7 @@ type ColoursFn = fn(&Shading, &FogPlan, usize, i32, usize, &mut [[u8; 4]; ops::C
 type DepthsFn = fn(&Shading, usize, i32, usize, &mut [u32; ops::CHUNK]);
 
 /// The fog plan read when fog is off (never used for arithmetic then).
-const NO_FOG: FogPlan = FogPlan {
+pub(super) const NO_FOG: FogPlan = FogPlan {
     mode: FogMode::Linear,
     params: [0.0; 4],
     color: [0.0; 3],
@@ -842,10 +842,94 @@ fn block_fma_simd<
     // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F and
     // AVX-512VL.
     unsafe {
-        super::block_simd::block_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED, WIDE>(
+        super::block_simd::block_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED, WIDE, 0>(
             fb, inputs, coverage, area,
         )
     }
+}
+
+/// [`block_fma_simd`] under fog mode `FOG` (256-bit steps): for plans whose only fragment
+/// operation is fog; the bytes of the fragment-op loop.
+#[cfg(target_arch = "x86_64")]
+fn block_fog_simd<
+    const DEPTH: bool,
+    const Z16: bool,
+    const SMOOTH: bool,
+    const SPEC: bool,
+    const MASKED: bool,
+    const FOG: u8,
+>(
+    fb: &mut FramebufferRows,
+    inputs: &SpanInputs,
+    coverage: &Coverage,
+    area: PixelRect,
+) {
+    // SAFETY: only selected after `crate::simd::avx512()` confirmed AVX2, FMA, AVX-512F and
+    // AVX-512VL.
+    unsafe {
+        super::block_simd::block_avx512::<DEPTH, Z16, SMOOTH, SPEC, MASKED, false, FOG>(
+            fb, inputs, coverage, area,
+        )
+    }
+}
+
+/// The block loop under fog for a fog-only plan ([`block_fog_simd`]).
+#[cfg(target_arch = "x86_64")]
+fn pick_block_fog(
+    depth: bool,
+    z16: bool,
+    smooth: bool,
+    spec: bool,
+    masked: bool,
+    fog: u8,
+) -> Spans {
+    match (depth, z16) {
+        (true, true) => pick_block_fog_shading::<true, true>(smooth, spec, masked, fog),
+        (true, false) => pick_block_fog_shading::<true, false>(smooth, spec, masked, fog),
+        _ => pick_block_fog_shading::<false, false>(smooth, spec, masked, fog),
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn pick_block_fog_shading<const DEPTH: bool, const Z16: bool>(
+    smooth: bool,
+    spec: bool,
+    masked: bool,
+    fog: u8,
+) -> Spans {
+    match (smooth, spec) {
+        (true, true) => pick_block_fog_mode::<DEPTH, Z16, true, true>(masked, fog),
+        (true, false) => pick_block_fog_mode::<DEPTH, Z16, true, false>(masked, fog),
+        _ => pick_block_fog_mode::<DEPTH, Z16, false, false>(masked, fog),
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+fn pick_block_fog_mode<const DEPTH: bool, const Z16: bool, const SMOOTH: bool, const SPEC: bool>(
+    masked: bool,
+    fog: u8,
+) -> Spans {
+    use ops::{FOG_EXP, FOG_EXP2, FOG_LINEAR};
+    Spans::Rows(match (masked, fog) {
+        (false, FOG_LINEAR) => block_fog_simd::<DEPTH, Z16, SMOOTH, SPEC, false, FOG_LINEAR>,
+        (false, FOG_EXP) => block_fog_simd::<DEPTH, Z16, SMOOTH, SPEC, false, FOG_EXP>,
+        (false, _) => block_fog_simd::<DEPTH, Z16, SMOOTH, SPEC, false, FOG_EXP2>,
+        (true, FOG_LINEAR) => block_fog_simd::<DEPTH, Z16, SMOOTH, SPEC, true, FOG_LINEAR>,
+        (true, FOG_EXP) => block_fog_simd::<DEPTH, Z16, SMOOTH, SPEC, true, FOG_EXP>,
+        (true, _) => block_fog_simd::<DEPTH, Z16, SMOOTH, SPEC, true, FOG_EXP2>,
+    })
+}
+
+/// The fragment-op loop (scalar, fused) for block primitives under fog that the block loop
+/// leaves to spans.
+#[cfg(target_arch = "x86_64")]
+pub(super) fn fog_rows_ops<const SMOOTH: bool, const SPEC: bool>(
+    fb: &mut FramebufferRows,
+    inputs: &SpanInputs,
+    coverage: &Coverage,
+    area: PixelRect,
+) {
+    rows_ops::<SMOOTH, SPEC, true, false>(fb, inputs, coverage, area);
 }
 
 /// The fused loop eight pixels at a time ([`super::span_simd`]), with the AVX-512 registers
@@ -1004,7 +1088,19 @@ fn choose_span_with(
             true,
         )?;
         if !kernel.is_plain() {
-            // (Block primitives take the per-span loop of the fragment operations.)
+            // Block primitives under fog alone take the block loop with fog (on AVX-512
+            // hosts, as the block loop); others take the per-span loop of the fragment
+            // operations.
+            #[cfg(target_arch = "x86_64")]
+            if matches!(width, LoopWidth::Block | LoopWidth::WideBlock)
+                && kernel.is_fog_only()
+                && fused
+                && crate::simd::avx512()
+            {
+                let fog = ops::fog_mode_key(kernel.fog.as_ref());
+                let z16 = fb.depth_bits == 16;
+                return Some((pick_block_fog(depth, z16, smooth, spec, masked, fog), false));
+            }
             let simd = width == LoopWidth::Vector;
             return Some((Spans::Rows(pick_rows_ops(smooth, spec, fused, simd)), true));
         }
@@ -1072,7 +1168,9 @@ impl<'p> PreparedPlan<'p> {
             LoopWidth::Span
         };
         let chosen = choose_span_with(fb, plan, smooth, width);
-        let ops = chosen.is_some_and(|(_, ops)| ops);
+        // (Whether block primitives take the block loop: not under fragment operations, but
+        // under fog alone when the block loop has it.)
+        let mut block_ops = chosen.is_some_and(|(_, ops)| ops);
         let loops = chosen.and_then(|(general, _)| {
             if !simd {
                 return Some((general, general, general));
@@ -1083,7 +1181,8 @@ impl<'p> PreparedPlan<'p> {
             } else {
                 LoopWidth::Block
             };
-            let (block, _) = choose_span_with(fb, plan, smooth, block_width)?;
+            let (block, ops) = choose_span_with(fb, plan, smooth, block_width)?;
+            block_ops = ops;
             Some((general, small, block))
         });
         PreparedPlan {
@@ -1092,7 +1191,7 @@ impl<'p> PreparedPlan<'p> {
             depth: depth_usable(fb, plan),
             smooth,
             loops,
-            whole_blocks: !ops,
+            whole_blocks: !block_ops,
             area: writable(fb, rect),
         }
     }

@@ -1,12 +1,15 @@
-//! AVX2 lane helpers shared by the vector span loop (`span_simd`) and the vector fragment-op
-//! loop (`fragment::colours_simd`): broadcast planes, the unorm8 conversion and the depth
-//! comparison, each giving the scalar code's bits per lane, and the loads and stores of eight
-//! pixels that keep clear of masked stores where they can.
+//! AVX2 lane helpers shared by the vector span loop (`span_simd`), the block loop
+//! (`block_simd`) and the vector fragment-op loop (`fragment::colours_simd`): broadcast
+//! planes, fog, the unorm8 conversion and the depth comparison, each giving the scalar code's
+//! bits per lane, and the loads and stores of eight pixels that keep clear of masked stores
+//! where they can.
 
 use std::arch::x86_64::*;
 
-use super::plan::DepthFunc;
-use super::setup::Plane;
+use super::ops::FOG_LINEAR;
+use super::plan::{DepthFunc, FogPlan};
+use super::setup::{Plane, Shading};
+use crate::pipeline::lighting::simd::exp2;
 
 /// A plane broadcast to the lanes.
 #[derive(Clone, Copy)]
@@ -32,6 +35,63 @@ impl VPlane {
     #[inline]
     pub(super) fn at(&self, x: __m256, y: __m256) -> __m256 {
         _mm256_fmadd_ps(self.dady, y, _mm256_fmadd_ps(self.dadx, x, self.a0))
+    }
+}
+
+/// A primitive's fog broadcast to the lanes: its fog-coordinate plane (divided by 1/w like
+/// the colours) and the fog plan's constants.
+#[derive(Clone, Copy)]
+pub(super) struct FogLanes {
+    plane: VPlane,
+    color: [__m256; 3],
+    /// The fog plan's parameters (`FogPlan::params`).
+    params: [__m256; 4],
+}
+
+impl FogLanes {
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn new(s: &Shading, fog: &FogPlan) -> FogLanes {
+        FogLanes {
+            plane: VPlane::new(&s.fog),
+            color: fog.color.map(|v| _mm256_set1_ps(v)),
+            params: fog.params.map(|v| _mm256_set1_ps(v)),
+        }
+    }
+
+    /// The plane's fog coordinates before the divide by 1/w.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn coordinates(&self, x: __m256, y: __m256) -> __m256 {
+        self.plane.at(x, y)
+    }
+
+    /// Blend the rgb of the colours `c` toward the fog colour by the fog factors of the
+    /// (divided) fog coordinates `coord`, in mode `FOG` (not 0), as `ops::fog_factor_of` and
+    /// `ops::apply_fog` do: the linear factor `saturate(c·scale + bias)` unfused, the
+    /// exponential ones `saturate(exp2(-(c·d)))` and `saturate(exp2(-(c·d)²))`, then
+    /// `fog·(1 - f) + c·f` unfused per channel.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn apply<const FOG: u8>(&self, c: &mut [__m256; 4], coord: __m256) {
+        let f = if FOG == FOG_LINEAR {
+            clamp_unit(_mm256_add_ps(
+                _mm256_mul_ps(coord, self.params[0]),
+                self.params[1],
+            ))
+        } else {
+            let arg = if FOG == super::ops::FOG_EXP {
+                _mm256_mul_ps(coord, self.params[2])
+            } else {
+                let t = _mm256_mul_ps(coord, self.params[3]);
+                _mm256_mul_ps(t, t)
+            };
+            clamp_unit(exp2(_mm256_xor_ps(arg, _mm256_set1_ps(-0.0))))
+        };
+        let g = _mm256_sub_ps(_mm256_set1_ps(1.0), f);
+        for (c, fog) in c.iter_mut().zip(&self.color) {
+            *c = _mm256_add_ps(_mm256_mul_ps(*fog, g), _mm256_mul_ps(*c, f));
+        }
     }
 }
 

@@ -376,6 +376,15 @@ impl<'a> OpsKernel<'a> {
         })
     }
 
+    /// Fog and nothing else beyond the depth test and the colour-masked store.
+    pub fn is_fog_only(&self) -> bool {
+        self.fog.is_some()
+            && self.alpha.is_none()
+            && self.stencil.is_none()
+            && self.stipple.is_none()
+            && self.plain_colour
+    }
+
     /// Nothing beyond the depth test and the colour-masked store: the plain loops do it.
     pub fn is_plain(&self) -> bool {
         self.fog.is_none()

@@ -14,7 +14,9 @@ use super::coverage::Coverage;
 use super::coverage::{SPAN_BATCH, SpanBatch};
 use super::fragment::{SpanInputs, span_body};
 use super::framebuffer::FramebufferRows;
-use super::lanes::{VPlane, clamp_unit, depth_mask, depth_value, load_lanes, store_lanes, unorm8};
+use super::lanes::{
+    FogLanes, VPlane, clamp_unit, depth_mask, depth_value, load_lanes, store_lanes, unorm8,
+};
 use super::plan::PixelRect;
 
 /// Pixels per vector step.
@@ -90,6 +92,42 @@ impl ChunkPlanes {
                 *c = _mm256_add_ps(*c, divided(specular.at(xv, yv)));
             }
         }
+        let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];
+        _mm256_or_si256(
+            _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
+            _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
+        )
+    }
+
+    /// The fragments' colours under fog mode `FOG` (not 0), packed RGBA, as the fragment-op
+    /// loop's colour stage gives them: the colours (or the flat colour `flat`) and the fog
+    /// coordinates divided by 1/w, then blended toward the fog colour.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn rgba_fogged<const SMOOTH: bool, const SPEC: bool, const FOG: u8>(
+        &self,
+        fog: &FogLanes,
+        flat: &[__m256; 4],
+        xv: __m256,
+        yv: __m256,
+    ) -> __m256i {
+        let unit_w = self.unit_w;
+        let oow = if unit_w {
+            _mm256_set1_ps(1.0)
+        } else {
+            _mm256_div_ps(_mm256_set1_ps(1.0), self.inv_w.at(xv, yv))
+        };
+        let divided = |v: __m256| if unit_w { v } else { _mm256_mul_ps(v, oow) };
+        let mut c = *flat;
+        if SMOOTH {
+            c = core::array::from_fn(|ch| divided(self.color[ch].at(xv, yv)));
+            if SPEC {
+                for (c, specular) in c.iter_mut().zip(&self.specular) {
+                    *c = _mm256_add_ps(*c, divided(specular.at(xv, yv)));
+                }
+            }
+        }
+        fog.apply::<FOG>(&mut c, divided(fog.coordinates(xv, yv)));
         let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];
         _mm256_or_si256(
             _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),

@@ -1111,7 +1111,7 @@ fn vector_span_loop_gives_the_scalar_bytes() {
 fn block_loop_gives_the_scalar_bytes() {
     let (w, h) = (61usize, 47usize);
     let mut rng = Lcg(977);
-    let (mut blocks, mut steps, mut drawn) = (0, 0, 0);
+    let (mut blocks, mut steps, mut drawn, mut fogged) = (0, 0, 0, 0);
     let mut layouts = [0; 3];
     for round in 0..64 {
         let depth_bits = if round % 3 == 0 { 16 } else { 24 };
@@ -1168,6 +1168,7 @@ fn block_loop_gives_the_scalar_bytes() {
                 let c = |rng: &mut Lcg| rng.unit() * 1.4 - 0.2;
                 vert.color[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
                 vert.specular[0] = [c(&mut rng), c(&mut rng), c(&mut rng), c(&mut rng)];
+                vert.fog = rng.unit() * 5.0 - 0.5;
             }
             if rng.next().is_multiple_of(5) {
                 // w = 1 throughout, where the loops leave out the divide.
@@ -1175,11 +1176,28 @@ fn block_loop_gives_the_scalar_bytes() {
                     vert.inv_w = 1.0;
                 }
             }
-            let p = colour_plan(rng.next(), w, h);
+            let mut p = colour_plan(rng.next(), w, h);
+            // Half the primitives under fog alone, in each mode (the block loop has it).
+            let fog_mode = rng.next() % 6;
+            p.fragment.fog = (fog_mode < 3).then(|| plan::FogPlan {
+                mode: [
+                    plan::FogMode::Linear,
+                    plan::FogMode::Exp,
+                    plan::FogMode::Exp2,
+                ][fog_mode as usize],
+                params: [
+                    -1.0 / (0.5 + rng.unit() * 3.0),
+                    rng.unit() * 2.0,
+                    rng.unit(),
+                    rng.unit(),
+                ],
+                color: [rng.unit(), rng.unit(), rng.unit()],
+            });
             let Some(setup) = setup_triangle(&p, &v, full_rect(w, h)) else {
                 continue;
             };
             if let Some(block) = setup.coverage.block_mask() {
+                fogged += usize::from(p.fragment.fog.is_some());
                 blocks += 1;
                 layouts[usize::from(block.row_shift - 2)] += 1;
                 steps += usize::from(block.count > 1);
@@ -1201,6 +1219,7 @@ fn block_loop_gives_the_scalar_bytes() {
     // Hosts with AVX-512 set up block primitives (and draw them with the block loop).
     if crate::simd::avx512() {
         assert!(blocks > drawn / 3, "{blocks} of {drawn}");
+        assert!(fogged > blocks / 3, "{fogged} of {blocks} under fog");
         assert!(
             layouts.iter().all(|&n| n > blocks / 10) && steps > blocks / 4,
             "{layouts:?}, {steps} of {blocks}"

@@ -8,14 +8,13 @@
 use std::arch::x86_64::*;
 
 use super::super::framebuffer::FramebufferRows;
-use crate::pipeline::lighting::simd::exp2;
 
 use super::super::lanes::{
-    VPlane, clamp_unit, depth_mask, depth_value, load_lanes, store_lanes, unorm8,
+    FogLanes, VPlane, clamp_unit, depth_mask, depth_value, load_lanes, store_lanes, unorm8,
 };
 use super::super::ops::{
-    self, CHUNK, COLOUR_ADD, COLOUR_BLEND, COLOUR_DISCARD, COLOUR_LOGIC, COLOUR_OVER, FOG_LINEAR,
-    FUNC_ADD, FUNC_MAX, FUNC_MIN, FUNC_SUBTRACT, OpsKernel,
+    self, CHUNK, COLOUR_ADD, COLOUR_BLEND, COLOUR_DISCARD, COLOUR_LOGIC, COLOUR_OVER, FUNC_ADD,
+    FUNC_MAX, FUNC_MIN, FUNC_SUBTRACT, OpsKernel,
 };
 use super::super::plan::{BlendFactor, BlendPlan, FogPlan, LogicOp, StencilOp, StencilPlan};
 use super::super::setup::Shading;
@@ -32,20 +31,6 @@ fn lanes_x(x: i32) -> __m256 {
         _mm256_set1_epi32(x),
         _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7),
     ))
-}
-
-/// `fog_factor_of::<FOG>` per lane for the exponential modes.
-#[target_feature(enable = "avx2,fma")]
-#[inline]
-fn exp_fog_factors<const FOG: u8>(fog: &FogPlan, coord: __m256) -> __m256 {
-    let sign = _mm256_set1_ps(-0.0);
-    let arg = if FOG == ops::FOG_EXP {
-        _mm256_mul_ps(coord, _mm256_set1_ps(fog.params[2]))
-    } else {
-        let t = _mm256_mul_ps(coord, _mm256_set1_ps(fog.params[3]));
-        _mm256_mul_ps(t, t)
-    };
-    clamp_unit(exp2(_mm256_xor_ps(arg, sign)))
 }
 
 /// Defines the colour stage for one set of target features (the same source, so the same
@@ -77,11 +62,8 @@ macro_rules! colours_variant {
                 VPlane::new(&s.specular.channel(1)),
                 VPlane::new(&s.specular.channel(2)),
             ];
-            let fog_plane = VPlane::new(&s.fog);
+            let fog_lanes = FogLanes::new(s, fog);
             let flat = s.flat_color.map(|v| _mm256_set1_ps(v));
-            let fog_color = fog.color.map(|v| _mm256_set1_ps(v));
-            let (fog_scale, fog_bias) =
-                (_mm256_set1_ps(fog.params[0]), _mm256_set1_ps(fog.params[1]));
             let one = _mm256_set1_ps(1.0);
             // 1/w exactly 1 everywhere: the divide gives 1 and each product is its plane, bit for
             // bit, so both are left out.
@@ -110,18 +92,7 @@ macro_rules! colours_variant {
                     }
                 }
                 if FOG != 0 {
-                    let coord = divided(fog_plane.at(xv, yv));
-                    let f = if FOG == FOG_LINEAR {
-                        // saturate(c·scale + bias), unfused as in `fog_factor_of`.
-                        clamp_unit(_mm256_add_ps(_mm256_mul_ps(coord, fog_scale), fog_bias))
-                    } else {
-                        exp_fog_factors::<FOG>(fog, coord)
-                    };
-                    let g = _mm256_sub_ps(one, f);
-                    for ch in 0..3 {
-                        c[ch] =
-                            _mm256_add_ps(_mm256_mul_ps(fog_color[ch], g), _mm256_mul_ps(c[ch], f));
-                    }
+                    fog_lanes.apply::<FOG>(&mut c, divided(fog_lanes.coordinates(xv, yv)));
                 }
                 let packed = _mm256_or_si256(
                     _mm256_or_si256(unorm8(c[0]), _mm256_slli_epi32(unorm8(c[1]), 8)),
@@ -502,6 +473,7 @@ fn blend(b: &BlendPlan, src: __m256i, dst: __m256i) -> __m256i {
 mod tests {
     use super::*;
     use crate::pipeline::lighting::exp2_llvmpipe;
+    use crate::pipeline::lighting::simd::exp2;
 
     #[test]
     fn vector_exp2_is_the_scalar_exp2() {

@@ -316,7 +316,8 @@ pub(crate) fn draw_held(held: &[worker::Batch], fb: &mut TrackedTarget) {
             }
         }
     };
-    fb.draw_in_bands(mark, &|rows, band| {
+    let tile_work = held_tile_work(held, fb.width, fb.height);
+    fb.draw_in_bands(mark, &tile_work, &|rows, band| {
         let mut unpacked = Vec::new();
         let mut set_up = SetupTriangle::default();
         for batch in held {
@@ -342,6 +343,45 @@ fn held_plan(batch: &worker::Batch) -> Option<(&RasterPlan, bool)> {
         worker::Work::Collected { plan, compact } => Some((plan, *compact)),
         _ => None,
     }
+}
+
+/// The held batches' work estimated per tile of rows (the bins' tiles): each batch's
+/// triangles spread over the tiles its rows reach (its snapped rows, or its clip rectangle's),
+/// so that the bands are cut where the work is.
+fn held_tile_work(held: &[worker::Batch], width: usize, height: usize) -> Vec<u64> {
+    use crate::raster::deferred::TILE_ROWS;
+    let tiles = height.div_ceil(TILE_ROWS);
+    let mut work = vec![0u64; tiles];
+    let subpixel_bits = crate::raster::convert::SUBPIXEL_BITS;
+    for batch in held {
+        let Some((plan, _)) = held_plan(batch) else {
+            continue;
+        };
+        let clip = setup::clip_rect(plan, width, height);
+        let (mut y0, mut y1) = (clip.y0, clip.y1);
+        let count = match &batch.work {
+            worker::Work::Triangles { .. } => {
+                let rows = batch.snapped.iter().map(|p| p[1] >> subpixel_bits);
+                if let (Some(low), Some(high)) = (rows.clone().min(), rows.max()) {
+                    // (A row of slack each side, as the bands take them.)
+                    y0 = y0.max(low.saturating_sub(1));
+                    y1 = y1.min(high.saturating_add(2));
+                }
+                batch.triangles.len()
+            }
+            _ => batch.clipped.len(),
+        };
+        if count == 0 || y0 >= y1 || tiles == 0 {
+            continue;
+        }
+        let tile = |y: i32| (usize::try_from(y).unwrap_or(0) / TILE_ROWS).min(tiles - 1);
+        let (first, last) = (tile(y0), tile(y1 - 1));
+        let share = count as u64 / (last - first + 1) as u64 + 1;
+        for tile_work in &mut work[first..=last] {
+            *tile_work += share;
+        }
+    }
+    work
 }
 
 /// One held batch drawn into one band of rows (see [`draw_held`]).
@@ -1286,11 +1326,20 @@ mod tests {
 
     #[test]
     fn held_batches_drawn_in_bands_give_the_calling_threads_pixels() {
-        use crate::raster::Framebuffer;
         // Three bands of 64 rows; small thin triangles whose rows reach just across the bands'
         // edges by fractions of a pixel (and near the buffer's), flat and smooth, both
-        // facings, culled and not, and some large ones across all the bands. Each triangle
-        // has a colour of its own, so that a pixel a band left out shows.
+        // facings, culled and not, and some large ones across all the bands.
+        held_batches_in_bands_give_the_calling_threads_pixels(&[1.5, 64.0, 128.0, 148.5], true);
+        // All of them in the middle tile, which the bands then cut into pieces of 16 rows:
+        // across the pieces' edges.
+        held_batches_in_bands_give_the_calling_threads_pixels(&[64.0, 80.0, 96.0, 112.0], false);
+    }
+
+    /// Held batches of triangles reaching across rows `edges` (and some large ones when
+    /// `large`) drawn in bands give the pixels of drawing them on the calling thread. Each
+    /// triangle has a colour of its own, so that a pixel a band left out shows.
+    fn held_batches_in_bands_give_the_calling_threads_pixels(edges: &[f32; 4], large: bool) {
+        use crate::raster::Framebuffer;
         const W: usize = 80;
         const H: usize = 150;
         let state = State::new(W as i32, H as i32);
@@ -1305,8 +1354,8 @@ mod tests {
         let mut batches = Vec::new();
         for k in 0..80 {
             // (Within the buffer: a vertex outside the view volume would be clipped here.)
-            let edge = [1.5, 64.0, 128.0, H as f32 - 1.5][k % 4];
-            let large = k % 7 == 6;
+            let edge = edges[k % 4];
+            let large = large && k % 7 == 6;
             let mut triangles = Vec::new();
             for t in 0..8 {
                 let (cx, height) = (4.0 + unit() * (W as f32 - 8.0), 0.6 + unit() * 2.4);

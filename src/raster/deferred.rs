@@ -163,27 +163,9 @@ impl Queue {
         self.tile_work.fill(0);
     }
 
-    /// The heights of the bands a flush on `threads` threads shares out, top first: the tiles,
-    /// or, when one tile holds more work than a thread's share by a quarter (the threads,
-    /// taking tiles in turn, would wait for the one drawing it), the heavy tiles (over half a
-    /// share) cut into pieces of [`SPLIT_ROWS`]. Each piece replays its tile's work within its
-    /// rows: more set-up per primitive, but threads that take pieces in turn end together.
-    /// frag_stencil, three quarters of its work in one of four tiles, took 0.72-0.87 of its
-    /// time (fastest of 5-7); cutting every tile cost frag_lit_fog_blend, its work even over
-    /// two tiles, 1.10.
+    /// The heights of the bands a flush on `threads` threads shares out ([`band_heights`]).
     fn band_heights(&self, threads: usize) -> Vec<usize> {
-        let threads = threads.max(1) as u64;
-        let heaviest = self.tile_work.iter().copied().max().unwrap_or(0);
-        let uneven = heaviest * threads * 4 > self.work * 5;
-        (0..self.bins.len())
-            .flat_map(|ty| {
-                let tile = self.tile(ty);
-                let rows = usize::try_from(tile.y1 - tile.y0).unwrap_or(0);
-                let heavy = uneven && self.tile_work[ty] * threads * 2 > self.work;
-                let piece = if heavy { SPLIT_ROWS } else { TILE_ROWS };
-                (0..rows).step_by(piece).map(move |y| piece.min(rows - y))
-            })
-            .collect()
+        band_heights(&self.tile_work, self.height, threads)
     }
 
     /// The pixels of tile `ty`.
@@ -265,6 +247,30 @@ impl Queue {
             clear_rows(fb, &clear.params, tile);
         }
     }
+}
+
+/// The heights of the bands that `threads` threads share out, top first, for work estimated
+/// per tile at `tile_work` in a buffer of `height` rows: the tiles, or, when one tile holds
+/// more work than a thread's share by a quarter (the threads, taking bands in turn, would
+/// wait for the one drawing it), the heavy tiles (over half a share) cut into pieces of
+/// [`SPLIT_ROWS`]. Each piece replays its tile's work within its rows: more set-up per
+/// primitive, but threads that take pieces in turn end together. frag_stencil, three
+/// quarters of its work in one of four tiles, took 0.72-0.87 of its time (fastest of 5-7);
+/// cutting every tile cost frag_lit_fog_blend, its work even over two tiles, 1.10.
+fn band_heights(tile_work: &[u64], height: usize, threads: usize) -> Vec<usize> {
+    let threads = threads.max(1) as u64;
+    let total: u64 = tile_work.iter().sum();
+    let heaviest = tile_work.iter().copied().max().unwrap_or(0);
+    let uneven = heaviest * threads * 4 > total * 5;
+    (0..height.div_ceil(TILE_ROWS))
+        .flat_map(|ty| {
+            let rows = TILE_ROWS.min(height - ty * TILE_ROWS);
+            let work = tile_work.get(ty).copied().unwrap_or(0);
+            let heavy = uneven && work * threads * 2 > total;
+            let piece = if heavy { SPLIT_ROWS } else { TILE_ROWS };
+            (0..rows).step_by(piece).map(move |y| piece.min(rows - y))
+        })
+        .collect()
 }
 
 /// The pixels of tile `ty` of a `width` x `height` buffer.
@@ -516,16 +522,21 @@ impl RenderTarget {
         );
     }
 
-    /// Run `band_work` once for every tile band of the pixels (its rows and its rectangle),
-    /// after the recorded work: on the calling thread and the helper, when one is available,
-    /// which take bands in turn (so `band_work` must give a band the same pixels whoever runs
-    /// it). For work that comes as a whole, not primitive by primitive: the batches the caller
-    /// held back from a busy draw thread.
-    pub fn run_bands(&mut self, band_work: &(dyn Fn(&mut FramebufferRows, PixelRect) + Sync)) {
+    /// Run `band_work` once for every band of the pixels (its rows and its rectangle), after
+    /// the recorded work: on the calling thread and the helper, when one is available, which
+    /// take bands in turn (so `band_work` must give a band the same pixels whoever runs it).
+    /// The bands are the tiles, or pieces of them where `tile_work` (the work estimated per
+    /// tile) sits in a few ([`band_heights`]). For work that comes as a whole, not primitive by
+    /// primitive: the batches the caller held back from a busy draw thread.
+    pub fn run_bands(
+        &mut self,
+        tile_work: &[u64],
+        band_work: &(dyn Fn(&mut FramebufferRows, PixelRect) + Sync),
+    ) {
         self.flush();
         let helper = self.helper.as_ref().and_then(Weak::upgrade);
         let helper = helper.filter(|helper| helper.available());
-        let heights = vec![TILE_ROWS; self.fb.height.div_ceil(TILE_ROWS)];
+        let heights = band_heights(tile_work, self.fb.height, 1 + usize::from(helper.is_some()));
         share_bands(&mut self.fb, helper.as_deref(), 0, &heights, band_work);
     }
 }

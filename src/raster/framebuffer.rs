@@ -802,14 +802,15 @@ impl TrackedTarget {
     }
 
     /// Mark with `mark`, then run `band_work` on every band of the pixels after the recorded
-    /// work ([`RenderTarget::run_bands`]).
+    /// work, the bands cut for the work estimated per tile ([`RenderTarget::run_bands`]).
     pub fn draw_in_bands(
         &mut self,
         mark: impl FnOnce(&mut KnownContents),
+        tile_work: &[u64],
         band_work: &(dyn Fn(&mut FramebufferRows, PixelRect) + Sync),
     ) {
         mark(&mut self.known);
-        self.target.run_bands(band_work);
+        self.target.run_bands(tile_work, band_work);
     }
 
     /// Start recording the primitives of one draw under `plan`; each must be marked in the

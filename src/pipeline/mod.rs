@@ -180,37 +180,51 @@ pub fn draw_with_scratch(
         // light_rescale_normal 0.94 of their time; doing so always cost light_eight_mixed,
         // whose eight lights keep this side the busier, 1.13 against 1.03 now); then they can
         // also be held back from the thread ([`DrawTarget::hand_over`]).
-        let assemble_here = compact && fb.caller_assembles(BACKLOG_TO_ASSEMBLE);
-        fb.hand_over(|batch| {
-            if compact {
-                batch.compact.clear();
-                let window = scratch.window.iter();
-                batch.compact.extend(window.map(worker::CompactVertex::of));
-            } else {
-                core::mem::swap(&mut batch.window, &mut scratch.window);
-            }
-            batch.work = if assemble_here && stage::snap_batch(&scratch.window, &mut batch.snapped)
-            {
-                batch.triangles.clear();
-                let mut list = stage::TriangleList {
-                    config: &config,
-                    snapped: &batch.snapped,
-                    triangles: &mut batch.triangles,
+        // A large draw of separate triangles or quads crosses in parts, in order, so that the
+        // ring fills and the caller takes its share (assembling and holding the later parts)
+        // instead of waiting for the thread to draw all of it.
+        let part = match primitive {
+            Primitive::Triangles if compact => PART_PRIMITIVES * 3,
+            Primitive::Quads if compact => PART_PRIMITIVES * 4,
+            _ => vertices.len(),
+        };
+        for start in (0..vertices.len()).step_by(part) {
+            let end = (start + part).min(vertices.len());
+            let assemble_here = compact && fb.caller_assembles(BACKLOG_TO_ASSEMBLE);
+            fb.hand_over(|batch| {
+                let window = if compact {
+                    let window = &scratch.window[start..end];
+                    batch.compact.clear();
+                    batch
+                        .compact
+                        .extend(window.iter().map(worker::CompactVertex::of));
+                    window
+                } else {
+                    core::mem::swap(&mut batch.window, &mut scratch.window);
+                    &batch.window[..]
                 };
-                assemble::assemble_direct(primitive, vertices.len(), config.flat, &mut list);
-                worker::Work::Triangles {
-                    flat: config.flat,
-                    plan,
-                }
-            } else {
-                worker::Work::Draw {
-                    config,
-                    plan,
-                    primitive,
-                    compact,
-                }
-            };
-        });
+                batch.work = if assemble_here && stage::snap_batch(window, &mut batch.snapped) {
+                    batch.triangles.clear();
+                    let mut list = stage::TriangleList {
+                        config: &config,
+                        snapped: &batch.snapped,
+                        triangles: &mut batch.triangles,
+                    };
+                    assemble::assemble_direct(primitive, window.len(), config.flat, &mut list);
+                    worker::Work::Triangles {
+                        flat: config.flat,
+                        plan,
+                    }
+                } else {
+                    worker::Work::Draw {
+                        config,
+                        plan,
+                        primitive,
+                        compact,
+                    }
+                };
+            });
+        }
         return;
     }
     let mut sink = target_sink(fb.target_mut(), &plan, phong.as_ref());
@@ -229,6 +243,8 @@ pub fn draw_with_scratch(
 /// Batches waiting for the draw thread from which the caller assembles and culls the next
 /// one itself.
 const BACKLOG_TO_ASSEMBLE: usize = 2;
+/// Triangles or quads a part of a large draw hands over (see [`draw_with_scratch`]).
+const PART_PRIMITIVES: usize = 128;
 
 /// The draw thread's part of a batch [`draw_with_scratch`] handed over: what [`stage_part`]
 /// would have done on the calling thread, into the same target. `unpacked` holds the vertices
@@ -1329,16 +1345,23 @@ mod tests {
         // Three bands of 64 rows; small thin triangles whose rows reach just across the bands'
         // edges by fractions of a pixel (and near the buffer's), flat and smooth, both
         // facings, culled and not, and some large ones across all the bands.
-        held_batches_in_bands_give_the_calling_threads_pixels(&[1.5, 64.0, 128.0, 148.5], true);
+        held_batches_in_bands_give_the_calling_threads_pixels(&[1.5, 64.0, 128.0, 148.5], true, 1);
         // All of them in the middle tile, which the bands then cut into pieces of 16 rows:
         // across the pieces' edges.
-        held_batches_in_bands_give_the_calling_threads_pixels(&[64.0, 80.0, 96.0, 112.0], false);
+        held_batches_in_bands_give_the_calling_threads_pixels(&[64.0, 80.0, 96.0, 112.0], false, 1);
+        // Forty batches in each draw: a draw of more than PART_PRIMITIVES triangles crosses
+        // (and is held) in parts.
+        held_batches_in_bands_give_the_calling_threads_pixels(&[1.5, 64.0, 128.0, 148.5], true, 40);
     }
 
     /// Held batches of triangles reaching across rows `edges` (and some large ones when
     /// `large`) drawn in bands give the pixels of drawing them on the calling thread. Each
     /// triangle has a colour of its own, so that a pixel a band left out shows.
-    fn held_batches_in_bands_give_the_calling_threads_pixels(edges: &[f32; 4], large: bool) {
+    fn held_batches_in_bands_give_the_calling_threads_pixels(
+        edges: &[f32; 4],
+        large: bool,
+        per_draw: usize,
+    ) {
         use crate::raster::Framebuffer;
         const W: usize = 80;
         const H: usize = 150;
@@ -1381,8 +1404,10 @@ mod tests {
             }
             batches.push(triangles);
         }
+        // (Each draw of `per_draw` batches' triangles.)
+        let draws: Vec<Vec<ObjVertex>> = batches.chunks(per_draw).map(|c| c.concat()).collect();
         let frame = |fb: &mut DrawTarget, state: &mut State| {
-            for (k, triangles) in batches.iter().enumerate() {
+            for (k, triangles) in draws.iter().enumerate() {
                 state.shade_model = if k % 3 == 0 { GL_FLAT } else { GL_SMOOTH };
                 state.caps.cull_face = k % 5 == 1;
                 draw(state, fb, Primitive::Triangles, triangles, &[]);
@@ -1395,7 +1420,8 @@ mod tests {
         let (expected, got) = (frame(&mut here, &mut a), frame(&mut there, &mut b));
         let differing = expected.iter().zip(&got).filter(|(a, b)| a != b).count();
         assert_eq!(differing, 0);
-        assert_eq!(there.batches_held(), batches.len());
+        let parts = |triangles: &Vec<ObjVertex>| (triangles.len() / 3).div_ceil(PART_PRIMITIVES);
+        assert_eq!(there.batches_held(), draws.iter().map(parts).sum::<usize>());
     }
 
     #[test]

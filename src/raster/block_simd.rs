@@ -4,8 +4,11 @@
 //! vector or two 256-bit halves ([`super::plan::RasterPlan::wide_vectors`]). Each lane runs
 //! the operations of the scalar span loop (plane `fma(dady, y, fma(dadx, x, a0))`, the divide
 //! by the 1/w plane, the unfused colour-sum add, clamp, the float product and the
-//! nearest-even conversion), so the bytes are the scalar loop's. The per-span loop spent a
-//! call, a row of the span table and its start-up on each of a small triangle's rows.
+//! nearest-even conversion), so the bytes are the scalar loop's. Under fog alone (a plan's
+//! only fragment operation) each lane also runs the fragment-op loop's fog
+//! ([`super::lanes::FogLanes`]), in 256-bit halves, so the bytes are that loop's. The
+//! per-span loops spent a call, a row of the span table and its start-up on each of a small
+//! triangle's rows.
 
 use std::arch::x86_64::*;
 

@@ -526,7 +526,7 @@ impl RenderTarget {
     /// the recorded work: on the calling thread and the helper, when one is available, which
     /// take bands in turn (so `band_work` must give a band the same pixels whoever runs it).
     /// The bands are the tiles, or pieces of them where `tile_work` (the work estimated per
-    /// tile) sits in a few ([`band_heights`]). For work that comes as a whole, not primitive by
+    /// tile) sits in a few (`band_heights`). For work that comes as a whole, not primitive by
     /// primitive: the batches the caller held back from a busy draw thread.
     pub fn run_bands(
         &mut self,

@@ -13,7 +13,7 @@
 use std::arch::x86_64::*;
 
 use super::coverage::{BlockMask, Coverage, block_columns};
-use super::fragment::{NO_FOG, SpanInputs, fog_rows_ops, span_body};
+use super::fragment::{NO_FOG, SpanInputs, rows_ops, span_body};
 use super::framebuffer::FramebufferRows;
 use super::lanes::FogLanes;
 use super::plan::{DepthFunc, PixelRect};
@@ -211,7 +211,8 @@ fn spans_one_by_one<
     area: PixelRect,
 ) {
     if FOG != 0 {
-        return fog_rows_ops::<SMOOTH, SPEC>(fb, inputs, coverage, area);
+        // (The scalar fused loop of the fragment operations.)
+        return rows_ops::<SMOOTH, SPEC, true, false>(fb, inputs, coverage, area);
     }
     coverage.for_each_span(area, |y, x0, x1| {
         span_body::<DEPTH, Z16, SMOOTH, SPEC, MASKED, true>(fb, inputs, y as usize, x0, x1)

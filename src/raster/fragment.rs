@@ -640,7 +640,12 @@ fn pick_depths<const FUSED: bool>(z16: bool, simd: bool) -> DepthsFn {
 /// The specialised loop for primitives with fragment operations: per chunk of a span, the
 /// colours (with fog) and depths, then the tail monomorphised over the operations that are
 /// on ([`ops::OpsKernel`]). The same arithmetic in the same order as [`span_ops_body`].
-fn rows_ops<const SMOOTH: bool, const SPEC: bool, const FUSED: bool, const SIMD: bool>(
+pub(super) fn rows_ops<
+    const SMOOTH: bool,
+    const SPEC: bool,
+    const FUSED: bool,
+    const SIMD: bool,
+>(
     fb: &mut FramebufferRows,
     inputs: &SpanInputs,
     coverage: &Coverage,
@@ -918,18 +923,6 @@ fn pick_block_fog_mode<const DEPTH: bool, const Z16: bool, const SMOOTH: bool, c
         (true, FOG_EXP) => block_fog_simd::<DEPTH, Z16, SMOOTH, SPEC, true, FOG_EXP>,
         (true, _) => block_fog_simd::<DEPTH, Z16, SMOOTH, SPEC, true, FOG_EXP2>,
     })
-}
-
-/// The fragment-op loop (scalar, fused) for block primitives under fog that the block loop
-/// leaves to spans.
-#[cfg(target_arch = "x86_64")]
-pub(super) fn fog_rows_ops<const SMOOTH: bool, const SPEC: bool>(
-    fb: &mut FramebufferRows,
-    inputs: &SpanInputs,
-    coverage: &Coverage,
-    area: PixelRect,
-) {
-    rows_ops::<SMOOTH, SPEC, true, false>(fb, inputs, coverage, area);
 }
 
 /// The fused loop eight pixels at a time ([`super::span_simd`]), with the AVX-512 registers

@@ -376,22 +376,22 @@ impl<'a> OpsKernel<'a> {
         })
     }
 
-    /// Fog and nothing else beyond the depth test and the colour-masked store.
-    pub fn is_fog_only(&self) -> bool {
-        self.fog.is_some()
-            && self.alpha.is_none()
+    /// Nothing beyond fog, the depth test and the colour-masked store.
+    fn plain_but_fog(&self) -> bool {
+        self.alpha.is_none()
             && self.stencil.is_none()
             && self.stipple.is_none()
             && self.plain_colour
     }
 
+    /// Fog and nothing else beyond the depth test and the colour-masked store.
+    pub fn is_fog_only(&self) -> bool {
+        self.fog.is_some() && self.plain_but_fog()
+    }
+
     /// Nothing beyond the depth test and the colour-masked store: the plain loops do it.
     pub fn is_plain(&self) -> bool {
-        self.fog.is_none()
-            && self.alpha.is_none()
-            && self.stencil.is_none()
-            && self.stipple.is_none()
-            && self.plain_colour
+        self.fog.is_none() && self.plain_but_fog()
     }
 
     /// The tail loop for this kernel.

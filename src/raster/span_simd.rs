@@ -68,6 +68,31 @@ impl ChunkPlanes {
         depth_value::<Z16>(clamp_unit(_mm256_add_ps(self.z.at(xv, yv), self.z_offset)))
     }
 
+    /// 1 over the 1/w plane per lane, or `None` where 1/w is exactly 1 (`unit_w`).
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn oow(&self, xv: __m256, yv: __m256) -> Option<__m256> {
+        (!self.unit_w).then(|| _mm256_div_ps(_mm256_set1_ps(1.0), self.inv_w.at(xv, yv)))
+    }
+
+    /// The smooth colours (with the colour sum when `SPEC`), divided by 1/w.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn smooth_colours<const SPEC: bool>(
+        &self,
+        oow: Option<__m256>,
+        xv: __m256,
+        yv: __m256,
+    ) -> [__m256; 4] {
+        let mut c: [__m256; 4] = core::array::from_fn(|ch| divided(self.color[ch].at(xv, yv), oow));
+        if SPEC {
+            for (c, specular) in c.iter_mut().zip(&self.specular) {
+                *c = _mm256_add_ps(*c, divided(specular.at(xv, yv), oow));
+            }
+        }
+        c
+    }
+
     /// The fragments' colours, packed RGBA.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
@@ -79,24 +104,7 @@ impl ChunkPlanes {
         if !SMOOTH {
             return self.flat;
         }
-        let unit_w = self.unit_w;
-        let oow = if unit_w {
-            _mm256_set1_ps(1.0)
-        } else {
-            _mm256_div_ps(_mm256_set1_ps(1.0), self.inv_w.at(xv, yv))
-        };
-        let divided = |v: __m256| if unit_w { v } else { _mm256_mul_ps(v, oow) };
-        let mut c: [__m256; 4] = core::array::from_fn(|ch| divided(self.color[ch].at(xv, yv)));
-        if SPEC {
-            for (c, specular) in c.iter_mut().zip(&self.specular) {
-                *c = _mm256_add_ps(*c, divided(specular.at(xv, yv)));
-            }
-        }
-        let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];
-        _mm256_or_si256(
-            _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
-            _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
-        )
+        pack(self.smooth_colours::<SPEC>(self.oow(xv, yv), xv, yv))
     }
 
     /// The fragments' colours under fog mode `FOG` (not 0), packed RGBA, as the fragment-op
@@ -111,28 +119,14 @@ impl ChunkPlanes {
         xv: __m256,
         yv: __m256,
     ) -> __m256i {
-        let unit_w = self.unit_w;
-        let oow = if unit_w {
-            _mm256_set1_ps(1.0)
+        let oow = self.oow(xv, yv);
+        let mut c = if SMOOTH {
+            self.smooth_colours::<SPEC>(oow, xv, yv)
         } else {
-            _mm256_div_ps(_mm256_set1_ps(1.0), self.inv_w.at(xv, yv))
+            *flat
         };
-        let divided = |v: __m256| if unit_w { v } else { _mm256_mul_ps(v, oow) };
-        let mut c = *flat;
-        if SMOOTH {
-            c = core::array::from_fn(|ch| divided(self.color[ch].at(xv, yv)));
-            if SPEC {
-                for (c, specular) in c.iter_mut().zip(&self.specular) {
-                    *c = _mm256_add_ps(*c, divided(specular.at(xv, yv)));
-                }
-            }
-        }
-        fog.apply::<FOG>(&mut c, divided(fog.coordinates(xv, yv)));
-        let [r, g, b, a] = [unorm8(c[0]), unorm8(c[1]), unorm8(c[2]), unorm8(c[3])];
-        _mm256_or_si256(
-            _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
-            _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
-        )
+        fog.apply::<FOG>(&mut c, divided(fog.coordinates(xv, yv), oow));
+        pack(c)
     }
 
     /// What a fragment that passes writes over the buffer's `dst` under the colour mask.
@@ -144,6 +138,27 @@ impl ChunkPlanes {
             _mm256_and_si256(self.keep_mask, dst),
         )
     }
+}
+
+/// `v` divided by 1/w: times `oow`, or `v` itself where 1/w is exactly 1.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn divided(v: __m256, oow: Option<__m256>) -> __m256 {
+    match oow {
+        Some(oow) => _mm256_mul_ps(v, oow),
+        None => v,
+    }
+}
+
+/// Colour lanes as unorm8 bytes, packed RGBA.
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+fn pack(c: [__m256; 4]) -> __m256i {
+    let [r, g, b, a] = c.map(|c| unorm8(c));
+    _mm256_or_si256(
+        _mm256_or_si256(r, _mm256_slli_epi32::<8>(g)),
+        _mm256_or_si256(_mm256_slli_epi32::<16>(b), _mm256_slli_epi32::<24>(a)),
+    )
 }
 
 /// Defines the span loop for one set of target features (the same source, so the same
